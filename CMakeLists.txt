@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(glasssim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(GLASSSIM_CUDA AUTO CACHE STRING "Build the CUDA backend: AUTO (when nvcc is found), ON or OFF")
+set_property(CACHE GLASSSIM_CUDA PROPERTY STRINGS AUTO ON OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(CheckLanguage)
+set(GLASSSIM_HAVE_CUDA OFF)
+if(GLASSSIM_CUDA STREQUAL "ON" OR GLASSSIM_CUDA STREQUAL "AUTO")
+  check_language(CUDA)
+  if(CMAKE_CUDA_COMPILER)
+    if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+      set(CMAKE_CUDA_ARCHITECTURES 90)
+    endif()
+    enable_language(CUDA)
+    set(CMAKE_CUDA_STANDARD 20)
+    set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+    find_package(CUDAToolkit REQUIRED)
+    set(GLASSSIM_HAVE_CUDA ON)
+  elseif(GLASSSIM_CUDA STREQUAL "ON")
+    message(FATAL_ERROR "GLASSSIM_CUDA=ON but no CUDA compiler (nvcc) was found")
+  endif()
+elseif(NOT GLASSSIM_CUDA STREQUAL "OFF")
+  message(FATAL_ERROR "GLASSSIM_CUDA must be AUTO, ON or OFF, not '${GLASSSIM_CUDA}'")
+endif()
+message(STATUS "glasssim: CUDA backend ${GLASSSIM_HAVE_CUDA}")
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings are errors-in-spirit: the tree builds with zero of them.
+add_library(glasssim_warnings INTERFACE)
+target_compile_options(glasssim_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra>
+  $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(app)
+add_subdirectory(tests)

@@ -1,0 +1,95 @@
+// What a simulation is built from: the body, the material, the physics modules and the solver, all in
+// SI units (temperatures in degrees Celsius, as glass data and the VFT constants are given). io/ fills
+// this from a scenario; core/ never reads files. Host-side values in double; backends derive the
+// per-step constants they need in their working precision.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace gs {
+
+enum class Precision { kFloat, kDouble };
+enum class BackendKind { kAuto, kCpu, kCuda };
+
+// How the body is held (lampworking glass sits on a rod).
+enum class HolderKind {
+  kNone,         // free body
+  kBottomLayer,  // the lowest `layers` particle layers are fixed in place
+  kRod,          // particles inside a vertical rod of `radius` below `height` are fixed
+};
+
+struct HolderSpec {
+  HolderKind kind = HolderKind::kRod;
+  int layers = 1;           // [-] fixed layers for kBottomLayer
+  double radius = 3.0e-3;   // [m] rod radius for kRod
+  double height = 4.0e-3;   // [m] rod tip height above the body's lowest particle, for kRod
+};
+
+struct BodySpec {
+  int particles_per_side = 16;        // [-] cube of n^3 particles
+  double spacing = 1.0e-3;            // [m] lattice spacing
+  Vec3d center = {0, 0, 0.02};        // [m] centre of the cube
+  double temperature = 1500.0;        // [degC] initial temperature of every particle
+  HolderSpec holder;
+};
+
+struct MaterialSpec {
+  std::string name = "borosilicate";  // preset it came from, for reports
+  double density = 2230.0;            // [kg/m^3]
+  double vft_a = -3.09;               // [log10(Pa s)] log10 mu = A + B / (T - T0)
+  double vft_b = 7071.0;              // [degC]
+  double vft_t0 = 91.0;               // [degC]
+  double conductivity = 1.2;          // [W/(m K)]
+  double heat_capacity = 1200.0;      // [J/(kg K)]
+  double surface_tension = 0.3;       // [N/m]
+};
+
+// The thesis gives heat increments per step (no dt); kSi turns its terms into rates with SI
+// coefficients, kThesisPerStep applies the thesis's own constants once per step.
+enum class HeatModel { kSi, kThesisPerStep };
+
+struct PhysicsSpec {
+  bool gravity = true;
+  Vec3d gravity_vector = {0, 0, -9.81};  // [m/s^2]
+
+  double smoothing_length_ratio = 2.0;   // [-] kernel support h over lattice spacing
+  double speed_of_sound = 3.0;           // [m/s] WCSPH stiffness k_p = c^2 (2.15)
+
+  bool viscosity = true;                 // VFT viscosity (2.16, 2.17)
+  double viscosity_min = 1.0;            // [Pa s] clamp below (hot end)
+  double viscosity_max = 1.0e3;          // [Pa s] clamp above: the explicit step's working range
+  double freeze_viscosity = 1.0e6;       // [Pa s] particles above this VFT viscosity are rigid
+
+  bool heat = true;                      // conduction + air cooling + burner (2.18-2.20)
+  HeatModel heat_model = HeatModel::kSi;
+  double air_temperature = 40.0;         // [degC] T_r
+  double air_heat_transfer = 150.0;      // [W/(m^2 K)] surface-to-air coefficient (kSi)
+  double burner_heat_transfer = 2000.0;  // [W/(m^2 K)] flame-to-surface coefficient (kSi)
+  double surface_density_ratio = 0.98;   // [-] rho <= ratio * rho0 marks a surface particle
+  double thesis_lambda = 0.0002;         // [-/step] conduction (kThesisPerStep)
+  double thesis_alpha = 0.0001;          // [-/step] air cooling (kThesisPerStep)
+  double thesis_alpha_b = 0.001;         // [-/step] burner (kThesisPerStep)
+
+  bool surface_tension = true;           // Morris 2000 (2.21-2.25)
+
+  bool tweezers = true;                  // constriction-corrected tweezers (2.39)
+  double attraction = 2.0;               // [m/s^2] attraction acceleration k_p of (2.39)
+  double grip_temperature = 900.0;       // [degC] particles colder than this are not gripped
+
+  Vec3d domain_min = {-0.05, -0.05, 0.0};  // [m] bounded box
+  Vec3d domain_max = {0.05, 0.05, 0.1};    // [m]
+  double wall_restitution = 0.0;           // [-] normal velocity kept on wall contact
+};
+
+struct SolverSpec {
+  double dt = 2.0e-5;                 // [s]
+  long long steps = 1000;             // [-] length of the whole run
+  BackendKind backend = BackendKind::kAuto;
+  Precision precision = Precision::kFloat;
+  int threads = 0;                    // [-] CPU threads, 0 = all
+};
+
+}  // namespace gs

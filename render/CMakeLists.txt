@@ -1,0 +1,3 @@
+add_library(glasssim_render STATIC
+)
+target_link_libraries(glasssim_render PUBLIC glasssim_core PRIVATE glasssim_warnings)
