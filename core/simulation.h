@@ -28,7 +28,13 @@ struct StepStats {
   double kinetic_energy = 0;                        // [J]
   long long neighbor_pairs = 0;                     // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
+  Vec3d grip_reaction = {0, 0, 0};  // [N] minus the sum of tool + attraction forces on gripped particles (force feedback)
 };
+
+// Rejects a setup whose dt exceeds a stability limit (CFL, viscous, force) or whose body does not
+// fit the domain, without allocating the state: InputError naming the limit, the value and the
+// largest stable dt. make_simulation() runs it too; `glasssim validate` runs only this.
+void check_setup(const SimulationSetup& setup);
 
 class Simulation {
  public:

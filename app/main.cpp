@@ -1,0 +1,41 @@
+// glasssim: a headless batch simulator of lampworking. Exit codes: 0 success, 1 failure at run
+// time, 2 bad input (command line, scenario, log, dump).
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "app/commands.h"
+#include "app/version.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+
+  CLI::App cli{"glasssim: hot glass, heated by a burner and pulled with tweezers, simulated by SPH "
+               "and rendered by volume ray-marching.\n"
+               "Exit codes: 0 success, 1 failure at run time, 2 bad input."};
+  cli.set_version_flag("--version", std::string("glasssim ") + gs::app::kVersion);
+  cli.require_subcommand(1);
+  gs::app::Command chosen;
+  gs::app::add_run_commands(cli, chosen, command_line);
+  gs::app::add_render_command(cli, chosen);
+  gs::app::add_bench_command(cli, chosen);
+  gs::app::add_info_command(cli, chosen);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return chosen();
+  } catch (const gs::InputError& e) {
+    std::fprintf(stderr, "glasssim: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "glasssim: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,26 @@
+// Progress on stderr while a run goes: one updating line on a terminal, plain lines otherwise.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "core/simulation.h"
+
+namespace gs::app {
+
+class Progress {
+ public:
+  Progress(long long first_step, long long last_step, bool quiet);
+  void update(long long step, double sim_time, const StepStats& stats);
+  void done();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  long long first_, last_;
+  bool quiet_, terminal_;
+  Clock::time_point start_, last_print_;
+  int next_percent_ = 10;
+  bool printed_ = false;
+};
+
+}  // namespace gs::app

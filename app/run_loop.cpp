@@ -1,0 +1,160 @@
+#include "app/run_loop.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "app/frame_writer.h"
+#include "app/progress.h"
+#include "app/render_frame.h"
+#include "app/resume_check.h"
+#include "app/version.h"
+#include "core/error.h"
+#include "io/dump_hdf5.h"
+#include "io/png_file.h"
+#include "io/run_report.h"
+
+namespace gs::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+SimulationSetup setup_of(const Scenario& s) { return {s.body, s.material, s.physics, s.solver}; }
+
+// Creates the output directory and proves it writable before any step runs.
+fs::path prepare_output_dir(const std::string& dir) {
+  const fs::path path = dir.empty() ? fs::path(".") : fs::path(dir);
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) throw RunError("cannot write output directory '" + path.string() + "': " + ec.message());
+  const fs::path probe = path / ".glasssim-write-test";
+  {
+    std::ofstream out(probe);
+    if (!out) throw RunError("cannot write output directory '" + path.string() + "'");
+  }
+  fs::remove(probe, ec);
+  return path;
+}
+
+}  // namespace
+
+ToolDriver scripted_driver(const Scenario& scenario) {
+  ToolDriver driver;
+  driver.commands = [&scenario](double t) {
+    return evaluate_tool_paths(scenario.tools, scenario.heat_passes, t);
+  };
+  return driver;
+}
+
+int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const fs::path out_dir = prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory
+                                                                      : options.out_dir);
+  std::unique_ptr<Simulation> sim = make_simulation(setup_of(scenario));
+
+  std::optional<DumpWriter> dump;
+  std::string dump_path;
+  if (!options.resume_dump.empty()) {
+    check_resume_compatible(scenario, options.resume_dump);
+    sim->restore(read_dump_frame(options.resume_dump, -1));
+    dump.emplace(DumpWriter::append(options.resume_dump));
+    dump_path = options.resume_dump;
+  } else {
+    dump_path = (out_dir / (scenario.name + ".h5")).string();
+    dump.emplace(dump_path, scenario.resolved_yaml, kVersion);
+  }
+
+  const OutputSpec& outs = scenario.outputs;
+  const bool frames_on = scenario.render.enabled && outs.frame_every > 0;
+  std::unique_ptr<FrameMaker> frames;
+  if (frames_on) {
+    fs::create_directories(out_dir / "frames");
+    frames = std::make_unique<FrameMaker>(scenario);
+  }
+  FrameWriter png_writer;
+
+  RunReport report;
+  report.scenario = scenario.name;
+  report.backend = sim->backend_name();
+  report.particles = sim->count();
+  report.command_line = options.command_line;
+  report.dump_path = dump_path;
+
+  const long long first = sim->step_index();
+  const long long last = scenario.solver.steps;
+  Progress progress(first, last, options.quiet);
+  auto emit_outputs = [&](bool final_state) {
+    const long long step = sim->step_index();
+    const bool resumed_frame = !options.resume_dump.empty() && step == first;
+    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0)))
+      dump->write_frame(sim->snapshot());
+    if (frames && step % outs.frame_every == 0) {
+      render::Image image = frames->render(*sim);
+      png_writer.write((out_dir / "frames" / frame_filename(step / outs.frame_every)).string(),
+                       image.width, image.height, std::move(image.rgba));
+    }
+  };
+
+  int exit_code = 0;
+  try {
+    if (first == 0) emit_outputs(last == 0);
+    while (sim->step_index() < last) {
+      if (driver.keep_going && !driver.keep_going()) {
+        report.warnings.push_back("run ended early by its driver at step " +
+                                  std::to_string(sim->step_index()));
+        emit_outputs(true);
+        break;
+      }
+      sim->step(driver.commands(sim->time()));
+      const StepStats stats = sim->stats();
+      if (driver.after_step) driver.after_step(stats);
+      const bool final_state = sim->step_index() == last;
+      const long long step = sim->step_index();
+      if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
+          (frames && step % outs.frame_every == 0))
+        emit_outputs(final_state);
+      progress.update(step, sim->time(), stats);
+    }
+    png_writer.finish();
+  } catch (const std::exception& e) {
+    report.status = std::string("failed: ") + e.what();
+    report.warnings.push_back(e.what());
+    exit_code = 1;
+  }
+  progress.done();
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
+                          .count();
+  const StepStats stats = sim->stats();
+  report.steps = sim->step_index() - first;
+  report.total_steps = sim->step_index();
+  report.simulated_time_s = sim->time();
+  report.wall_time_s = wall;
+  report.steps_per_s = wall > 0 ? report.steps / wall : 0;
+  report.particle_steps_per_s = report.steps_per_s * sim->count();
+  report.min_temperature = stats.min_temperature;
+  report.max_temperature = stats.max_temperature;
+  report.min_viscosity = stats.min_viscosity;
+  report.max_viscosity = stats.max_viscosity;
+  report.kinetic_energy = stats.kinetic_energy;
+  report.pass_seconds = sim->pass_times();
+  report.frames_written = png_writer.written();
+  if (stats.clamped > 0)
+    report.warnings.push_back(std::to_string(stats.clamped) +
+                              " particles had their VFT viscosity clamped to the explicit step's "
+                              "working range [physics.viscosity.min, max]");
+  if (outs.report) write_run_report((out_dir / "report.json").string(), report);
+  if (!options.quiet) {
+    std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
+                 wall, report.steps_per_s, report.backend.c_str());
+    std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
+                 report.frames_written, (out_dir / "frames").string().c_str(),
+                 (out_dir / "report.json").string().c_str());
+  }
+  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
+  return exit_code;
+}
+
+}  // namespace gs::app

@@ -1,0 +1,110 @@
+// The executable's contract: exit codes 0 / 1 / 2, error messages that say what and where, outputs.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "io/dump_hdf5.h"
+#include "tests/app/run_glasssim.h"
+
+namespace gs::test {
+namespace fs = std::filesystem;
+
+const std::string kTiny = std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml";
+
+TEST(Cli, VersionAndHelpExitZero) {
+  Result v = run_glasssim("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_NE(v.output.find("glasssim 0."), std::string::npos) << v.output;
+  for (const char* sub : {"", "run ", "validate ", "render ", "bench ", "info "}) {
+    Result h = run_glasssim(std::string(sub) + "--help");
+    EXPECT_EQ(h.exit_code, 0) << sub;
+  }
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  EXPECT_EQ(run_glasssim("").exit_code, 2);
+  EXPECT_EQ(run_glasssim("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_glasssim("run").exit_code, 2);
+  EXPECT_EQ(run_glasssim("run " + kTiny + " --backend gpu").exit_code, 2);
+  EXPECT_EQ(run_glasssim("run " + kTiny + " --steps -3").exit_code, 2);
+}
+
+TEST(Cli, MissingScenarioNamesTheFile) {
+  Result r = run_glasssim("validate /nonexistent/scene.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/scene.yaml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, BadScenarioNamesLineAndColumn) {
+  const fs::path dir = scratch_dir("cli-bad");
+  const std::string bad = write_file(dir / "bad.yaml", "body:\n  particles_per_side: 6\n  colour: red\n");
+  Result r = run_glasssim("run " + bad + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(bad + ":3:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("colour"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a rejected scenario must write nothing";
+}
+
+TEST(Cli, BadOverrideIsNamed) {
+  Result r = run_glasssim("validate " + kTiny + " --set solver.dt=abc");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("solver.dt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ValidateWritesNothing) {
+  const fs::path dir = scratch_dir("cli-validate");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir);
+  Result r = run_glasssim("validate " + kTiny);
+  fs::current_path(before);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(Cli, UnstableTimeStepIsRejectedByValidate) {
+  Result r = run_glasssim("validate " + kTiny + " --set solver.dt=0.01");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("dt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnwritableOutputDirectoryExitsOne) {
+  const fs::path dir = scratch_dir("cli-unwritable");
+  const std::string file = write_file(dir / "plain-file", "x");
+  Result r = run_glasssim("run " + kTiny + " --quiet --out " + file + "/sub");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot write output directory"), std::string::npos) << r.output;
+}
+
+TEST(Cli, CudaWithoutGpuFailsClearly) {
+  if (!run_glasssim("info").output.contains("cuda  usable")) {
+    Result r = run_glasssim("run " + kTiny + " --quiet --backend cuda --out " +
+                            scratch_dir("cli-cuda").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("CUDA"), std::string::npos) << r.output;
+  } else {
+    GTEST_SKIP() << "a CUDA device is usable here";
+  }
+}
+
+TEST(Cli, RunWritesDumpXdmfFramesAndReport) {
+  const fs::path dir = scratch_dir("cli-run");
+  Result r = run_glasssim("run " + kTiny + " --quiet --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "tiny.h5"));
+  EXPECT_TRUE(fs::exists(dir / "tiny.xdmf"));
+  EXPECT_TRUE(fs::exists(dir / "report.json"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000000.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000002.png"));
+  const DumpContents info = read_dump_info((dir / "tiny.h5").string());
+  EXPECT_EQ(info.frames, 5);  // steps 0, 10, 20, 30, 40
+  EXPECT_EQ(read_dump_frame((dir / "tiny.h5").string(), -1).step, 40);
+}
+
+TEST(Cli, InfoListsBackends) {
+  Result r = run_glasssim("info");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("cpu   usable"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("cuda"), std::string::npos) << r.output;
+}
+
+}  // namespace gs::test
