@@ -8,7 +8,9 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 add_library(glasssim_app STATIC
   cmd_bench.cpp
   cmd_info.cpp
+  cmd_live.cpp
   cmd_render.cpp
+  cmd_replay.cpp
   cmd_run.cpp
   frame_writer.cpp
   progress.cpp
@@ -17,7 +19,7 @@ add_library(glasssim_app STATIC
   run_loop.cpp
 )
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(glasssim_app PUBLIC glasssim_core glasssim_io glasssim_render CLI11::CLI11
+target_link_libraries(glasssim_app PUBLIC glasssim_core glasssim_io glasssim_render glasssim_falcon CLI11::CLI11
   Threads::Threads PRIVATE glasssim_warnings)
 
 add_executable(glasssim main.cpp)

@@ -8,6 +8,7 @@
 #include "app/frame_writer.h"
 #include "app/render_frame.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
 #include "io/scenario_yaml.h"
@@ -67,9 +68,7 @@ int render_dump(const RenderArgs& args) {
   const std::filesystem::path out =
       args.out.empty() ? std::filesystem::path(args.dump).parent_path() / "rendered"
                        : std::filesystem::path(args.out);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw RunError("cannot write output directory '" + out.string() + "': " + ec.message());
+  ensure_output_directory(out.string());
   FrameMaker maker(scenario);
   FrameWriter writer;
   for (int frame : frames) {

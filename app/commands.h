@@ -12,6 +12,8 @@ using Command = std::function<int()>;  // returns the exit code; throws InputErr
 
 // `command_line` is the whole invocation, recorded in run reports.
 void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command_line);
+void add_replay_command(CLI::App& cli, Command& chosen, const std::string& command_line);
+void add_live_command(CLI::App& cli, Command& chosen, const std::string& command_line);
 void add_info_command(CLI::App& cli, Command& chosen);
 void add_bench_command(CLI::App& cli, Command& chosen);
 void add_render_command(CLI::App& cli, Command& chosen);

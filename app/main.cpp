@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
   gs::app::Command chosen;
   gs::app::add_run_commands(cli, chosen, command_line);
+  gs::app::add_replay_command(cli, chosen, command_line);
+  gs::app::add_live_command(cli, chosen, command_line);
   gs::app::add_render_command(cli, chosen);
   gs::app::add_bench_command(cli, chosen);
   gs::app::add_info_command(cli, chosen);

@@ -14,15 +14,16 @@ Progress::Progress(long long first_step, long long last_step, bool quiet)
       start_(Clock::now()),
       last_print_(start_) {}
 
+bool Progress::due(long long step) {
+  if (quiet_ || last_ <= first_) return false;
+  if (step == last_) return true;
+  if (terminal_) return Clock::now() - last_print_ >= std::chrono::milliseconds(200);
+  return 100 * (step - first_) / (last_ - first_) >= next_percent_;
+}
+
 void Progress::update(long long step, double sim_time, const StepStats& stats) {
-  if (quiet_ || last_ <= first_) return;
   const auto now = Clock::now();
   const int percent = static_cast<int>(100 * (step - first_) / (last_ - first_));
-  if (terminal_) {
-    if (now - last_print_ < std::chrono::milliseconds(200) && step != last_) return;
-  } else if (percent < next_percent_ && step != last_) {
-    return;
-  }
   while (next_percent_ <= percent) next_percent_ += 10;
   last_print_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();

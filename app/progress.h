@@ -11,6 +11,8 @@ namespace gs::app {
 class Progress {
  public:
   Progress(long long first_step, long long last_step, bool quiet);
+  // Whether a line is due at this step; stats are costly on a GPU, so ask before computing them.
+  bool due(long long step);
   void update(long long step, double sim_time, const StepStats& stats);
   void done();
 

@@ -35,6 +35,7 @@ render::Image FrameMaker::render(const Snapshot& snapshot) {
   view.position = position_.data();
   view.temperature = temperature_.data();
   view.support_radius = scenario_.body.spacing * scenario_.physics.smoothing_length_ratio;
+  view.spacing = scenario_.body.spacing;
   return renderer_.render(view, render::camera_at(scenario_.camera, snapshot.time),
                           scenario_.camera, render::light_at(scenario_.light, snapshot.time),
                           scenario_.light);

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -12,6 +11,7 @@
 #include "app/resume_check.h"
 #include "app/version.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
 #include "io/run_report.h"
@@ -26,15 +26,7 @@ SimulationSetup setup_of(const Scenario& s) { return {s.body, s.material, s.phys
 // Creates the output directory and proves it writable before any step runs.
 fs::path prepare_output_dir(const std::string& dir) {
   const fs::path path = dir.empty() ? fs::path(".") : fs::path(dir);
-  std::error_code ec;
-  fs::create_directories(path, ec);
-  if (ec) throw RunError("cannot write output directory '" + path.string() + "': " + ec.message());
-  const fs::path probe = path / ".glasssim-write-test";
-  {
-    std::ofstream out(probe);
-    if (!out) throw RunError("cannot write output directory '" + path.string() + "'");
-  }
-  fs::remove(probe, ec);
+  ensure_output_directory(path.string());
   return path;
 }
 
@@ -70,7 +62,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const bool frames_on = scenario.render.enabled && outs.frame_every > 0;
   std::unique_ptr<FrameMaker> frames;
   if (frames_on) {
-    fs::create_directories(out_dir / "frames");
+    ensure_output_directory((out_dir / "frames").string());
     frames = std::make_unique<FrameMaker>(scenario);
   }
   FrameWriter png_writer;
@@ -107,15 +99,18 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(true);
         break;
       }
-      sim->step(driver.commands(sim->time()));
-      const StepStats stats = sim->stats();
+      // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
+      sim->step(driver.commands(sim->time() + scenario.solver.dt));
+      const bool progress_due = progress.due(sim->step_index());
+      StepStats stats;
+      if (driver.after_step || progress_due) stats = sim->stats();
       if (driver.after_step) driver.after_step(stats);
       const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();
       if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
           (frames && step % outs.frame_every == 0))
         emit_outputs(final_state);
-      progress.update(step, sim->time(), stats);
+      if (progress_due) progress.update(step, sim->time(), stats);
     }
     png_writer.finish();
   } catch (const std::exception& e) {
@@ -145,6 +140,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     report.warnings.push_back(std::to_string(stats.clamped) +
                               " particles had their VFT viscosity clamped to the explicit step's "
                               "working range [physics.viscosity.min, max]");
+  report.dump_frames = dump->frames();
   if (outs.report) write_run_report((out_dir / "report.json").string(), report);
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,

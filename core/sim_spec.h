@@ -60,7 +60,8 @@ struct PhysicsSpec {
 
   bool viscosity = true;                 // VFT viscosity (2.16, 2.17)
   double viscosity_min = 1.0;            // [Pa s] clamp below (hot end)
-  double viscosity_max = 1.0e3;          // [Pa s] clamp above: the explicit step's working range
+  double viscosity_max = 25.0;           // [Pa s] clamp above: explicit step's working range; the
+                                         // viscous limit rho0 h^2/(15 mu) is 3.0e-5 s at 25 Pa s
   double freeze_viscosity = 1.0e6;       // [Pa s] particles above this VFT viscosity are rigid
 
   bool heat = true;                      // conduction + air cooling + burner (2.18-2.20)

@@ -11,7 +11,8 @@ template <typename Real>
 struct Vec3 {
   Real x = 0, y = 0, z = 0;
 
-  GS_HD constexpr Vec3() = default;
+  // Defaulted: host and device already (nvcc warns that GS_HD would be ignored here).
+  constexpr Vec3() = default;
   GS_HD constexpr Vec3(Real x_, Real y_, Real z_) : x(x_), y(y_), z(z_) {}
 
   GS_HD Vec3& operator+=(const Vec3& o) {

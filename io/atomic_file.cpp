@@ -14,8 +14,8 @@ namespace gs {
 namespace {
 
 RunError directory_error(const std::string& directory, int error_number) {
-  return RunError("cannot write output directory '" + directory + "': " +
-                  std::strerror(error_number));
+  return RunError("cannot write output directory '" + directory +
+                  "': " + std::strerror(error_number));
 }
 
 }  // namespace
@@ -35,7 +35,12 @@ std::string parent_directory(const std::string& path) {
 
 std::string temporary_path(const std::string& path) {
   const std::filesystem::path p(path);
-  const std::string name = "." + p.filename().string() + "." + std::to_string(::getpid()) + ".tmp";
+  // Appending to a named string rather than `"." + std::string&&`, which trips GCC 12's -Wrestrict.
+  std::string name = ".";
+  name += p.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += ".tmp";
   return (p.parent_path() / name).string();
 }
 
@@ -62,8 +67,8 @@ void AtomicFile::commit() {
   const int close_errno = errno;
   if (!written || !closed) {
     std::remove(temporary_.c_str());
-    throw RunError("cannot write '" + path_ + "': " +
-                   std::strerror(written ? close_errno : write_errno));
+    throw RunError("cannot write '" + path_ +
+                   "': " + std::strerror(written ? close_errno : write_errno));
   }
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const int rename_errno = errno;

@@ -137,8 +137,7 @@ void write_png(const std::string& path, int width, int height, const std::uint8_
 
 PngImage read_png(const std::string& path) {
   InputStream stream(path);
-  if (!stream.get())
-    throw InputError("cannot read PNG '" + path + "': " + std::strerror(errno));
+  if (!stream.get()) throw InputError("cannot read PNG '" + path + "': " + std::strerror(errno));
   png_byte signature[8] = {};
   if (std::fread(signature, 1, sizeof(signature), stream.get()) != sizeof(signature) ||
       png_sig_cmp(signature, 0, sizeof(signature)) != 0)

@@ -43,13 +43,13 @@ struct RenderSpec {
   int width = 256, height = 256;              // [px]
   int volume_resolution = 128;                // [voxels] along the longest side
   double iso = 0.5;                           // [-] iso threshold on the normalised density
-  double step = 0.5;                          // [voxels] ray-march step
+  double step = 1.0;                          // [voxels] ray-march step
   GlowMode glow = GlowMode::kCie;
   double exposure = 1.0;                      // [-] cie mode
   double thesis_q = 0.0005;                   // [-] thesis mode
   std::array<double, 3> wavelengths_nm = {700, 546.1, 435.8};  // thesis mode R, G, B
   std::array<double, 3> background = {0, 0, 0};               // [-] sRGB
-  std::array<double, 3> glass_color = {0.9, 0.95, 1.0};        // [-] surface tint
+  std::array<double, 3> glass_color = {0.2, 0.21, 0.23};       // [-] surface shading added over glow and background
   double specular = 0.8, shininess = 60.0;
   GlChoice gl = GlChoice::kAuto;
 };

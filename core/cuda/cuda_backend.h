@@ -8,8 +8,22 @@
 
 namespace gs::cuda {
 
+// How the CUDA backend runs a step; the defaults are the fast path.
+struct Options {
+  // Capture the step into a CUDA graph and replay it (launch latency dominates small scenes).
+  bool graphs = true;
+  // Time every pass with CUDA events (launches directly, no graph): pass_times() then names each
+  // pass of core/step.h; otherwise it holds one entry, "step", the GPU time of whole steps.
+  // Either way pass_times() waits for the queued work, so a caller can time steps with it.
+  bool time_passes = false;
+  // [steps] how often the state is checked for NaN/Inf on the device (the check never waits for
+  // the GPU; a bad value is reported at most two checks late, and always at snapshot/stats).
+  int finite_check_every = 100;
+};
+
 // Throws RunError with the CUDA error text when no device is usable or memory does not suffice.
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);
+std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup, const Options& options);
 // Name of device 0, or "" when no device is usable (never throws).
 std::string device_name();
 

@@ -37,31 +37,43 @@ struct Geometry {
 // Encoder: a 320-slot wheel read in quadrature (1280 ticks per motor turn) on a 14.25 mm shaft
 // driving a 110 mm capstan drum, so the arm turns 0.01425 / 0.110 of a motor turn; tick 0 sits
 // at an arm angle of 35 degrees (libnifalcon).
-inline constexpr double kTicksPerMotorTurn = 4 * 320;                 // [ticks]
-inline constexpr double kGearRatio = 0.110 / 0.01425;                 // [-] motor turns per arm turn
+inline constexpr double kTicksPerMotorTurn = 4 * 320;  // [ticks]
+inline constexpr double kGearRatio = 0.110 / 0.01425;  // [-] motor turns per arm turn
 inline constexpr double kEncoderZeroAngle = 35.0 * 3.14159265358979323846 / 180.0;  // [rad]
 
 // Arm angle theta1 [rad] of an encoder reading and back (rounded to the nearest tick).
 double encoder_to_angle(int ticks);
 int angle_to_encoder(double theta1);
 
-// The box the log reader and the live driver accept, in the device frame; inverse and forward
-// kinematics are regular over all of it (tested on a grid).
+// The device frame of logs and of the driver is the kinematic frame above moved down by
+// kKinematicCenter, so that its origin is the middle of the workspace (x right, y away from the
+// user, z up, as libnifalcon's). The workspace is the box in which inverse and forward kinematics
+// are regular (tested on a grid); the log reader and the live driver accept no point outside it.
+inline constexpr Vec3d kKinematicCenter = {0.0, 0.0,
+                                           0.1125};  // [m] workspace middle, kinematic frame
+
 struct Workspace {
-  Vec3d min = {-0.06, -0.06, 0.075};  // [m]
-  Vec3d max = {0.06, 0.06, 0.175};    // [m]
+  Vec3d min = {-0.05, -0.05, -0.0375};  // [m] device frame
+  Vec3d max = {0.05, 0.05, 0.0375};     // [m] device frame
   bool contains(const Vec3d& p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y && p.z >= min.z &&
            p.z <= max.z;
   }
-  Vec3d center() const { return (min + max) * 0.5; }
 };
 
-// Arm angles [rad] of the three legs at device position p [m]. False when p is out of reach.
+inline Vec3d device_to_kinematic(const Vec3d& device) {
+  return device + kKinematicCenter;
+}
+inline Vec3d kinematic_to_device(const Vec3d& kinematic) {
+  return kinematic - kKinematicCenter;
+}
+
+// Arm angles [rad] of the three legs at kinematic-frame position p [m]. False when p is out of
+// reach.
 bool inverse_kinematics(const Geometry& g, const Vec3d& p, Vec3d* theta1);
 
 // Position [m] with arm angles theta1 [rad], by Newton's method on g_i from `guess`; false when
-// it does not converge to 1e-12 m within 30 iterations.
+// it does not converge to 1e-12 m within 30 (damped) iterations.
 bool forward_kinematics(const Geometry& g, const Vec3d& theta1, const Vec3d& guess, Vec3d* p);
 
 // d theta1_i / d p_j [rad/m] at p: the implicit-function derivative -(dg/dp) / (dg/dtheta1).

@@ -76,7 +76,7 @@ TEST(Cli, UnwritableOutputDirectoryExitsOne) {
 }
 
 TEST(Cli, CudaWithoutGpuFailsClearly) {
-  if (!run_glasssim("info").output.contains("cuda  usable")) {
+  if (run_glasssim("info").output.find("cuda  usable") == std::string::npos) {
     Result r = run_glasssim("run " + kTiny + " --quiet --backend cuda --out " +
                             scratch_dir("cli-cuda").string());
     EXPECT_EQ(r.exit_code, 1) << r.output;

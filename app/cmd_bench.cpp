@@ -1,0 +1,136 @@
+// `glasssim bench`: steps/s and particle-steps/s of the thesis scene with all physics on, the cost
+// of the optional modules, and (with --render) milliseconds per frame.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/commands.h"
+#include "core/bench.h"
+#include "core/error.h"
+#include "render/render_bench.h"
+
+namespace gs::app {
+namespace {
+
+struct BenchArgs {
+  std::string backend = "auto";
+  std::vector<long long> particles;
+  double seconds = 2.0;
+  bool json = false, render = false;
+};
+
+struct Row {
+  std::string label;
+  BenchResult result;
+};
+
+// Times enough steps to fill about `seconds` of wall time, after a short probe.
+BenchResult timed(const SimulationSetup& setup, double seconds) {
+  const BenchResult probe = run_bench(setup, 3, 5);
+  const double wanted = std::clamp(seconds * probe.steps_per_s, 10.0, 200000.0);
+  return run_bench(setup, 10, static_cast<int>(wanted));
+}
+
+SimulationSetup bench_setup(int side, BackendKind backend) {
+  SimulationSetup setup = bench_scene(side).setup;
+  setup.solver.backend = backend;
+  return setup;
+}
+
+void print_row_text(const Row& row) {
+  const BenchResult& r = row.result;
+  std::printf("%-34s %9d %12.1f %14.4g %14lld\n", row.label.c_str(), r.particles, r.steps_per_s,
+              r.particle_steps_per_s, r.neighbor_pairs);
+}
+
+void print_passes(const BenchResult& r) {
+  double total = 0;
+  for (const auto& pass : r.pass_seconds) total += pass.second;
+  std::printf("  where the time goes (%d particles):\n", r.particles);
+  for (const auto& [name, seconds] : r.pass_seconds)
+    std::printf("    %-16s %6.1f %%\n", name.c_str(), total > 0 ? 100 * seconds / total : 0.0);
+}
+
+void print_json(const std::vector<Row>& rows, const std::string& backend) {
+  std::printf("{\"backend\": \"%s\", \"results\": [", backend.c_str());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const BenchResult& r = rows[i].result;
+    std::printf("%s\n  {\"label\": \"%s\", \"particles\": %d, \"steps_per_s\": %.6g, "
+                "\"particle_steps_per_s\": %.6g, \"neighbor_pairs\": %lld, \"pass_seconds\": {",
+                i ? "," : "", rows[i].label.c_str(), r.particles, r.steps_per_s,
+                r.particle_steps_per_s, r.neighbor_pairs);
+    for (std::size_t k = 0; k < r.pass_seconds.size(); ++k)
+      std::printf("%s\"%s\": %.6g", k ? ", " : "", r.pass_seconds[k].first.c_str(),
+                  r.pass_seconds[k].second);
+    std::printf("}}");
+  }
+  std::printf("\n]}\n");
+}
+
+int bench(const BenchArgs& args) {
+  const BackendKind backend = args.backend == "cpu"    ? BackendKind::kCpu
+                              : args.backend == "cuda" ? BackendKind::kCuda
+                                                       : BackendKind::kAuto;
+  std::vector<int> sides;
+  for (long long n : args.particles) sides.push_back(static_cast<int>(std::lround(std::cbrt(n))));
+  if (sides.empty()) sides = {16, 32, 64};
+
+  std::vector<Row> rows;
+  std::string backend_name;
+  for (int side : sides) {
+    const SimulationSetup setup = bench_setup(side, backend);
+    backend_name = make_simulation(setup)->backend_name();
+    rows.push_back({std::to_string(side) + "^3, all thesis physics", timed(setup, args.seconds)});
+  }
+  // Model only what the scene requires: the same scene without heat and surface tension.
+  SimulationSetup lean = bench_setup(sides.front(), backend);
+  lean.physics.heat = false;
+  lean.physics.surface_tension = false;
+  rows.push_back({std::to_string(sides.front()) + "^3, heat + surface tension off",
+                  timed(lean, args.seconds)});
+
+  if (args.json) {
+    print_json(rows, backend_name);
+  } else {
+    std::printf("glasssim bench on %s (thesis scene: burner + tweezers pull)\n",
+                backend_name.c_str());
+    std::printf("%-34s %9s %12s %14s %14s\n", "scene", "particles", "steps/s", "particle-steps/s",
+                "pairs/step");
+    for (const Row& row : rows) print_row_text(row);
+    const double full = rows.front().result.steps_per_s, off = rows.back().result.steps_per_s;
+    std::printf("heat + surface tension off: %.2fx the steps/s of all physics on\n", off / full);
+    std::printf("thesis (GTX 470, 4096 particles, particles only): 163 steps/s\n");
+    for (const Row& row : rows)
+      if (row.result.particles == 4096 && &row != &rows.back())
+        std::printf("ratio to the thesis at 4096 particles: %.1fx\n",
+                    row.result.steps_per_s / 163.0);
+    print_passes(rows.front().result);
+  }
+  if (args.render) {
+    RenderSpec spec;
+    std::printf("%s", render::format_bench(render::bench_render(spec, 10)).c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& cli, Command& chosen) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* b = cli.add_subcommand(
+      "bench", "Benchmark the thesis scene: steps/s, particle-steps/s, pairs, time per pass");
+  b->add_option("--backend", args->backend, "Simulation backend")
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+  b->add_option("--particles", args->particles,
+                "Particle counts to time (rounded to cubes; default 4096 32768 262144)")
+      ->check(CLI::Range(8LL, 1LL << 28));
+  b->add_option("--seconds", args->seconds, "Wall time to spend per measurement")
+      ->check(CLI::Range(0.05, 600.0));
+  b->add_flag("--json", args->json, "Print JSON instead of a table");
+  b->add_flag("--render", args->render, "Also time rendering: ms per frame, splat/march/readback");
+  b->callback([args, &chosen] { chosen = [args] { return bench(*args); }; });
+}
+
+}  // namespace gs::app

@@ -1,0 +1,109 @@
+// `glasssim live --scenario BASE.yaml [--device usb|simulated] [--record LOG]`: a Novint Falcon
+// drives the tools while the simulation runs at its own pace.
+#include <cstdio>
+#include <memory>
+
+#include "app/commands.h"
+#include "app/run_loop.h"
+#include "core/error.h"
+#include "io/falcon/falcon_firmware.h"
+#include "io/falcon/falcon_libusb.h"
+#include "io/falcon/falcon_live.h"
+#include "io/falcon/falcon_simulated.h"
+#include "io/scenario_yaml.h"
+
+namespace gs::app {
+
+struct LiveArgs {
+  std::string device = "usb";  // usb | simulated
+  int index = 0;               // which Falcon on the bus
+  std::string firmware;        // Novint firmware file to upload; "" when already loaded
+  std::string record;          // log to write; "" for none
+  bool force_feedback = false;
+};
+
+// Brings the device up (firmware, homing) and returns the driver; the session ends with the
+// driver (its closures own it). The run stops early when the device goes away.
+ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args) {
+  std::unique_ptr<falcon::UsbLink> link;
+  falcon::LiveOptions options;
+  options.spec = scenario.falcon;
+  options.record_path = args.record;
+  options.force_feedback = args.force_feedback;
+  if (!args.firmware.empty()) options.firmware = falcon::read_firmware_file(args.firmware);
+  if (args.device == "usb") {
+    link = falcon::open_usb_falcon(args.index);
+  } else if (args.device == "simulated") {
+    falcon::SimulatedFalconOptions simulated;
+    simulated.hand = falcon::pull_spike_hand();
+    simulated.firmware_loaded = options.firmware.empty();
+    link = std::make_unique<falcon::SimulatedFalcon>(simulated);
+    std::fprintf(stderr, "live: using the SIMULATED Falcon (a scripted hand heats, then pulls)\n");
+  } else {
+    throw InputError("--device '" + args.device + "' is not a device (allowed: usb, simulated)");
+  }
+  auto session = std::make_shared<falcon::LiveSession>(std::move(link), std::move(options));
+  session->start();
+  std::fprintf(stderr, "live: %s homed, I/O loop running%s\n", session->device_name().c_str(),
+               args.record.empty() ? "" : (", recording to " + args.record).c_str());
+  ToolDriver driver;
+  driver.commands = [session](double) { return session->latest(); };
+  if (args.force_feedback)
+    driver.after_step = [session](const StepStats& s) {
+      session->set_grip_reaction(s.grip_reaction);
+    };
+  driver.keep_going = [session, record = args.record] {
+    const falcon::LiveStatus s = session->status();
+    if (s.running) return true;
+    if (s.unplugged)
+      std::fprintf(stderr, "live: the Falcon went away after %.3f s; %s\n", s.elapsed,
+                   record.empty() ? "nothing was recorded"
+                                  : ("the log " + record + " keeps every sample").c_str());
+    session->stop();
+    return false;
+  };
+  return driver;
+}
+
+void add_live_command(CLI::App& cli, Command& chosen, const std::string& command_line) {
+  struct Args {
+    LiveArgs live;
+    std::string scenario, out;
+    std::vector<std::string> sets;
+    bool quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* live = cli.add_subcommand("live", "Drive the tools with a Novint Falcon");
+  live->add_option("--scenario", args->scenario,
+                   "Scenario YAML file (its falcon: block maps the "
+                   "device into the scene)")
+      ->required();
+  live->add_option("--device", args->live.device,
+                   "usb: a Falcon on USB; simulated: a simulated Falcon with a scripted hand")
+      ->check(CLI::IsMember({"usb", "simulated"}));
+  live->add_option("--index", args->live.index, "Which Falcon on the bus (0 = first)")
+      ->check(CLI::NonNegativeNumber);
+  live->add_option("--firmware", args->live.firmware,
+                   "Novint firmware file to upload (not shipped with glasssim)")
+      ->check(CLI::ExistingFile);
+  live->add_option("--record", args->live.record, "Write the session to this Falcon log (CSV)");
+  live->add_flag("--force-feedback", args->live.force_feedback,
+                 "Send the pull of the gripped glass to the motors");
+  live->add_option("--out", args->out,
+                   "Output directory (default: the scenario's outputs.directory)");
+  live->add_option("--set", args->sets, "Override a scenario field: key.path=value (repeatable)");
+  live->add_flag("--quiet", args->quiet, "No progress on stderr");
+  live->callback([args, &chosen, command_line] {
+    chosen = [args, command_line] {
+      const Scenario scenario = load_scenario(args->scenario, args->sets);
+      const ToolDriver driver = live_driver(scenario, args->live);
+      RunOptions options;
+      options.out_dir = args->out;
+      options.quiet = args->quiet;
+      options.command_line = command_line;
+      return run_scenario(scenario, driver, options);
+    };
+  });
+}
+
+}  // namespace gs::app

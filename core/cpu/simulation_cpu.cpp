@@ -1,0 +1,95 @@
+#include "core/cpu/simulation_cpu.h"
+
+#include <omp.h>
+
+#include <type_traits>
+
+#include "core/initial_state.h"
+#include "core/stability_limits.h"
+#include "core/state_io.h"
+
+namespace gs::cpu {
+template <typename Real>
+CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
+    : setup_(setup),
+      rho0_(gs::rest_density(setup)),
+      exec_(setup.solver.threads > 0 ? setup.solver.threads : omp_get_max_threads()) {
+  check_setup(setup, rho0_);
+  count_ = particle_count(setup.body);
+  const ParticleFields fields = particle_fields(setup.physics);
+  for (HostParticles<Real>& s : state_) s = HostParticles<Real>(count_, fields, setup.physics.heat);
+  buffers_.particles = state_[0].view();
+  buffers_.spare = state_[1].view();
+  fill_initial_state(setup, buffers_.particles);
+  const double h = setup.physics.smoothing_length_ratio * setup.body.spacing;
+  NeighborView<Real>& nb = buffers_.neighbors;
+  nb.grid = make_grid<Real>(setup.physics.domain_min, setup.physics.domain_max, h);
+  nb.capacity = kNeighborCapacity;
+  nb.row_stride = kNeighborCapacity;
+  nb.col_stride = 1;
+  neighbor_list_.resize(static_cast<std::size_t>(count_) * kNeighborCapacity);
+  neighbor_count_.resize(static_cast<std::size_t>(count_));
+  nb.list = neighbor_list_.data();
+  nb.count = neighbor_count_.data();
+  cell_.resize(static_cast<std::size_t>(count_));
+  order_.resize(static_cast<std::size_t>(count_));
+  cell_start_.resize(static_cast<std::size_t>(nb.grid.cells()) + 1);
+  buffers_.cell = cell_.data();
+  buffers_.order = order_.data();
+  buffers_.cell_start = cell_start_.data();
+  params_ = make_step_params<Real>(setup, rho0_);
+}
+
+template <typename Real>
+void CpuSimulation<Real>::step(const ToolCommands& tools) {
+  set_tool_params(params_, tools_, tools);
+  gs::step(exec_, buffers_, params_);
+  ++step_index_;
+  time_ += setup_.solver.dt;
+  check_finite();
+}
+
+template <typename Real>
+void CpuSimulation<Real>::check_finite() const {
+  gs::check_finite(buffers_.particles, step_index_, setup_, rho0_);
+}
+
+template <typename Real>
+Snapshot CpuSimulation<Real>::snapshot() const {
+  return make_snapshot(buffers_.particles, step_index_, time_, tools_);
+}
+
+template <typename Real>
+void CpuSimulation<Real>::restore(const Snapshot& s) {
+  load_snapshot(s, buffers_.particles, tools_);
+  step_index_ = s.step;
+  time_ = s.time;
+}
+
+template <typename Real>
+StepStats CpuSimulation<Real>::stats() const {
+  return compute_stats(buffers_.particles, buffers_.neighbors.grid, params_,
+                       setup_.body.temperature);
+}
+
+template <typename Real>
+std::vector<std::pair<std::string, double>> CpuSimulation<Real>::pass_times() const {
+  return exec_.times();
+}
+
+template <typename Real>
+std::string CpuSimulation<Real>::backend_name() const {
+  return "cpu (" + std::to_string(exec_.threads()) + " threads, " +
+         (std::is_same_v<Real, float> ? "float" : "double") + ")";
+}
+
+template class CpuSimulation<float>;
+template class CpuSimulation<double>;
+
+std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup) {
+  if (setup.solver.precision == Precision::kDouble)
+    return std::make_unique<CpuSimulation<double>>(setup);
+  return std::make_unique<CpuSimulation<float>>(setup);
+}
+
+}  // namespace gs::cpu

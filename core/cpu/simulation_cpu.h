@@ -1,0 +1,49 @@
+// The CPU backend: the step recipe of core/step.h on an OpenMP executor. It is the reference the
+// CUDA backend is compared against; the same input gives bit-identical state for any thread count.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/cpu/openmp_executor.h"
+#include "core/particle_state.h"
+#include "core/simulation.h"
+#include "core/step.h"
+#include "core/step_params.h"
+
+namespace gs::cpu {
+
+template <typename Real>
+class CpuSimulation final : public Simulation {
+ public:
+  // Throws InputError when the setup is invalid or exceeds a stability limit.
+  explicit CpuSimulation(const SimulationSetup& setup);
+
+  void step(const ToolCommands& tools) override;
+  Snapshot snapshot() const override;
+  void restore(const Snapshot& snapshot) override;
+  StepStats stats() const override;
+  std::vector<std::pair<std::string, double>> pass_times() const override;
+  std::string backend_name() const override;
+
+  // Names of the per-particle arrays this setup allocated (one buffer set of two).
+  std::vector<std::string> allocated_fields() const { return state_[0].allocated(); }
+
+ private:
+  void check_finite() const;
+
+  SimulationSetup setup_;
+  double rho0_;
+  HostParticles<Real> state_[2];  // the two buffer sets StepBuffers::particles / spare point into
+  std::vector<int> cell_, order_, cell_start_, neighbor_list_, neighbor_count_;
+  StepBuffers<Real> buffers_;
+  StepParams<Real> params_;
+  ToolState tools_;
+  OpenMpExecutor exec_;
+};
+
+std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);
+
+}  // namespace gs::cpu

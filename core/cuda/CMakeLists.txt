@@ -1,0 +1,50 @@
+# glasssim_core_cuda: the CUDA backend. It runs the same GS_HD physics headers and step recipe as
+# the CPU backend, instantiated with a CUDA executor (cuda_executor.h). core/CMakeLists.txt adds
+# this directory and links the library into glasssim_core when the build has CUDA.
+
+# Real sm_XX code for every requested architecture plus PTX of the newest one, so a newer GPU can
+# still JIT the kernels: CMAKE_CUDA_ARCHITECTURES=90 gives 90-real;90-virtual.
+set(glasssim_cuda_architectures "")
+set(glasssim_cuda_newest "")
+foreach(arch IN LISTS CMAKE_CUDA_ARCHITECTURES)
+  if(arch MATCHES "^[0-9]+[a-z]?$")
+    list(APPEND glasssim_cuda_architectures ${arch}-real)
+    set(glasssim_cuda_newest ${arch})
+  else()
+    list(APPEND glasssim_cuda_architectures ${arch})
+  endif()
+endforeach()
+if(glasssim_cuda_newest)
+  list(APPEND glasssim_cuda_architectures ${glasssim_cuda_newest}-virtual)
+endif()
+
+# CMake 3.25 does not know nvcc's C++20 flag (added in CMake 3.26), so CUDA_STANDARD 20 from the
+# top level fails at generate time; nvcc 12+ takes -std=c++20.
+if(NOT DEFINED CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+endif()
+set(glasssim_cuda_flags --extended-lambda --expt-relaxed-constexpr)
+
+add_library(glasssim_core_cuda STATIC
+  cuda_check.cpp
+  device.cpp
+  pass_timer.cpp
+  cell_sort.cu
+  cuda_executor.cu
+  simulation_cuda.cu
+)
+set_target_properties(glasssim_core_cuda PROPERTIES
+  CUDA_ARCHITECTURES "${glasssim_cuda_architectures}"
+  POSITION_INDEPENDENT_CODE ON)
+# GS_HD lambdas (`[=] GS_HD (int i)`) are nvcc extended lambdas; the physics headers call constexpr
+# std:: helpers (std::min, std::numeric_limits) from device code. PUBLIC: CUDA sources that use the
+# executor (tests/cuda) need the same flags.
+target_compile_options(glasssim_core_cuda PUBLIC $<$<COMPILE_LANGUAGE:CUDA>:${glasssim_cuda_flags}>)
+target_include_directories(glasssim_core_cuda PUBLIC ${PROJECT_SOURCE_DIR})
+# The static runtime keeps libcudart out of the bundle that goes to a GPU host; the driver is there.
+# glasssim_core and this library use each other (host setup <-> backend); CMake allows the cycle
+# between static libraries.
+target_link_libraries(glasssim_core_cuda
+  PUBLIC CUDA::cudart_static glasssim_core
+  PRIVATE glasssim_warnings)

@@ -1,0 +1,70 @@
+#include "core/cuda/cuda_executor.h"
+
+namespace gs::cuda {
+
+void CudaExecutor::start_capture(std::vector<CapturedKernel>* kernels) {
+  kernels_ = kernels;
+  kernels_->clear();
+  mode_ = LaunchMode::kCapture;
+}
+
+void CudaExecutor::start_update(std::vector<CapturedKernel>* kernels, cudaGraphExec_t exec) {
+  kernels_ = kernels;
+  exec_ = exec;
+  next_ = 0;
+  mismatch_ = false;
+  mode_ = LaunchMode::kUpdate;
+}
+
+bool CudaExecutor::finish_update() {
+  mode_ = LaunchMode::kDirect;
+  return !mismatch_ && next_ == kernels_->size();
+}
+
+void CudaExecutor::remember(const void* function, int n, dim3 grid, dim3 block, const void* fn,
+                            std::size_t bytes) {
+  cudaStreamCaptureStatus status = cudaStreamCaptureStatusNone;
+  const cudaGraphNode_t* leaves = nullptr;
+  std::size_t leaf_count = 0;
+  GS_CUDA_CHECK(
+      cudaStreamGetCaptureInfo(stream_, &status, nullptr, nullptr, &leaves, nullptr, &leaf_count));
+  if (status != cudaStreamCaptureStatusActive || leaf_count != 1)
+    throw_cuda_error(cudaErrorStreamCaptureInvalidated, "graph capture of a kernel launch",
+                     __FILE__, __LINE__);
+  CapturedKernel kernel;
+  kernel.node = leaves[0];
+  kernel.function = function;
+  kernel.n = n;
+  kernel.grid = grid;
+  kernel.block = block;
+  const auto* first = static_cast<const unsigned char*>(fn);
+  kernel.arguments.assign(first, first + bytes);
+  kernels_->push_back(std::move(kernel));
+}
+
+void CudaExecutor::update(const void* function, int n, dim3 grid, dim3 block, const void* fn,
+                          std::size_t bytes) {
+  if (mismatch_) return;
+  if (next_ >= kernels_->size()) {
+    mismatch_ = true;
+    return;
+  }
+  CapturedKernel& kernel = (*kernels_)[next_++];
+  if (kernel.function != function || kernel.n != n || kernel.arguments.size() != bytes) {
+    mismatch_ = true;
+    return;
+  }
+  if (std::memcmp(kernel.arguments.data(), fn, bytes) == 0) return;
+  int count = n;
+  void* arguments[] = {&count, const_cast<void*>(fn)};
+  cudaKernelNodeParams params{};
+  params.func = const_cast<void*>(function);
+  params.gridDim = grid;
+  params.blockDim = block;
+  params.sharedMemBytes = 0;
+  params.kernelParams = arguments;
+  GS_CUDA_CHECK(cudaGraphExecKernelNodeSetParams(exec_, kernel.node, &params));
+  std::memcpy(kernel.arguments.data(), fn, bytes);
+}
+
+}  // namespace gs::cuda

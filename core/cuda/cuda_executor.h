@@ -1,0 +1,129 @@
+// The CUDA executor of the shared step recipe (core/step.h). `parallel_for(label, n, fn)` runs the
+// GS_HD body `fn(i)` for i in [0, n) as one kernel on the executor's stream; the recipe is the same
+// source the CPU backend runs with OpenMP.
+//
+// CUDA graphs: at 4096 particles a step is ~16 tiny kernels and launch latency dominates. In
+// kCapture mode the recipe's launches are captured into a graph and each kernel node is remembered
+// with its argument bytes. In kUpdate mode the recipe runs again on the host but launches nothing:
+// each parallel_for compares its arguments (the lambda's captured views and parameters) with the
+// captured ones and rewrites only the nodes that changed (cudaGraphExecKernelNodeSetParams); then
+// one cudaGraphLaunch replays the step. If the recipe launches a different sequence than was
+// captured, the update reports a mismatch and the caller captures again.
+#pragma once
+
+#include <cuda_runtime.h>
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "core/cuda/cuda_check.h"
+#include "core/cuda/pass_timer.h"
+
+namespace gs::cuda {
+
+class CellSort;
+
+template <typename Fn>
+__global__ void for_each_index(int n, Fn fn) {
+  const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
+  if (i < n) fn(i);
+}
+
+enum class LaunchMode {
+  kDirect,   // launch each kernel now (and time it by label when a PassTimer is attached)
+  kCapture,  // the stream is capturing: launch and remember each kernel node
+  kUpdate,   // launch nothing: refresh the arguments of the captured nodes
+};
+
+// One captured kernel launch: enough to check that a later step launches the same thing and to
+// rewrite its arguments.
+struct CapturedKernel {
+  cudaGraphNode_t node = nullptr;
+  const void* function = nullptr;
+  int n = 0;
+  dim3 grid, block;
+  std::vector<unsigned char> arguments;  // the functor's bytes as captured
+};
+
+class CudaExecutor {
+ public:
+  CudaExecutor(cudaStream_t stream, int multiprocessors)
+      : stream_(stream), multiprocessors_(multiprocessors) {}
+
+  cudaStream_t stream() const { return stream_; }
+  LaunchMode mode() const { return mode_; }
+  void set_timer(PassTimer* timer) { timer_ = timer; }
+
+  template <typename Fn>
+  void parallel_for(const char* label, int n, Fn fn) {
+    const bool timed = begin_timing(label);
+    launch(n, fn);
+    if (timed) end_timing();
+  }
+
+  // exec.sort_by_cell of core/step.h: counting sort by (cell, id), see cell_sort.h.
+  void sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
+                    int* cell_start, int* order);
+
+  // fn(i) for i in [0, n) as one kernel, untimed (parts of a timed pass use this).
+  template <typename Fn>
+  void launch(int n, Fn fn) {
+    if (n <= 0) return;
+    const dim3 block(block_size(n));
+    const dim3 grid((static_cast<unsigned>(n) + block.x - 1) / block.x);
+    const void* function = reinterpret_cast<const void*>(&for_each_index<Fn>);
+    if (mode_ == LaunchMode::kUpdate) {
+      update(function, n, grid, block, &fn, sizeof fn);
+      return;
+    }
+    for_each_index<Fn><<<grid, block, 0, stream_>>>(n, fn);
+    GS_CUDA_CHECK_LAUNCH("kernel launch");
+    if (mode_ == LaunchMode::kCapture) remember(function, n, grid, block, &fn, sizeof fn);
+  }
+
+  // Stream work whose arguments never change between steps (memsets and CUB calls on buffers
+  // allocated once): run now or captured, skipped when only refreshing arguments.
+  template <typename Work>
+  void fixed(Work work) {
+    if (mode_ != LaunchMode::kUpdate) work(stream_);
+  }
+
+  void set_cell_sort(CellSort* sort) { cell_sort_ = sort; }
+
+  // Graph bookkeeping, driven by CudaGraphStep (cuda_graph.h).
+  void start_capture(std::vector<CapturedKernel>* kernels);
+  void start_update(std::vector<CapturedKernel>* kernels, cudaGraphExec_t exec);
+  // True when the recipe launched exactly the captured sequence.
+  bool finish_update();
+  void finish_direct() { mode_ = LaunchMode::kDirect; }
+
+ private:
+  // Per-pass events only when launching directly: a graph replays passes without host involvement.
+  bool begin_timing(const char* label) {
+    if (timer_ == nullptr || mode_ != LaunchMode::kDirect) return false;
+    timer_->begin(label, stream_);
+    return true;
+  }
+  void end_timing() { timer_->end(stream_); }
+  unsigned block_size(int n) const {
+    // Small steps: narrower blocks spread the few threads over more SMs.
+    return n < multiprocessors_ * 256 ? 64u : 256u;
+  }
+  void remember(const void* function, int n, dim3 grid, dim3 block, const void* fn,
+                std::size_t bytes);
+  void update(const void* function, int n, dim3 grid, dim3 block, const void* fn,
+              std::size_t bytes);
+
+  cudaStream_t stream_;
+  int multiprocessors_;
+  LaunchMode mode_ = LaunchMode::kDirect;
+  PassTimer* timer_ = nullptr;
+  CellSort* cell_sort_ = nullptr;
+  std::vector<CapturedKernel>* kernels_ = nullptr;
+  cudaGraphExec_t exec_ = nullptr;
+  std::size_t next_ = 0;   // kUpdate: index of the next expected kernel
+  bool mismatch_ = false;  // kUpdate: the recipe left the captured sequence
+};
+
+}  // namespace gs::cuda

@@ -1,0 +1,196 @@
+#include "core/cuda/simulation_cuda.h"
+
+#include <type_traits>
+
+#include "core/error.h"
+#include "core/initial_state.h"
+#include "core/stability_limits.h"
+#include "core/state_io.h"
+
+namespace gs::cuda {
+
+namespace {
+
+template <typename Real>
+GridView<Real> grid_geometry(const SimulationSetup& setup) {
+  const double h = setup.physics.smoothing_length_ratio * setup.body.spacing;
+  return make_grid<Real>(setup.physics.domain_min, setup.physics.domain_max, h);
+}
+
+// The setup's particle count, after the checks that must pass before anything is allocated.
+template <typename Real>
+int checked_particle_count(const SimulationSetup& setup, double rho0) {
+  check_setup(setup, rho0);
+  const int n = particle_count(setup.body);
+  require_device_memory(n, CudaSimulation<Real>::device_bytes(setup));
+  return n;
+}
+
+// Smallest slot whose position, velocity or temperature is not finite (or n), into *first_bad.
+template <typename Real>
+void find_first_non_finite(CudaExecutor& exec, const ParticleView<Real>& p, int* first_bad) {
+  const int n = p.n;
+  exec.launch(1, [=] __device__(int) { *first_bad = n; });
+  exec.launch(p.n, [=] __device__(int i) {
+    const Real s = p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] +
+                   (p.temperature ? p.temperature[i] : Real(0));
+    if (!isfinite(s)) atomicMin(first_bad, i);
+  });
+}
+
+}  // namespace
+
+template <typename Real>
+std::size_t CudaSimulation<Real>::device_bytes(const SimulationSetup& setup) {
+  const int n = particle_count(setup.body);
+  const int cells = grid_geometry<Real>(setup).cells();
+  const ParticleFields fields = particle_fields(setup.physics);
+  const std::size_t state = 2 * DeviceParticles<Real>::bytes(n, fields, setup.physics.heat);
+  const std::size_t grid =
+      ((3 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 2) * sizeof(int);
+  return state + grid + CellSort::device_bytes(n, cells);
+}
+
+template <typename Real>
+CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options& options,
+                                     const DeviceInfo& device)
+    : setup_(setup),
+      options_(options),
+      device_name_(device.name),
+      rho0_(rest_density(setup)),
+      n_(checked_particle_count<Real>(setup, rho0_)),
+      grid_(grid_geometry<Real>(setup)),
+      state_{DeviceParticles<Real>(n_, particle_fields(setup.physics), setup.physics.heat),
+             DeviceParticles<Real>(n_, particle_fields(setup.physics), setup.physics.heat)},
+      cell_(static_cast<std::size_t>(n_)),
+      order_(static_cast<std::size_t>(n_)),
+      cell_start_(static_cast<std::size_t>(grid_.cells()) + 1),
+      neighbor_list_(static_cast<std::size_t>(kNeighborCapacity) * static_cast<std::size_t>(n_)),
+      neighbor_count_(static_cast<std::size_t>(n_)),
+      first_bad_(1),
+      sort_(n_, grid_.cells()),
+      exec_(stream_.get(), device.multiprocessors),
+      params_(make_step_params<Real>(setup, rho0_)),
+      host_(n_, particle_fields(setup.physics), setup.physics.heat) {
+  count_ = n_;
+  buffers_.particles = state_[0].view();
+  buffers_.spare = state_[1].view();
+  NeighborView<Real>& nb = buffers_.neighbors;
+  nb.grid = grid_;
+  nb.list = neighbor_list_.data();
+  nb.count = neighbor_count_.data();
+  nb.capacity = kNeighborCapacity;
+  // Column-major: a warp's threads read entry k of consecutive slots from consecutive addresses.
+  nb.row_stride = 1;
+  nb.col_stride = n_;
+  buffers_.cell = cell_.data();
+  buffers_.order = order_.data();
+  buffers_.cell_start = cell_start_.data();
+  exec_.set_cell_sort(&sort_);
+  if (options_.time_passes) exec_.set_timer(&timer_);
+  fill_initial_state(setup, host_.view());
+  copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+}
+
+template <typename Real>
+void CudaSimulation<Real>::step(const ToolCommands& tools) {
+  set_tool_params(params_, tools_, tools);
+  if (options_.time_passes) {
+    gs::step(exec_, buffers_, params_);
+  } else {
+    timer_.begin("step", stream_.get());
+    if (options_.graphs) {
+      // The recipe swaps buffer views on the host; a capture after a failed update starts over.
+      const StepBuffers<Real> before = buffers_;
+      graph_.run(exec_, [&] {
+        buffers_ = before;
+        gs::step(exec_, buffers_, params_);
+      });
+    } else {
+      gs::step(exec_, buffers_, params_);
+    }
+    timer_.end(stream_.get());
+  }
+  ++step_index_;
+  time_ += setup_.solver.dt;
+  if (options_.finite_check_every > 0 && step_index_ % options_.finite_check_every == 0)
+    check_finite_on_device();
+}
+
+template <typename Real>
+void CudaSimulation<Real>::check_finite_on_device() {
+  if (check_pending_) read_finite_check();
+  find_first_non_finite(exec_, buffers_.particles, first_bad_.data());
+  GS_CUDA_CHECK(cudaMemcpyAsync(first_bad_host_.get(), first_bad_.data(), sizeof(int),
+                                cudaMemcpyDeviceToHost, stream_.get()));
+  GS_CUDA_CHECK(cudaEventRecord(check_done_.get(), stream_.get()));
+  check_pending_ = true;
+}
+
+template <typename Real>
+void CudaSimulation<Real>::read_finite_check() {
+  // Issued finite_check_every steps ago: this waits only when the GPU is that far behind.
+  GS_CUDA_CHECK(cudaEventSynchronize(check_done_.get()));
+  check_pending_ = false;
+  if (*first_bad_host_.get() < n_) download();
+}
+
+template <typename Real>
+void CudaSimulation<Real>::download() const {
+  copy_fields(host_.view(), buffers_.particles, cudaMemcpyDeviceToHost, stream_.get());
+  GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+  check_finite(host_.view(), step_index_, setup_, rho0_);
+}
+
+template <typename Real>
+Snapshot CudaSimulation<Real>::snapshot() const {
+  download();
+  return make_snapshot(host_.view(), step_index_, time_, tools_);
+}
+
+template <typename Real>
+void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
+  ToolState tools;
+  load_snapshot(snapshot, host_.view(), tools);
+  copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+  tools_ = tools;
+  step_index_ = snapshot.step;
+  time_ = snapshot.time;
+}
+
+template <typename Real>
+StepStats CudaSimulation<Real>::stats() const {
+  download();
+  return compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+}
+
+template <typename Real>
+std::vector<std::pair<std::string, double>> CudaSimulation<Real>::pass_times() const {
+  return timer_.totals();
+}
+
+template <typename Real>
+std::string CudaSimulation<Real>::backend_name() const {
+  const char* mode =
+      options_.time_passes ? "timed passes" : (options_.graphs ? "graphs" : "direct");
+  return "cuda (" + device_name_ + ", " + (std::is_same_v<Real, float> ? "float" : "double") +
+         ", " + mode + ")";
+}
+
+template class CudaSimulation<float>;
+template class CudaSimulation<double>;
+
+std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup, const Options& options) {
+  const DeviceInfo device = require_device();
+  if (setup.solver.precision == Precision::kDouble)
+    return std::make_unique<CudaSimulation<double>>(setup, options, device);
+  return std::make_unique<CudaSimulation<float>>(setup, options, device);
+}
+
+std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup) {
+  return make_simulation(setup, Options{});
+}
+
+}  // namespace gs::cuda

@@ -1,0 +1,20 @@
+// The initial state both backends start from: an n^3 cubic lattice centred at body.center, at
+// body.temperature, at rest, with the holder's particles fixed; ids follow the lattice order
+// (x fastest, z slowest, iz = 0 lowest).
+#pragma once
+
+#include "core/particle_state.h"
+#include "core/simulation.h"
+
+namespace gs {
+
+int particle_count(const BodySpec& body);
+
+// WCSPH rest density rho0 (2.15) of the setup's lattice.
+double rest_density(const SimulationSetup& setup);
+
+// Fills position, velocity, temperature (when allocated), flags and id of p (p.n particles).
+template <typename Real>
+void fill_initial_state(const SimulationSetup& setup, const ParticleView<Real>& p);
+
+}  // namespace gs

@@ -1,0 +1,38 @@
+// Symplectic (semi-implicit) Euler time integration (SPEC.md 2.26, 2.27):
+// v(t + dt) = v(t) + dt a, x(t + dt) = x(t) + dt v(t + dt). Held and frozen particles stay put;
+// gripped particles move with their tweezers' point M plus this step's drift from the attraction
+// toward S (the tweezers hold firmly: pressure and viscosity do not pull particles out of them).
+#pragma once
+
+#include <cstdint>
+
+#include "core/particle_state.h"
+#include "core/step_params.h"
+
+namespace gs {
+
+// (2.26, 2.27)
+template <typename Real>
+GS_HD GS_INLINE void integrate_symplectic_euler(const ParticleView<Real>& p,
+                                                const StepParams<Real>& sp, int i) {
+  const std::uint32_t f = p.flags[i];
+  if (f & (flag::kFixed | flag::kFrozen)) {
+    p.vx[i] = p.vy[i] = p.vz[i] = 0;
+    return;
+  }
+  if (f & flag::kGripped) {
+    const TweezersParams<Real>& t = sp.tool[tool_of(f)];
+    p.vx[i] = t.vx + sp.dt * p.ax[i];
+    p.vy[i] = t.vy + sp.dt * p.ay[i];
+    p.vz[i] = t.vz + sp.dt * p.az[i];
+  } else {
+    p.vx[i] += sp.dt * p.ax[i];
+    p.vy[i] += sp.dt * p.ay[i];
+    p.vz[i] += sp.dt * p.az[i];
+  }
+  p.x[i] += sp.dt * p.vx[i];
+  p.y[i] += sp.dt * p.vy[i];
+  p.z[i] += sp.dt * p.vz[i];
+}
+
+}  // namespace gs

@@ -1,0 +1,174 @@
+#include "core/step_params.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace gs {
+
+ParticleFields particle_fields(const PhysicsSpec& physics) {
+  ParticleFields f;
+  f.temperature = physics.heat || physics.viscosity;
+  f.viscosity = physics.viscosity;
+  f.color = physics.surface_tension;
+  return f;
+}
+
+template <typename Real>
+StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
+  const PhysicsSpec& ph = setup.physics;
+  const MaterialSpec& mat = setup.material;
+  const double s = setup.body.spacing;
+  const double h = ph.smoothing_length_ratio * s;
+  const double mass = mat.density * s * s * s;
+  const double dt = setup.solver.dt;
+  auto r = [](double v) { return static_cast<Real>(v); };
+
+  StepParams<Real> p;
+  p.kernel = make_kernel_coeffs<Real>(h);
+  p.dt = r(dt);
+  p.mass = r(mass);
+  p.rho0 = r(rho0);
+  p.kp = r(ph.speed_of_sound * ph.speed_of_sound);
+  if (ph.gravity) {
+    p.gx = r(ph.gravity_vector.x);
+    p.gy = r(ph.gravity_vector.y);
+    p.gz = r(ph.gravity_vector.z);
+  }
+  p.lo_x = r(ph.domain_min.x);
+  p.lo_y = r(ph.domain_min.y);
+  p.lo_z = r(ph.domain_min.z);
+  p.hi_x = r(ph.domain_max.x);
+  p.hi_y = r(ph.domain_max.y);
+  p.hi_z = r(ph.domain_max.z);
+  p.restitution = r(ph.wall_restitution);
+
+  p.viscosity = ph.viscosity ? 1 : 0;
+  p.vft_a = r(mat.vft_a);
+  p.vft_b = r(mat.vft_b);
+  p.vft_t0 = r(mat.vft_t0);
+  const double log_freeze = std::log10(ph.freeze_viscosity);
+  // Where even the hottest glass exceeds freeze_viscosity, everything is frozen.
+  p.freeze_temperature = log_freeze > mat.vft_a
+                             ? r(mat.vft_t0 + mat.vft_b / (log_freeze - mat.vft_a))
+                             : std::numeric_limits<Real>::max();
+  p.mu_min = r(ph.viscosity_min);
+  p.mu_max = r(ph.viscosity_max);
+
+  p.heat = ph.heat ? 1 : 0;
+  if (ph.heat_model == HeatModel::kSi) {
+    const double diffusivity = mat.conductivity / (mat.density * mat.heat_capacity);
+    const double newton = s * s / (mass * mat.heat_capacity) * dt;  // [1/(W/(m^2 K))] per step
+    p.conduction = r(diffusivity * 22.0 / (h * h) * (mass / rho0) * dt);
+    p.air_cooling = r(ph.air_heat_transfer * newton);
+    p.burner_heating = r(ph.burner_heat_transfer * newton);
+  } else {
+    p.conduction = r(ph.thesis_lambda * s * s * s);
+    p.air_cooling = r(ph.thesis_alpha);
+    p.burner_heating = r(ph.thesis_alpha_b);
+  }
+  p.air_temperature = r(ph.air_temperature);
+  p.surface_density = r(ph.surface_density_ratio * rho0);
+
+  p.surface_tension = ph.surface_tension ? 1 : 0;
+  p.sigma = r(mat.surface_tension);
+  p.tweezers = ph.tweezers ? 1 : 0;
+  p.attraction = r(ph.attraction);
+  p.grip_temperature = r(ph.grip_temperature);
+  return p;
+}
+
+namespace {
+
+constexpr double kToolStateVersion = 1;
+constexpr int kValuesPerPull = 8;
+
+}  // namespace
+
+std::vector<double> ToolState::save() const {
+  std::vector<double> v = {kToolStateVersion};
+  for (const Pull& p : pull) {
+    v.insert(v.end(), {p.gripping ? 1.0 : 0.0, p.seen ? 1.0 : 0.0, p.start.x, p.start.y, p.start.z,
+                       p.previous.x, p.previous.y, p.previous.z});
+  }
+  return v;
+}
+
+void ToolState::load(const std::vector<double>& v) {
+  const std::size_t expected = 1 + kMaxTweezers * kValuesPerPull;
+  if (v.size() != expected || v[0] != kToolStateVersion)
+    throw InputError("snapshot tool_state: expected " + std::to_string(expected) +
+                     " values of version 1, got " + std::to_string(v.size()));
+  for (int t = 0; t < kMaxTweezers; ++t) {
+    const double* q = v.data() + 1 + t * kValuesPerPull;
+    pull[t].gripping = q[0] != 0;
+    pull[t].seen = q[1] != 0;
+    pull[t].start = {q[2], q[3], q[4]};
+    pull[t].previous = {q[5], q[6], q[7]};
+  }
+}
+
+template <typename Real>
+void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolCommands& tools) {
+  if (tools.tweezers.size() > static_cast<std::size_t>(kMaxTweezers))
+    throw InputError(std::to_string(tools.tweezers.size()) + " tweezers given; at most " +
+                     std::to_string(kMaxTweezers) + " are supported");
+  if (tools.burners.size() > static_cast<std::size_t>(kMaxBurners))
+    throw InputError(std::to_string(tools.burners.size()) + " burners given; at most " +
+                     std::to_string(kMaxBurners) + " are supported");
+  const double dt = static_cast<double>(params.dt);
+  params.tweezers_count = 0;
+  for (int t = 0; t < kMaxTweezers; ++t) {
+    ToolState::Pull& s = state.pull[t];
+    const bool present = t < static_cast<int>(tools.tweezers.size());
+    TweezersParams<Real>& tp = params.tool[t];
+    tp = TweezersParams<Real>{};
+    if (!present) {
+      // A tweezers that disappeared while gripping lets go.
+      tp.released = s.gripping ? 1 : 0;
+      if (s.gripping) params.tweezers_count = t + 1;
+      s = ToolState::Pull{};
+      continue;
+    }
+    params.tweezers_count = t + 1;
+    const TweezersCommand& c = tools.tweezers[t];
+    tp.started = c.grip && !s.gripping ? 1 : 0;
+    tp.released = !c.grip && s.gripping ? 1 : 0;
+    tp.active = c.grip ? 1 : 0;
+    if (tp.started) s.start = c.position;
+    const Vec3d v = s.seen ? (c.position - s.previous) * (1.0 / dt) : Vec3d{};
+    s.previous = c.position;
+    s.seen = true;
+    s.gripping = c.grip;
+    tp.mx = static_cast<Real>(c.position.x);
+    tp.my = static_cast<Real>(c.position.y);
+    tp.mz = static_cast<Real>(c.position.z);
+    tp.vx = static_cast<Real>(v.x);
+    tp.vy = static_cast<Real>(v.y);
+    tp.vz = static_cast<Real>(v.z);
+    tp.sx = static_cast<Real>(s.start.x);
+    tp.sy = static_cast<Real>(s.start.y);
+    tp.sz = static_cast<Real>(s.start.z);
+    tp.radius = static_cast<Real>(c.radius);
+  }
+  params.burner_count = static_cast<int>(tools.burners.size());
+  for (int b = 0; b < params.burner_count; ++b) {
+    const BurnerCommand& c = tools.burners[b];
+    BurnerParams<Real>& bp = params.burner[b];
+    bp.x = static_cast<Real>(c.position.x);
+    bp.y = static_cast<Real>(c.position.y);
+    bp.z = static_cast<Real>(c.position.z);
+    bp.radius = static_cast<Real>(c.radius);
+    bp.temperature = static_cast<Real>(c.temperature);
+    bp.active = c.heat ? 1 : 0;
+  }
+}
+
+template StepParams<float> make_step_params<float>(const SimulationSetup&, double);
+template StepParams<double> make_step_params<double>(const SimulationSetup&, double);
+template void set_tool_params<float>(StepParams<float>&, ToolState&, const ToolCommands&);
+template void set_tool_params<double>(StepParams<double>&, ToolState&, const ToolCommands&);
+
+}  // namespace gs

@@ -1,0 +1,103 @@
+// Per-step constants in working precision, derived on the host from SimulationSetup, plus this
+// step's tool commands as fixed-size POD arrays so the whole struct copies to a device by value.
+#pragma once
+
+#include <vector>
+
+#include "core/kernels_muller2003.h"
+#include "core/particle_state.h"
+#include "core/simulation.h"
+#include "core/tool_command.h"
+
+namespace gs {
+
+inline constexpr int kMaxTweezers = 4;  // flag::kToolMask holds a tweezers index in two bits
+inline constexpr int kMaxBurners = 4;
+
+template <typename Real>
+struct TweezersParams {
+  Real mx = 0, my = 0, mz = 0;  // [m] operating point M this step
+  Real vx = 0, vy = 0, vz = 0;  // [m/s] velocity of M over this step, (M - M_prev) / dt
+  Real sx = 0, sy = 0, sz = 0;  // [m] start point S, fixed while the pull lasts
+  Real radius = 0;              // [m] grip radius M_r
+  int active = 0;               // 1 while the grip is closed
+  int started = 0;              // 1 on the step the grip closes: select the gripped particles
+  int released = 0;             // 1 on the step the grip opens: let go of every particle
+};
+
+template <typename Real>
+struct BurnerParams {
+  Real x = 0, y = 0, z = 0;  // [m] flame centre
+  Real radius = 0;           // [m] heating radius r_e
+  Real temperature = 0;      // [degC] flame temperature T_b
+  int active = 0;            // 1 while heating
+};
+
+template <typename Real>
+struct StepParams {
+  KernelCoeffs<Real> kernel;    // h = smoothing_length_ratio * spacing
+  Real dt = 0;                  // [s]
+  Real mass = 0;                // [kg] per particle, density * spacing^3
+  Real rho0 = 0;                // [kg/m^3] rest density of the initial lattice interior (2.15)
+  Real kp = 0;                  // [m^2/s^2] stiffness c^2 (2.15)
+  Real gx = 0, gy = 0, gz = 0;  // [m/s^2] gravity; zero when off
+  Real lo_x = 0, lo_y = 0, lo_z = 0;  // [m] domain box
+  Real hi_x = 0, hi_y = 0, hi_z = 0;  // [m]
+  Real restitution = 0;               // [-] normal velocity kept on wall contact
+
+  int viscosity = 0;            // VFT viscosity and viscous force on
+  Real vft_a = 0;               // [log10(Pa s)]
+  Real vft_b = 0;               // [degC]
+  Real vft_t0 = 0;              // [degC]
+  Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
+  Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+
+  int heat = 0;              // conduction, air cooling, burner on
+  Real conduction = 0;       // [m^3] per-step factor of sum_j (T_j - T_i) W_poly6 (2.18)
+  Real air_cooling = 0;      // [-] per-step fraction of (T_r - T_s) (2.19)
+  Real burner_heating = 0;   // [-] per-step fraction of (T_b - T_s) at the flame centre (2.20)
+  Real air_temperature = 0;  // [degC] T_r
+  Real surface_density = 0;  // [kg/m^3] surface_density_ratio * rho0
+
+  int surface_tension = 0;  // Morris 2000 on
+  Real sigma = 0;           // [N/m]
+
+  int tweezers = 0;           // constriction-corrected tweezers on
+  Real attraction = 0;        // [m/s^2] k_p of (2.39)
+  Real grip_temperature = 0;  // [degC]
+
+  int tweezers_count = 0;
+  TweezersParams<Real> tool[kMaxTweezers];
+  int burner_count = 0;
+  BurnerParams<Real> burner[kMaxBurners];
+};
+
+// Fields the enabled modules need.
+ParticleFields particle_fields(const PhysicsSpec& physics);
+
+// Per-step constants for a setup whose initial lattice has rest density rho0.
+template <typename Real>
+StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0);
+
+// What the tweezers remember between steps: whether each grip was closed, where its pull started
+// and where M was last step. Saved in Snapshot::tool_state.
+struct ToolState {
+  struct Pull {
+    bool gripping = false;
+    Vec3d start;        // [m] S
+    Vec3d previous;     // [m] M of the previous step
+    bool seen = false;  // previous is valid
+  };
+  Pull pull[kMaxTweezers];
+
+  std::vector<double> save() const;
+  // Throws InputError when the vector is not one save() wrote.
+  void load(const std::vector<double>& values);
+};
+
+// Copies this step's commands into params and advances the tool state. Throws InputError for more
+// than kMaxTweezers tweezers or kMaxBurners burners.
+template <typename Real>
+void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolCommands& tools);
+
+}  // namespace gs

@@ -1,0 +1,53 @@
+// Surface tension by the colour field of J. P. Morris, "Simulating surface tension with smoothed
+// particle hydrodynamics", Int. J. Numer. Meth. Fluids 33 (2000) 333-353 (SPEC.md 2.21-2.25), a
+// continuum surface force. The gradient and Laplacian use differences C_j - C_i (Morris's form):
+// the same in the continuum as the thesis's sums of C_j, but zero for a uniform field on a lattice.
+#pragma once
+
+#include <cmath>
+
+#include "core/kernels_muller2003.h"
+#include "core/neighbor_grid.h"
+#include "core/step_params.h"
+#include "core/surface_particles.h"
+#include "core/vec3.h"
+
+namespace gs {
+
+// (2.21) C_i = sum_j m / rho_j W_poly6(r_ij).
+template <typename Real>
+GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
+                                 const StepParams<Real>& sp, int i) {
+  Real sum = 0;
+  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
+    sum += poly6(sp.kernel, r2) / p.density[j];
+  });
+  return sp.mass * sum;
+}
+
+// (2.22-2.25) on surface particles: n = grad C, k = -lap C / |n|, f = sigma k n; returns f / rho_i.
+template <typename Real>
+GS_HD GS_INLINE Vec3<Real> surface_tension_acceleration(const NeighborView<Real>& nb,
+                                                        const ParticleView<Real>& p,
+                                                        const StepParams<Real>& sp, int i) {
+  if (!is_surface_particle(sp, p.density[i])) return {};
+  const Real ci = p.color[i];
+  Vec3<Real> n;
+  Real lap = 0;
+  for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    const Real w = (p.color[j] - ci) / p.density[j];
+    const Real gf = w * poly6_grad_factor(sp.kernel, r2);
+    n.x += gf * dx;
+    n.y += gf * dy;
+    n.z += gf * dz;
+    lap += w * poly6_laplacian(sp.kernel, r2);
+  });
+  n *= sp.mass;
+  lap *= sp.mass;
+  const Real len = length(n);
+  // Below 1e-3 / h the normal is rounding noise, not an interface.
+  if (!(len * sp.kernel.h > Real(1e-3))) return {};
+  return n * (-sp.sigma * lap / (len * p.density[i]));
+}
+
+}  // namespace gs

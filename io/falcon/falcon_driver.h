@@ -1,0 +1,53 @@
+// From the Falcon to the tools: the device -> scene mapping of FalconSpec and the replay driver
+// that turns a recorded log into ToolCommands at any simulation time.
+#pragma once
+
+#include "core/tool_command.h"
+#include "io/falcon/falcon_kinematics_stamper1997.h"
+#include "io/falcon/falcon_log.h"
+#include "io/scenario.h"
+
+namespace gs::falcon {
+
+// scene = R * (scale * device) + offset, R = Rz * Ry * Rx (turned about x, then y, then z).
+struct SceneMapping {
+  explicit SceneMapping(const FalconSpec& spec);
+  Vec3d to_scene(const Vec3d& device) const;         // [m] -> [m]
+  Vec3d vector_to_device(const Vec3d& scene) const;  // R^T v: directions and forces
+  Mat3 rotation;
+  FalconSpec spec;
+};
+
+// One tweezers and one burner, both at the device point: the tweezers grip while the grip button
+// is held in pull mode, the burner heats in heat mode.
+ToolCommands commands_for(const SceneMapping& mapping, const Vec3d& device_position,
+                          std::uint8_t buttons, FalconMode mode);
+
+// Pull/heat mode from the mode button: each press (not release) flips it; sessions start in pull.
+class ModeToggle {
+ public:
+  explicit ModeToggle(int mode_button) : bit_(mode_button) {}
+  FalconMode update(std::uint8_t buttons);
+
+ private:
+  int bit_;
+  bool was_down_ = false;
+  FalconMode mode_ = FalconMode::kPull;
+};
+
+class FalconDriver {
+ public:
+  FalconDriver(FalconLog log, const FalconSpec& spec);
+
+  // Positions interpolate linearly between samples; buttons and mode are those of the last
+  // sample at or before t. Before the first sample the first holds, after the last the last.
+  ToolCommands at(double t) const;
+  double duration() const { return log_.samples.back().time; }
+  const FalconLog& log() const { return log_; }
+
+ private:
+  FalconLog log_;
+  SceneMapping mapping_;
+};
+
+}  // namespace gs::falcon

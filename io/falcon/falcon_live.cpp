@@ -1,0 +1,201 @@
+#include "io/falcon/falcon_live.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "io/falcon/falcon_firmware.h"
+#include "io/falcon/falcon_force_feedback.h"
+
+namespace gs::falcon {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double now_seconds() {
+  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+LiveSession::LiveSession(std::unique_ptr<UsbLink> link, LiveOptions options)
+    : link_(std::move(link)),
+      options_(std::move(options)),
+      device_name_(link_->name()),
+      mapping_(options_.spec),
+      port_(std::make_unique<FtdiPort>(*link_)) {}
+
+LiveSession::~LiveSession() {
+  stop_requested_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+bool LiveSession::exchange(const HostFrame& out, DeviceFrame* in) {
+  const Frame bytes = encode_host(out);
+  port_->write(bytes.data(), kFrameSize);
+  FrameReader reader;
+  std::uint8_t buf[kUsbPacketSize];
+  // The firmware answers every frame at once; a few empty reads mean this one was lost.
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const int n = port_->read(buf, kUsbPacketSize, 5);
+    for (const Frame& frame : reader.push(buf, n))
+      if (decode_device(frame, in)) return true;
+  }
+  return false;
+}
+
+void LiveSession::bring_up() {
+  if (!options_.firmware.empty()) {
+    load_firmware(*port_, options_.firmware);
+  } else {
+    enter_normal_mode(*port_);
+  }
+  DeviceFrame in;
+  HostFrame out;
+  out.homing = true;
+  out.leds = kLedRed;
+  bool answered = false;
+  for (int i = 0; i < 20 && !answered; ++i) answered = exchange(out, &in);
+  if (!answered)
+    throw RunError("no firmware answers on " + device_name_ +
+                   ": pass the Novint firmware file with --firmware FILE (glasssim does not ship "
+                   "it)");
+  const auto period = std::chrono::duration<double>(1.0 / options_.rate_hz);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(options_.homing_timeout);
+  while (in.homed != 7) {
+    if (Clock::now() > deadline)
+      throw RunError("the Falcon on " + device_name_ + " did not finish homing within " +
+                     std::to_string(options_.homing_timeout) +
+                     " s: move the grip slowly all the way in, out and around");
+    std::this_thread::sleep_for(period);
+    exchange(out, &in);
+  }
+}
+
+void LiveSession::start() {
+  if (!options_.record_path.empty())
+    writer_ = std::make_unique<FalconLogWriter>(options_.record_path, options_.force_feedback);
+  bring_up();
+  {
+    std::lock_guard lock(mutex_);
+    start_seconds_ = now_seconds();
+    status_.running = true;
+  }
+  thread_ = std::thread([this] { loop(); });
+}
+
+void LiveSession::publish(const FalconSample& sample) {
+  std::lock_guard lock(mutex_);
+  latest_ = sample;
+  ++status_.frames;
+}
+
+HostFrame LiveSession::motor_frame(const Vec3d& kinematic, Vec3d* force) const {
+  HostFrame out;
+  out.leds = kLedGreen;
+  if (!options_.force_feedback) return out;
+  Vec3d reaction;
+  {
+    std::lock_guard lock(mutex_);
+    reaction = grip_reaction_;
+  }
+  *force = feedback_force(mapping_, reaction);
+  Vec3d torque;
+  if (arm_torques(geometry_, kinematic, *force, &torque)) out.motor = motor_commands(torque);
+  return out;
+}
+
+// Position from the encoders, Newton from the previous position so that it converges in a step
+// or two; the arms reach a little past the box at its corners, and logs hold only what replays.
+Vec3d LiveSession::track(const DeviceFrame& in, Vec3d* kinematic) const {
+  const Vec3d theta = {encoder_to_angle(in.encoder[0]), encoder_to_angle(in.encoder[1]),
+                       encoder_to_angle(in.encoder[2])};
+  Vec3d p;
+  if (forward_kinematics(geometry_, theta, *kinematic, &p)) *kinematic = p;
+  const Workspace box;
+  const Vec3d d = kinematic_to_device(*kinematic);
+  return {std::clamp(d.x, box.min.x, box.max.x), std::clamp(d.y, box.min.y, box.max.y),
+          std::clamp(d.z, box.min.z, box.max.z)};
+}
+
+void LiveSession::loop() {
+  ModeToggle toggle(options_.spec.mode_button);
+  Vec3d kinematic = kKinematicCenter;
+  Vec3d force;
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / options_.rate_hz));
+  auto next = Clock::now();
+  try {
+    while (!stop_requested_) {
+      DeviceFrame in;
+      const bool got = exchange(motor_frame(kinematic, &force), &in);
+      // Whole nanoseconds, the log's resolution: a replay then sees exactly the times seen live.
+      const double t = std::round((now_seconds() - start_seconds_) * 1e9) / 1e9;
+      if (got) {
+        FalconSample sample;
+        sample.time = t;
+        sample.position = track(in, &kinematic);
+        sample.buttons = in.buttons;
+        sample.mode = toggle.update(in.buttons);
+        sample.force = force;
+        if (writer_) writer_->write(sample);
+        publish(sample);
+      }
+      {
+        std::lock_guard lock(mutex_);
+        ++status_.loops;
+        if (!got) ++status_.missed;
+        status_.elapsed = t;
+      }
+      next += period;
+      // After a stall, pick the rhythm up again instead of racing to catch up.
+      if (Clock::now() - next > 10 * period) next = Clock::now();
+      std::this_thread::sleep_until(next);
+    }
+    DeviceFrame ignored;
+    exchange(HostFrame{}, &ignored);  // motors off
+  } catch (const UsbError& e) {
+    std::lock_guard lock(mutex_);
+    if (e.code() == LIBUSB_ERROR_NO_DEVICE) {
+      status_.unplugged = true;
+    } else {
+      status_.error = e.what();
+    }
+  } catch (const std::exception& e) {
+    std::lock_guard lock(mutex_);
+    status_.error = e.what();
+  }
+  std::lock_guard lock(mutex_);
+  status_.running = false;
+}
+
+ToolCommands LiveSession::latest(FalconSample* sample) const {
+  std::lock_guard lock(mutex_);
+  if (sample) *sample = latest_;
+  return commands_for(mapping_, latest_.position, latest_.buttons, latest_.mode);
+}
+
+FalconSample LiveSession::latest_sample() const {
+  std::lock_guard lock(mutex_);
+  return latest_;
+}
+
+void LiveSession::set_grip_reaction(const Vec3d& grip_reaction) {
+  std::lock_guard lock(mutex_);
+  grip_reaction_ = grip_reaction;
+}
+
+LiveStatus LiveSession::status() const {
+  std::lock_guard lock(mutex_);
+  return status_;
+}
+
+void LiveSession::stop() {
+  stop_requested_ = true;
+  if (thread_.joinable()) thread_.join();
+  writer_.reset();
+  const LiveStatus s = status();
+  if (!s.error.empty()) throw RunError("live Falcon session on " + device_name_ + ": " + s.error);
+}
+
+}  // namespace gs::falcon

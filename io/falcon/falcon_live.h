@@ -1,0 +1,88 @@
+// Live driving: LiveSession brings a Falcon up (firmware, homing) and runs its 1 kHz I/O loop on
+// its own thread; the simulation, at its own pace, takes latest() each step and may hand back the
+// grip reaction for force feedback. Unplugging ends the loop cleanly and keeps the log.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/tool_command.h"
+#include "io/falcon/falcon_driver.h"
+#include "io/falcon/falcon_frame.h"
+#include "io/falcon/falcon_ftdi.h"
+#include "io/falcon/falcon_log.h"
+#include "io/falcon/falcon_usb.h"
+
+namespace gs::falcon {
+
+struct LiveOptions {
+  FalconSpec spec;
+  std::string record_path;             // "" = no log
+  bool force_feedback = false;         // send the glass's pull to the motors
+  std::vector<std::uint8_t> firmware;  // empty: the device must already run firmware
+  double homing_timeout = 30;          // [s]
+  double rate_hz = 1000;               // [Hz] I/O loop
+};
+
+struct LiveStatus {
+  bool running = false;    // the I/O thread is looping
+  bool unplugged = false;  // the loop ended because the device went away
+  long long loops = 0;     // I/O iterations
+  long long frames = 0;    // device frames received
+  long long missed = 0;    // iterations without a device frame
+  double elapsed = 0;      // [s] since homing finished (log time)
+  std::string error;       // why the loop failed; "" when it did not
+};
+
+class LiveSession {
+ public:
+  LiveSession(std::unique_ptr<UsbLink> link, LiveOptions options);
+  ~LiveSession();
+  LiveSession(const LiveSession&) = delete;
+  LiveSession& operator=(const LiveSession&) = delete;
+
+  // Opens the log, loads firmware when given, homes (the LED is red until the user has moved the
+  // grip through its range, then green) and starts the I/O thread. RunError on failure.
+  void start();
+  // The tools at the newest device sample; `sample`, when given, receives that sample.
+  ToolCommands latest(FalconSample* sample = nullptr) const;
+  FalconSample latest_sample() const;
+  // The simulation's grip reaction [N, scene frame] (StepStats::grip_reaction), for feedback.
+  void set_grip_reaction(const Vec3d& grip_reaction);
+  LiveStatus status() const;
+  // Ends the I/O thread (motors off) and closes the log. Throws RunError when the loop failed for
+  // any reason but an unplug.
+  void stop();
+  const std::string& device_name() const { return device_name_; }
+
+ private:
+  void bring_up();
+  bool exchange(const HostFrame& out, DeviceFrame* in);
+  HostFrame motor_frame(const Vec3d& kinematic, Vec3d* force) const;
+  Vec3d track(const DeviceFrame& in, Vec3d* kinematic) const;
+  void loop();
+  void publish(const FalconSample& sample);
+
+  std::unique_ptr<UsbLink> link_;
+  LiveOptions options_;
+  std::string device_name_;
+  SceneMapping mapping_;
+  Geometry geometry_;
+  std::unique_ptr<FtdiPort> port_;
+  std::unique_ptr<FalconLogWriter> writer_;
+  std::thread thread_;
+  std::atomic<bool> stop_requested_{false};
+
+  mutable std::mutex mutex_;  // guards the fields below
+  FalconSample latest_;
+  Vec3d grip_reaction_;
+  LiveStatus status_;
+  double start_seconds_ = 0;
+};
+
+}  // namespace gs::falcon

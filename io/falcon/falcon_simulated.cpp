@@ -1,0 +1,190 @@
+#include "io/falcon/falcon_simulated.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace gs::falcon {
+
+SimulatedFalcon::SimulatedFalcon(SimulatedFalconOptions options) : options_(std::move(options)) {
+  if (options_.firmware_loaded) phase_ = Phase::kRunning;
+}
+
+bool SimulatedFalcon::unplugged() const {
+  return homed_ && options_.unplug_after >= 0 && hand_time() >= options_.unplug_after;
+}
+
+double SimulatedFalcon::hand_time() const {
+  if (!homed_) return 0;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - homed_at_).count();
+}
+
+int SimulatedFalcon::control(std::uint8_t request, std::uint16_t value, std::uint16_t) {
+  std::lock_guard lock(mutex_);
+  if (unplugged()) return LIBUSB_ERROR_NO_DEVICE;
+  switch (request) {
+    case kFtdiReset:
+      if (value == 1) to_host_.clear();
+      return 0;
+    case kFtdiModemControl:
+      if (value & 0x0100) dtr_ = value & 0x1;
+      return 0;
+    case kFtdiBaudRate:
+      divisor_ = value;
+      // The uploaded firmware starts when the host leaves the upload baud rate.
+      if (phase_ == Phase::kUploading && value == kBaud1500k && firmware_bytes_ > 0)
+        phase_ = Phase::kRunning;
+      return 0;
+    case kFtdiLatencyTimer:
+      latency_ms_ = std::max<int>(1, value);
+      return 0;
+    case kFtdiFlowControl:
+    case kFtdiLineProperty:
+      return 0;
+    default:
+      return LIBUSB_ERROR_PIPE;  // what an FTDI does with a request it does not know
+  }
+}
+
+int SimulatedFalcon::bulk_write(const std::uint8_t* data, int n, int) {
+  std::lock_guard lock(mutex_);
+  if (unplugged()) return LIBUSB_ERROR_NO_DEVICE;
+  switch (phase_) {
+    case Phase::kBootloader:
+      if (divisor_ != kBaud9600 || !dtr_) return n;  // the bootloader sees only line noise
+      for (int i = 0; i < n; ++i) {
+        probe_.push_back(data[i]);
+        if (probe_.size() > 3) probe_.pop_front();
+        if (probe_.size() == 3 && std::equal(probe_.begin(), probe_.end(), kBootProbe)) {
+          to_host_.insert(to_host_.end(), kBootReply, kBootReply + 4);
+          phase_ = Phase::kBootAnswered;
+        }
+      }
+      return n;
+    case Phase::kBootAnswered:
+      if (divisor_ == kBaud140k && !dtr_ && data[0] == kUploadProbe) {
+        to_host_.push_back(kUploadProbe);
+        phase_ = Phase::kUploading;
+      }
+      return n;
+    case Phase::kUploading:
+      if (divisor_ != kBaud140k) return n;
+      for (int i = 0; i < n; ++i) {
+        const bool corrupt = firmware_bytes_ == options_.corrupt_echo_at;
+        to_host_.push_back(corrupt ? static_cast<std::uint8_t>(data[i] ^ 0xff) : data[i]);
+        ++firmware_bytes_;
+      }
+      return n;
+    case Phase::kRunning:
+      if (divisor_ != kBaud1500k) return n;
+      for (const Frame& frame : frames_.push(data, n)) {
+        HostFrame host;
+        if (decode_host(frame, &host)) answer(host);
+      }
+      return n;
+  }
+  return n;
+}
+
+void SimulatedFalcon::answer(const HostFrame& host) {
+  last_host_ = host;
+  if (!homed_ && host.homing && ++homing_seen_ >= options_.homing_frames) {
+    homed_ = true;
+    homed_at_ = std::chrono::steady_clock::now();
+  }
+  const double t = hand_time();
+  const Workspace box;
+  Vec3d p = options_.hand.position(t);
+  p = {std::clamp(p.x, box.min.x, box.max.x), std::clamp(p.y, box.min.y, box.max.y),
+       std::clamp(p.z, box.min.z, box.max.z)};
+  Vec3d theta;
+  inverse_kinematics(geometry_, device_to_kinematic(p), &theta);
+  DeviceFrame out;
+  const double angles[3] = {theta.x, theta.y, theta.z};
+  for (int i = 0; i < 3; ++i)
+    out.encoder[i] = static_cast<std::int16_t>(angle_to_encoder(angles[i]) +
+                                               (homed_ ? 0 : options_.unhomed_offset));
+  out.buttons = homed_ ? options_.hand.buttons(t) : 0;
+  out.homed = homed_ ? 7 : 0;
+  const Frame bytes = encode_device(out);
+  to_host_.insert(to_host_.end(), bytes.begin(), bytes.end());
+  ++frames_answered_;
+}
+
+int SimulatedFalcon::bulk_read(std::uint8_t* data, int capacity, int) {
+  int latency;
+  {
+    std::lock_guard lock(mutex_);
+    if (unplugged()) return LIBUSB_ERROR_NO_DEVICE;
+    if (!to_host_.empty()) {
+      data[0] = 0x01;  // FTDI modem status: the bits a real FT232 reports when idle
+      data[1] = 0x60;  // line status: transmitter empty
+      const int n = std::min<int>(capacity - kFtdiStatusBytes, static_cast<int>(to_host_.size()));
+      std::copy_n(to_host_.begin(), n, data + kFtdiStatusBytes);
+      to_host_.erase(to_host_.begin(), to_host_.begin() + n);
+      return n + kFtdiStatusBytes;
+    }
+    latency = latency_ms_;
+  }
+  // Nothing to send: like the FTDI, answer status bytes only when the latency timer runs out.
+  std::this_thread::sleep_for(std::chrono::milliseconds(latency));
+  data[0] = 0x01;
+  data[1] = 0x60;
+  return kFtdiStatusBytes;
+}
+
+long long SimulatedFalcon::firmware_bytes() const {
+  std::lock_guard lock(mutex_);
+  return firmware_bytes_;
+}
+
+long long SimulatedFalcon::frames_answered() const {
+  std::lock_guard lock(mutex_);
+  return frames_answered_;
+}
+
+HostFrame SimulatedFalcon::last_host_frame() const {
+  std::lock_guard lock(mutex_);
+  return last_host_;
+}
+
+bool SimulatedFalcon::running() const {
+  std::lock_guard lock(mutex_);
+  return phase_ == Phase::kRunning;
+}
+
+namespace {
+
+// Smooth 0 -> 1 between t0 and t1.
+double ease(double t, double t0, double t1) {
+  const double s = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
+  return s * s * (3 - 2 * s);
+}
+
+}  // namespace
+
+SimulatedHand pull_spike_hand() {
+  // Device-frame waypoints for the default mapping (scale 0.25, offset z 0.03 m): device z 0.004
+  // is scene z 0.031, 3.5 mm above the body's top face at 0.0275; -0.014 is 1 mm inside it.
+  constexpr double kRestZ = 0.012, kHeatZ = 0.004, kGripZ = -0.014, kPullZ = 0.036;
+  constexpr double kCircle = 0.008;  // [m] device; a 2 mm circle over the top in the scene
+  SimulatedHand hand;
+  hand.position = [=](double t) {
+    constexpr double kTwoPi = 2 * 3.14159265358979323846;
+    const double heat_phase = ease(t, 0.3, 1.2);
+    const double r = kCircle * ease(t, 0.3, 0.45) * (1 - ease(t, 1.05, 1.2));
+    double z = kRestZ + (kHeatZ - kRestZ) * ease(t, 0.0, 0.18);
+    z += (kGripZ - kHeatZ) * ease(t, 1.3, 1.6);
+    z += (kPullZ - kGripZ) * ease(t, 1.7, 2.7);
+    return Vec3d{r * std::cos(kTwoPi * heat_phase), r * std::sin(kTwoPi * heat_phase), z};
+  };
+  hand.buttons = [](double t) {
+    std::uint8_t b = 0;
+    if ((t >= 0.20 && t < 0.25) || (t >= 1.25 && t < 1.30)) b |= 0x2;  // mode: heat, then pull
+    if (t >= 1.62 && t < 2.75) b |= 0x1;                               // grip
+    return b;
+  };
+  return hand;
+}
+
+}  // namespace gs::falcon

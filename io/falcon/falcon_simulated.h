@@ -1,0 +1,83 @@
+// A simulated Falcon behind UsbLink: it emulates the FTDI bridge (baud divisor, DTR, latency
+// timer, two status bytes per packet) and the device (bootloader handshake, firmware echo, homing,
+// 16-byte frames with encoder counts from a scripted hand and its buttons). `glasssim live
+// --device simulated` offers it to users, labelled as such; the tests drive the whole live path
+// through it.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+
+#include "io/falcon/falcon_firmware.h"
+#include "io/falcon/falcon_frame.h"
+#include "io/falcon/falcon_kinematics_stamper1997.h"
+#include "io/falcon/falcon_usb.h"
+
+namespace gs::falcon {
+
+// The hand on the grip, as functions of the seconds since homing finished.
+struct SimulatedHand {
+  std::function<Vec3d(double)> position;        // [m] device frame
+  std::function<std::uint8_t(double)> buttons;  // grip buttons, bits 0..3
+};
+
+struct SimulatedFalconOptions {
+  SimulatedHand hand;
+  int homing_frames = 50;          // [frames] in homing mode before the encoders report homed
+  int unhomed_offset = 300;        // [ticks] encoder error until homed
+  double unplug_after = -1;        // [s] after homing; < 0: never
+  long long corrupt_echo_at = -1;  // firmware byte whose echo is wrong; < 0: none
+  bool firmware_loaded = false;    // already runs firmware (it stays until power-off)
+};
+
+class SimulatedFalcon : public UsbLink {
+ public:
+  explicit SimulatedFalcon(SimulatedFalconOptions options);
+
+  int control(std::uint8_t request, std::uint16_t value, std::uint16_t index) override;
+  int bulk_write(const std::uint8_t* data, int n, int timeout_ms) override;
+  int bulk_read(std::uint8_t* data, int capacity, int timeout_ms) override;
+  std::string name() const override { return "simulated Falcon"; }
+
+  // What the host has sent, for tests (any thread).
+  long long firmware_bytes() const;
+  long long frames_answered() const;
+  HostFrame last_host_frame() const;
+  bool running() const;
+
+ private:
+  enum class Phase { kBootloader, kBootAnswered, kUploading, kRunning };
+
+  bool unplugged() const;
+  double hand_time() const;
+  void answer(const HostFrame& host);
+
+  SimulatedFalconOptions options_;
+  Geometry geometry_;
+  mutable std::mutex mutex_;
+  Phase phase_ = Phase::kBootloader;
+  std::uint16_t divisor_ = kBaud9600;
+  bool dtr_ = false;
+  int latency_ms_ = 16;
+  std::deque<std::uint8_t> to_host_;
+  std::deque<std::uint8_t> probe_;  // last bytes seen by the bootloader
+  FrameReader frames_;
+  HostFrame last_host_;
+  long long firmware_bytes_ = 0;
+  long long frames_answered_ = 0;
+  int homing_seen_ = 0;
+  bool homed_ = false;
+  std::chrono::steady_clock::time_point homed_at_;
+};
+
+// The hand of `--device simulated` and of the sample session: heats a spot on the top of the
+// pull-spike body, then grips it and pulls up (see tools/make-falcon-session).
+SimulatedHand pull_spike_hand();
+inline constexpr double kPullSpikeSessionSeconds = 3.0;  // [s] the hand rests after this
+
+}  // namespace gs::falcon

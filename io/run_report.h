@@ -1,0 +1,42 @@
+// The run report: one JSON file per run with what ran, how fast, the extremes reached and what was
+// written, so scripts (bench, trade-off tables, CI) read results without parsing stderr.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gs {
+
+struct RunReport {
+  std::string scenario;               // scenario name
+  std::string backend;                // Simulation::backend_name()
+  std::string command_line;           // how glasssim was invoked
+  int particles = 0;                  // [-]
+  long long steps = 0;                // [-] steps taken by this invocation
+  long long total_steps = 0;          // [-] step index reached (a resumed run counts from 0)
+  double simulated_time_s = 0;        // [s] simulated time reached
+  double wall_time_s = 0;             // [s] this invocation
+  double steps_per_s = 0;             // [1/s] steps / wall_time_s
+  double particle_steps_per_s = 0;    // [1/s] steps_per_s * particles
+  std::vector<std::string> warnings;  // in the order they were raised
+  double min_temperature = 0;         // [degC] at the end of the run
+  double max_temperature = 0;         // [degC]
+  double min_viscosity = 0;           // [Pa s] after clamping
+  double max_viscosity = 0;           // [Pa s]
+  double kinetic_energy = 0;          // [J] at the end of the run
+  std::vector<std::pair<std::string, double>> pass_seconds;  // [s] per pass, in step order
+  std::string dump_path;                                     // "" when no dump was written
+  int dump_frames = 0;                                       // [-] complete frames in the dump
+  int frames_written = 0;                                    // [-] PNG frames
+  std::string status = "completed";                          // or "failed: <error>"
+};
+
+// The report as JSON text: UTF-8, two-space indent, keys in a fixed order, units in the key names,
+// and non-finite numbers as null (JSON has no NaN or infinity).
+std::string run_report_json(const RunReport& report);
+
+// Writes run_report_json(report) to `path` atomically. Throws RunError naming the path.
+void write_run_report(const std::string& path, const RunReport& report);
+
+}  // namespace gs

@@ -1,0 +1,155 @@
+#include "io/scenario_checks.h"
+
+#include <charconv>
+
+#include "io/scenario_fields.h"
+
+namespace gs {
+namespace {
+
+using schema::format_short;
+
+// The location of the deepest node of the tree on a dotted path (numeric parts index lists).
+SourceLocation locate(const TreeNode& root, std::string_view path) {
+  const TreeNode* node = &root;
+  while (!path.empty()) {
+    const std::size_t dot = path.find('.');
+    const std::string_view part = path.substr(0, dot);
+    const TreeNode* next = nullptr;
+    if (node->kind == TreeNode::Kind::kMap) {
+      next = node->find(part);
+    } else if (node->kind == TreeNode::Kind::kSequence) {
+      std::size_t index = 0;
+      auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), index);
+      if (ec == std::errc() && ptr == part.data() + part.size() && index < node->items.size())
+        next = &node->items[index];
+    }
+    if (next == nullptr) break;
+    node = next;
+    path = dot == std::string_view::npos ? std::string_view() : path.substr(dot + 1);
+  }
+  return node->where;
+}
+
+double axis(const Vec3d& v, int a) {
+  return a == 0 ? v.x : a == 1 ? v.y : v.z;
+}
+const char* axis_name(int a) {
+  return a == 0 ? "x" : a == 1 ? "y" : "z";
+}
+
+void check_run_length(const TreeNode& root, Problems& p) {
+  const TreeNode* steps = root.at_path("solver.steps");
+  const TreeNode* end_time = root.at_path("solver.end_time");
+  if (steps != nullptr && end_time != nullptr)
+    p.add(end_time->where, "solver.end_time: contradicts solver.steps given at " +
+                               steps->where.str() + " (allowed: steps or end_time, not both)");
+}
+
+void check_domain_and_body(const Scenario& s, const TreeNode& root, Problems& p) {
+  const PhysicsSpec& ph = s.physics;
+  bool domain_ok = true;
+  for (int a = 0; a < 3; ++a) {
+    if (axis(ph.domain_min, a) < axis(ph.domain_max, a)) continue;
+    domain_ok = false;
+    p.add(locate(root, "physics.domain.max"),
+          std::string("physics.domain: min.") + axis_name(a) + " = " +
+              format_short(axis(ph.domain_min, a)) + " is not below max." + axis_name(a) + " = " +
+              format_short(axis(ph.domain_max, a)) + " (allowed: min < max on every axis)");
+  }
+  if (!domain_ok) return;
+  const double half = 0.5 * (s.body.particles_per_side - 1) * s.body.spacing;
+  for (int a = 0; a < 3; ++a) {
+    const double lo = axis(s.body.center, a) - half, hi = axis(s.body.center, a) + half;
+    if (lo >= axis(ph.domain_min, a) && hi <= axis(ph.domain_max, a)) continue;
+    p.add(locate(root, "body.center"),
+          std::string("body: the particles span ") + axis_name(a) + " = " + format_short(lo) +
+              ".." + format_short(hi) + " m, outside physics.domain " + axis_name(a) + " = " +
+              format_short(axis(ph.domain_min, a)) + ".." + format_short(axis(ph.domain_max, a)) +
+              " m (allowed: a body inside the domain; move body.center or widen the domain)");
+  }
+}
+
+void check_viscosity_and_holder(const Scenario& s, const TreeNode& root, Problems& p) {
+  const PhysicsSpec& ph = s.physics;
+  if (!(ph.viscosity_min < ph.viscosity_max))
+    p.add(locate(root, "physics.viscosity.max"),
+          "physics.viscosity: min = " + format_short(ph.viscosity_min) + " is not below max = " +
+              format_short(ph.viscosity_max) + " (allowed: min < max <= freeze_above)");
+  if (!(ph.viscosity_max <= ph.freeze_viscosity))
+    p.add(locate(root, "physics.viscosity.freeze_above"),
+          "physics.viscosity: freeze_above = " + format_short(ph.freeze_viscosity) +
+              " is below max = " + format_short(ph.viscosity_max) +
+              " (allowed: min < max <= freeze_above)");
+  const HolderSpec& holder = s.body.holder;
+  if (holder.kind == HolderKind::kBottomLayer && holder.layers >= s.body.particles_per_side)
+    p.add(locate(root, "body.holder.layers"),
+          "body.holder.layers: " + std::to_string(holder.layers) + " would fix all " +
+              std::to_string(s.body.particles_per_side) + " layers of the body (allowed: 1.." +
+              std::to_string(s.body.particles_per_side - 1) + ")");
+}
+
+// Keyframe times of one list, strictly increasing.
+template <typename Keyframe>
+void check_times(const std::vector<Keyframe>& keys, const std::string& path, const TreeNode& root,
+                 Problems& p) {
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    if (keys[k].time > keys[k - 1].time) continue;
+    const std::string here = path + "." + std::to_string(k) + ".t";
+    p.add(locate(root, here),
+          here + ": " + format_short(keys[k].time) + " is not after the previous keyframe's " +
+              format_short(keys[k - 1].time) + " (allowed: strictly increasing times)");
+  }
+}
+
+void check_tools(const Scenario& s, const TreeNode& root, Problems& p) {
+  for (std::size_t i = 0; i < s.tools.size(); ++i) {
+    const std::string path = "tools." + std::to_string(i);
+    for (std::size_t j = 0; j < i; ++j) {
+      if (s.tools[j].name != s.tools[i].name) continue;
+      p.add(locate(root, path + ".name"), path + ".name: '" + s.tools[i].name +
+                                              "' is already the name of tools." +
+                                              std::to_string(j) + " (allowed: unique names)");
+      break;
+    }
+    check_times(s.tools[i].keyframes, path + ".keyframes", root, p);
+  }
+}
+
+void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problems& p) {
+  check_times(s.camera.keyframes, "camera.keyframes", root, p);
+  check_times(s.light.keyframes, "light.keyframes", root, p);
+  for (std::size_t k = 0; k < s.camera.keyframes.size(); ++k) {
+    const CameraKeyframe& key = s.camera.keyframes[k];
+    const Vec3d view = key.target - key.position;
+    const std::string path = "camera.keyframes." + std::to_string(k);
+    if (length_squared(view) == 0) {
+      p.add(locate(root, path + ".target"),
+            path + ".target: equals the position (allowed: a target away from the eye)");
+    } else if (length_squared(cross(view, s.camera.up)) <=
+               1e-12 * length_squared(view) * length_squared(s.camera.up)) {
+      p.add(locate(root, "camera.up"), "camera.up: is zero or along the view direction of " + path +
+                                           " (allowed: a direction across the view)");
+    }
+  }
+  if (s.outputs.frame_every > 0 && !s.render.enabled)
+    p.add(locate(root, "outputs.frame_every"),
+          "outputs.frame_every: " + std::to_string(s.outputs.frame_every) +
+              " asks for frames but render.enabled is false (allowed: 0 when rendering is off)");
+  if (s.falcon.grip_button == s.falcon.mode_button)
+    p.add(locate(root, "falcon.mode_button"),
+          "falcon.mode_button: " + std::to_string(s.falcon.mode_button) +
+              " is also the grip_button (allowed: two different buttons)");
+}
+
+}  // namespace
+
+void check_scenario(const Scenario& s, const TreeNode& root, Problems& problems) {
+  check_run_length(root, problems);
+  check_domain_and_body(s, root, problems);
+  check_viscosity_and_holder(s, root, problems);
+  check_tools(s, root, problems);
+  check_camera_light_outputs(s, root, problems);
+}
+
+}  // namespace gs

@@ -1,0 +1,221 @@
+// The top-level scenario table. Defaults are not repeated here: they are the member initialisers
+// of core/sim_spec.h and io/scenario.h, read back through each field's accessor.
+#include "io/scenario_schema.h"
+
+#include <cmath>
+
+#include "io/material_presets.h"
+
+namespace gs::schema {
+namespace {
+
+using S = Scenario;
+
+constexpr double kAbsoluteZero = -273.15;  // [degC]
+constexpr double kHottest = 3000.0;        // [degC] far above any glass working temperature
+
+Field<S> preset_field() {
+  Field<S> f = make_field<S>(
+      "material.preset", "choice", "-", join(material_preset_names(), ", "),
+      "glass the other material keys default to (see io/material_presets.cpp); keys given "
+      "explicitly win");
+  f.read = [](S& s, const TreeNode& n, const std::string& path, Problems& p) {
+    std::size_t index = 0;
+    if (read_choice(n, path, material_preset_names(), index, p))
+      s.material = material_preset(material_preset_names()[index]);
+  };
+  f.write = [](S& s) { return std::optional<TreeNode>(scalar_node(s.material.name)); };
+  return f;
+}
+
+// end_time is another way to give steps; it is read after solver.dt and not written back.
+Field<S> end_time_field() {
+  const Range range = above(0);
+  Field<S> f = make_field<S>(
+      "solver.end_time", "number", "s", range.text(),
+      "run length in simulated time: steps = round(end_time / dt); give steps or end_time, "
+      "not both");
+  f.doc_default = "none";
+  f.read = [range](S& s, const TreeNode& n, const std::string& path, Problems& p) {
+    double end_time = 0;
+    if (!read_number(n, path, range, end_time, p)) return;
+    const double steps = std::round(end_time / s.solver.dt);
+    if (steps < 1 || steps > 1e12) {
+      p.add(n.where, path + ": " + n.scalar + " s gives " + format_short(steps) +
+                         " steps of solver.dt = " + format_short(s.solver.dt) +
+                         " s (allowed: 1..1e12 steps)");
+      return;
+    }
+    s.solver.steps = static_cast<long long>(steps);
+  };
+  f.write = [](S&) { return std::optional<TreeNode>(); };
+  return f;
+}
+
+std::vector<Field<S>> make_scenario_fields() {
+  std::vector<Field<S>> t;
+  t.push_back(text<S>("name", "run name used in reports", [](S& s) { return &s.name; }));
+  t.back().doc_default = "file stem";
+  t.push_back(text<S>("description", "free text", [](S& s) { return &s.description; }));
+
+  t.push_back(number<S>("body.particles_per_side", "-", between(2, 256),
+                        "the body is a cube of n^3 particles",
+                        [](S& s) { return &s.body.particles_per_side; }));
+  t.push_back(number<S>("body.spacing", "m", above_to(0, 0.1), "lattice spacing",
+                        [](S& s) { return &s.body.spacing; }));
+  t.push_back(number<S>("body.center", "m", any(), "centre of the cube",
+                        [](S& s) { return &s.body.center; }));
+  t.push_back(number<S>("body.temperature", "degC", between(kAbsoluteZero, kHottest),
+                        "initial temperature of every particle",
+                        [](S& s) { return &s.body.temperature; }));
+  t.push_back(choice<S, HolderKind>(
+      "body.holder.kind",
+      "rod: particles in a vertical rod are fixed; bottom_layer: the lowest layers are fixed",
+      {{"rod", HolderKind::kRod},
+       {"bottom_layer", HolderKind::kBottomLayer},
+       {"none", HolderKind::kNone}},
+      [](S& s) { return &s.body.holder.kind; }));
+  t.push_back(number<S>("body.holder.layers", "-", between(1, 255),
+                        "fixed layers (bottom_layer); fewer than particles_per_side",
+                        [](S& s) { return &s.body.holder.layers; }));
+  t.push_back(number<S>("body.holder.radius", "m", above_to(0, 0.1), "rod radius (rod)",
+                        [](S& s) { return &s.body.holder.radius; }));
+  t.push_back(number<S>("body.holder.height", "m", between(0, 0.1),
+                        "rod tip height above the lowest particle (rod)",
+                        [](S& s) { return &s.body.holder.height; }));
+
+  t.push_back(preset_field());
+  t.push_back(number<S>("material.density", "kg/m^3", between(100, 30000), "rest density rho_0",
+                        [](S& s) { return &s.material.density; }));
+  t.push_back(number<S>("material.vft.a", "log10(Pa s)", between(-20, 20),
+                        "VFT: log10 mu = a + b / (T - t0), mu in Pa s (2.17)",
+                        [](S& s) { return &s.material.vft_a; }));
+  t.push_back(number<S>("material.vft.b", "degC", above_to(0, 1e5), "VFT b",
+                        [](S& s) { return &s.material.vft_b; }));
+  t.push_back(number<S>("material.vft.t0", "degC", between(kAbsoluteZero, 2000), "VFT t0",
+                        [](S& s) { return &s.material.vft_t0; }));
+  t.push_back(number<S>("material.conductivity", "W/(m K)", above_to(0, 1000),
+                        "thermal conductivity", [](S& s) { return &s.material.conductivity; }));
+  t.push_back(number<S>("material.heat_capacity", "J/(kg K)", above_to(0, 1e5),
+                        "specific heat capacity", [](S& s) { return &s.material.heat_capacity; }));
+  t.push_back(number<S>("material.surface_tension", "N/m", between(0, 10),
+                        "surface tension sigma (2.25)",
+                        [](S& s) { return &s.material.surface_tension; }));
+
+  t.push_back(
+      flag<S>("physics.gravity.enabled", "apply gravity", [](S& s) { return &s.physics.gravity; }));
+  t.push_back(number<S>("physics.gravity.vector", "m/s^2", between(-1000, 1000),
+                        "gravitational acceleration",
+                        [](S& s) { return &s.physics.gravity_vector; }));
+  t.push_back(number<S>("physics.kernel.support_ratio", "-", between(1.2, 4),
+                        "kernel support h over the lattice spacing",
+                        [](S& s) { return &s.physics.smoothing_length_ratio; }));
+  t.push_back(number<S>("physics.pressure.speed_of_sound", "m/s", above_to(0, 1e4),
+                        "WCSPH stiffness k_p = c^2 (2.15)",
+                        [](S& s) { return &s.physics.speed_of_sound; }));
+  t.push_back(flag<S>("physics.viscosity.enabled", "VFT viscosity (2.16, 2.17)",
+                      [](S& s) { return &s.physics.viscosity; }));
+  t.push_back(number<S>("physics.viscosity.min", "Pa s", above(0),
+                        "clamp below (hot end); min < max",
+                        [](S& s) { return &s.physics.viscosity_min; }));
+  t.push_back(number<S>("physics.viscosity.max", "Pa s", above(0),
+                        "clamp above: the explicit step's working range; max <= freeze_above",
+                        [](S& s) { return &s.physics.viscosity_max; }));
+  t.push_back(number<S>("physics.viscosity.freeze_above", "Pa s", above(0),
+                        "particles whose VFT viscosity exceeds this are rigid",
+                        [](S& s) { return &s.physics.freeze_viscosity; }));
+  t.push_back(flag<S>("physics.heat.enabled", "conduction, air cooling, burner (2.18-2.20)",
+                      [](S& s) { return &s.physics.heat; }));
+  t.push_back(choice<S, HeatModel>(
+      "physics.heat.model", "si: SI rates scaled by dt; thesis: the thesis's per-step increments",
+      {{"si", HeatModel::kSi}, {"thesis", HeatModel::kThesisPerStep}},
+      [](S& s) { return &s.physics.heat_model; }));
+  t.push_back(number<S>("physics.heat.air_temperature", "degC", between(kAbsoluteZero, kHottest),
+                        "air temperature T_r", [](S& s) { return &s.physics.air_temperature; }));
+  t.push_back(number<S>("physics.heat.air_heat_transfer", "W/(m^2 K)", between(0, 1e6),
+                        "surface-to-air coefficient (si)",
+                        [](S& s) { return &s.physics.air_heat_transfer; }));
+  t.push_back(number<S>("physics.heat.burner_heat_transfer", "W/(m^2 K)", between(0, 1e6),
+                        "flame-to-surface coefficient (si)",
+                        [](S& s) { return &s.physics.burner_heat_transfer; }));
+  t.push_back(number<S>("physics.heat.surface_density_ratio", "-", above_to(0, 1),
+                        "rho <= ratio * rho_0 marks a surface particle",
+                        [](S& s) { return &s.physics.surface_density_ratio; }));
+  t.push_back(number<S>("physics.heat.thesis.lambda", "1/step", between(0, 1),
+                        "conduction constant (thesis)",
+                        [](S& s) { return &s.physics.thesis_lambda; }));
+  t.push_back(number<S>("physics.heat.thesis.alpha", "1/step", between(0, 1),
+                        "air cooling constant (thesis)",
+                        [](S& s) { return &s.physics.thesis_alpha; }));
+  t.push_back(number<S>("physics.heat.thesis.alpha_b", "1/step", between(0, 1),
+                        "burner heating constant (thesis)",
+                        [](S& s) { return &s.physics.thesis_alpha_b; }));
+  t.push_back(flag<S>("physics.surface_tension.enabled", "Morris 2000 surface tension (2.21-2.25)",
+                      [](S& s) { return &s.physics.surface_tension; }));
+  t.push_back(flag<S>("physics.tweezers.enabled", "constriction-corrected tweezers (2.39)",
+                      [](S& s) { return &s.physics.tweezers; }));
+  t.push_back(number<S>("physics.tweezers.attraction", "m/s^2", between(0, 1e4),
+                        "attraction acceleration k_p of (2.39)",
+                        [](S& s) { return &s.physics.attraction; }));
+  t.push_back(number<S>("physics.tweezers.grip_temperature", "degC",
+                        between(kAbsoluteZero, kHottest), "colder particles are not gripped",
+                        [](S& s) { return &s.physics.grip_temperature; }));
+  t.push_back(number<S>("physics.domain.min", "m", between(-100, 100),
+                        "lower corner of the bounding box; below max on every axis",
+                        [](S& s) { return &s.physics.domain_min; }));
+  t.push_back(number<S>("physics.domain.max", "m", between(-100, 100),
+                        "upper corner; the body must fit inside the box",
+                        [](S& s) { return &s.physics.domain_max; }));
+  t.push_back(number<S>("physics.domain.restitution", "-", between(0, 1),
+                        "share of the normal velocity kept on wall contact",
+                        [](S& s) { return &s.physics.wall_restitution; }));
+
+  t.push_back(
+      number<S>("solver.dt", "s", above_to(0, 1), "time step", [](S& s) { return &s.solver.dt; }));
+  t.push_back(number<S>("solver.steps", "-", between(0, 1e12), "steps of the whole run",
+                        [](S& s) { return &s.solver.steps; }));
+  t.push_back(end_time_field());
+  t.push_back(choice<S, BackendKind>(
+      "solver.backend", "auto: CUDA when a device is usable, else the CPU",
+      {{"auto", BackendKind::kAuto}, {"cpu", BackendKind::kCpu}, {"cuda", BackendKind::kCuda}},
+      [](S& s) { return &s.solver.backend; }));
+  t.push_back(choice<S, Precision>("solver.precision", "working precision of the particle state",
+                                   {{"float", Precision::kFloat}, {"double", Precision::kDouble}},
+                                   [](S& s) { return &s.solver.precision; }));
+  t.push_back(number<S>("solver.threads", "-", between(0, 4096), "CPU threads, 0 = all",
+                        [](S& s) { return &s.solver.threads; }));
+
+  t.push_back(tools_field());
+  t.push_back(list<S, HeatPass>("heat_passes", "straight burner passes (entries below)",
+                                &heat_pass_fields, 0, [](S& s) { return &s.heat_passes; }));
+
+  t.push_back(number<S>("camera.up", "-", any(), "up direction; not along the view direction",
+                        [](S& s) { return &s.camera.up; }));
+  t.push_back(number<S>("camera.fov", "deg", inside(0, 180), "vertical field of view",
+                        [](S& s) { return &s.camera.fov_deg; }));
+  t.push_back(list<S, CameraKeyframe>("camera.keyframes", "camera path (entries below)",
+                                      &camera_keyframe_fields, 1,
+                                      [](S& s) { return &s.camera.keyframes; }));
+  t.push_back(number<S>("light.color", "-", between(0, 100), "linear RGB intensity",
+                        [](S& s) { return &s.light.color; }));
+  t.push_back(number<S>("light.ambient", "-", between(0, 1), "ambient term",
+                        [](S& s) { return &s.light.ambient; }));
+  t.push_back(list<S, LightKeyframe>("light.keyframes", "light path (entries below)",
+                                     &light_keyframe_fields, 1,
+                                     [](S& s) { return &s.light.keyframes; }));
+  return t;
+}
+
+}  // namespace
+
+const std::vector<Field<S>>& scenario_fields() {
+  static const std::vector<Field<S>> table = [] {
+    std::vector<Field<S>> t = make_scenario_fields();
+    std::vector<Field<S>> rest = render_output_falcon_fields();
+    t.insert(t.end(), rest.begin(), rest.end());
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace gs::schema

@@ -1,0 +1,35 @@
+// The scenario schema: one table per YAML map (key, type, default, SI unit, allowed values, doc).
+// The loader validates against these tables, writes the resolved YAML from them, and
+// docs/scenario.md is generated from them (tests/io/scenario_docs_test.cpp keeps it current).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/scenario.h"
+#include "io/scenario_fields.h"
+
+namespace gs {
+
+// docs/scenario.md: the whole schema as Markdown.
+std::string scenario_schema_markdown();
+
+namespace schema {
+
+const std::vector<Field<Scenario>>& scenario_fields();  // the top-level map, in reading order
+
+// The render, outputs and falcon sections (io/scenario_schema_render.cpp).
+std::vector<Field<Scenario>> render_output_falcon_fields();
+
+// Entries of the lists (io/scenario_schema_lists.cpp).
+Field<Scenario> tools_field();
+const std::vector<Field<ToolTrack>>& tweezers_fields();
+const std::vector<Field<ToolTrack>>& burner_fields();
+const std::vector<Field<ToolKeyframe>>& tweezers_keyframe_fields();
+const std::vector<Field<ToolKeyframe>>& burner_keyframe_fields();
+const std::vector<Field<HeatPass>>& heat_pass_fields();
+const std::vector<Field<CameraKeyframe>>& camera_keyframe_fields();
+const std::vector<Field<LightKeyframe>>& light_keyframe_fields();
+
+}  // namespace schema
+}  // namespace gs

@@ -1,0 +1,135 @@
+#include "io/scenario_yaml.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/scenario_checks.h"
+#include "io/scenario_schema.h"
+
+namespace gs {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool read_text_file(const fs::path& path, std::string& text, std::string& reason) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    reason = std::strerror(errno);
+    return false;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  text = buffer.str();
+  return true;
+}
+
+std::string canonical_name(const fs::path& path) {
+  std::error_code ec;
+  const fs::path canonical = fs::weakly_canonical(path, ec);
+  return ec ? path.lexically_normal().string() : canonical.string();
+}
+
+// steps and end_time say the same thing: whichever one a file (or --set) gives replaces both of
+// what came before, so only a file giving both at once contradicts itself.
+void drop_replaced_run_length(TreeNode& below, const TreeNode& above) {
+  const TreeNode* solver = above.find("solver");
+  TreeNode* old_solver = below.find("solver");
+  if (solver == nullptr || old_solver == nullptr) return;
+  if (solver->find("steps") == nullptr && solver->find("end_time") == nullptr) return;
+  old_solver->erase("steps");
+  old_solver->erase("end_time");
+}
+
+// Replaces root by its base chain merged under it; `chain` holds the files being loaded.
+TreeNode resolve_base(TreeNode root, const std::string& origin, std::vector<std::string>& chain,
+                      Problems& problems) {
+  const TreeNode* found = root.find("base");
+  if (root.kind != TreeNode::Kind::kMap || found == nullptr) return root;
+  const TreeNode base = *found;
+  root.erase("base");
+  std::string relative;
+  if (!schema::read_string(base, "base", relative, problems)) return root;
+
+  const fs::path file = (fs::path(origin).parent_path() / relative).lexically_normal();
+  const std::string canonical = canonical_name(file);
+  if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+    std::vector<std::string> cycle = chain;
+    cycle.push_back(canonical);
+    problems.add(base.where, "base: '" + relative +
+                                 "' makes a cycle: " + schema::join(cycle, " -> ") +
+                                 " (allowed: a chain of bases that never repeats a file)");
+    return root;
+  }
+  std::string text, reason;
+  if (!read_text_file(file, text, reason)) {
+    problems.add(base.where, "base: cannot read '" + file.string() + "': " + reason +
+                                 " (allowed: a path relative to this file)");
+    return root;
+  }
+  problems.note_origin(file.string());
+  chain.push_back(canonical);
+  TreeNode below =
+      resolve_base(parse_yaml(text, file.string(), problems), file.string(), chain, problems);
+  chain.pop_back();
+  if (below.kind == TreeNode::Kind::kNull) return root;
+  if (below.kind != TreeNode::Kind::kMap) {
+    problems.add(below.where, "expected a map of scenario keys, got " + schema::describe(below));
+    return root;
+  }
+  below.erase("name");  // a scenario's name is its own, never its base's
+  drop_replaced_run_length(below, root);
+  merge_tree(below, root);
+  return below;
+}
+
+void apply_overrides(TreeNode& root, const std::vector<std::string>& overrides,
+                     Problems& problems) {
+  for (const std::string& text : overrides) {
+    const std::string path = apply_override(root, text, problems);
+    TreeNode* solver = root.find("solver");
+    if (solver == nullptr) continue;
+    if (path == "solver.steps") solver->erase("end_time");
+    if (path == "solver.end_time") solver->erase("steps");
+  }
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::string text, reason;
+  if (!read_text_file(path, text, reason))
+    throw InputError(path + ": cannot read scenario file: " + reason);
+  return load_scenario_text(text, path, overrides);
+}
+
+Scenario load_scenario_text(const std::string& yaml, const std::string& display_name,
+                            const std::vector<std::string>& overrides) {
+  Problems problems;
+  problems.note_origin(display_name);
+  std::vector<std::string> chain = {canonical_name(display_name)};
+  TreeNode root =
+      resolve_base(parse_yaml(yaml, display_name, problems), display_name, chain, problems);
+  if (root.kind == TreeNode::Kind::kNull) {
+    root = schema::map_node();
+    root.where = {display_name, 1, 1};
+  }
+  if (root.kind == TreeNode::Kind::kMap) apply_overrides(root, overrides, problems);
+
+  Scenario s;
+  s.source_path = display_name;
+  s.name = fs::path(display_name).stem().string();
+  schema::read_table(schema::scenario_fields(), root, "", s, problems);
+  check_scenario(s, root, problems);
+  if (!problems.empty()) throw InputError(problems.text());
+  s.resolved_yaml = emit_yaml(write_table(schema::scenario_fields(), s),
+                              "glasssim scenario '" + s.name +
+                                  "' resolved: base files, preset, defaults and --set applied");
+  return s;
+}
+
+}  // namespace gs

@@ -1,0 +1,54 @@
+#include "render/render_bench.h"
+
+#include <cstdio>
+
+#include "render/renderer.h"
+#include "render/synthetic_body.h"
+
+namespace gs::render {
+
+std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames) {
+  const SyntheticBody body = lattice_body(16, 1e-3, {0, 0, 0.02}, 900.0, 1500.0);
+  const CameraSpec lens;
+  const LightSpec light;
+  std::vector<RenderBenchResult> results;
+  for (int size : {256, 512}) {
+    RenderSpec spec = base;
+    spec.width = spec.height = size;
+    spec.volume_resolution = 128;
+    FrameRenderer renderer(spec);
+    RenderBenchResult r;
+    r.width = r.height = size;
+    r.volume_resolution = spec.volume_resolution;
+    r.frames = frames;
+    r.provider = renderer.gl_provider();
+    r.gl_renderer = renderer.gl_renderer();
+    renderer.render(body.view(), camera_at(lens, 0), lens, light_at(light, 0), light);
+    for (int f = 0; f < frames; ++f) {
+      renderer.render(body.view(), camera_at(lens, 0), lens, light_at(light, 0), light);
+      const RenderTimings t = renderer.last_timings();
+      r.splat_ms += t.splat_ms / frames;
+      r.upload_ms += t.upload_ms / frames;
+      r.march_ms += t.march_ms / frames;
+      r.readback_ms += t.readback_ms / frames;
+    }
+    results.push_back(r);
+  }
+  return results;
+}
+
+std::string format_bench(const std::vector<RenderBenchResult>& results) {
+  std::string out;
+  for (const RenderBenchResult& r : results) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "render %dx%d from %d^3: %.2f ms/frame (splat %.2f, upload %.2f, march %.2f, "
+                  "readback %.2f; %d frames) on %s, %s\n",
+                  r.width, r.height, r.volume_resolution, r.total_ms(), r.splat_ms, r.upload_ms,
+                  r.march_ms, r.readback_ms, r.frames, r.provider.c_str(), r.gl_renderer.c_str());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace gs::render

@@ -1,0 +1,28 @@
+// `glasssim bench --render`: milliseconds per frame, split into splat / upload / march / readback,
+// for a fixed synthetic body (16^3 particles at 1 mm, hot at the top) from the default camera.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/scenario.h"
+
+namespace gs::render {
+
+struct RenderBenchResult {
+  int width = 0, height = 0;  // [px]
+  int volume_resolution = 0;  // [voxels] along the longest side
+  int frames = 0;             // [-] timed frames (after one warm-up frame)
+  std::string provider, gl_renderer;
+  double splat_ms = 0, upload_ms = 0, march_ms = 0, readback_ms = 0;  // [ms] mean per frame
+  double total_ms() const { return splat_ms + upload_ms + march_ms + readback_ms; }
+};
+
+// Renders 256^2 and 512^2 frames from a 128^3 volume with `base`'s settings otherwise (its gl
+// choice included), `frames` times each.
+std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames);
+
+// One line per result, for the CLI: "256x256 from 128^3: 12.3 ms/frame (splat ... ) on ...".
+std::string format_bench(const std::vector<RenderBenchResult>& results);
+
+}  // namespace gs::render

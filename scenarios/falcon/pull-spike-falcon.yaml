@@ -1,0 +1,19 @@
+# The pull-spike scene driven by a Falcon: replay the sample session with
+#   glasssim replay scenarios/falcon/pull-spike-session.csv --scenario scenarios/falcon/pull-spike-falcon.yaml
+# or drive it live with `glasssim live --scenario scenarios/falcon/pull-spike-falcon.yaml`.
+# The session lasts 3 s: it heats the top of the body in heat mode for about 1 s, switches to pull,
+# grips 1 mm inside the top face and pulls up by 12.5 mm.
+base: ../pull-spike.yaml
+name: pull-spike-falcon
+description: "pull-spike driven by a Novint Falcon (recorded session or live device)"
+falcon:
+  scale: 0.25                  # scene metres per device metre: the 10 cm workspace spans 25 mm
+  offset: [0, 0, 0.03]         # [m] device origin (workspace middle) 2.5 mm above the body's top
+  rotation_deg: [0, 0, 0]      # device x right, y away from the user, z up, as the scene's
+  grip_button: 0               # button bit 0: hold to close the tweezers (pull mode)
+  mode_button: 1               # button bit 1: each press toggles pull <-> heat
+  tweezers_radius: 1.5e-3      # [m]
+  burner_radius: 5.0e-3        # [m]
+  burner_temperature: 1500     # [degC]
+  force_scale: 1.0             # [-] device newtons per scene newton (with --force-feedback)
+  max_force: 4.0               # [N]

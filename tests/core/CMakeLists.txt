@@ -1,0 +1,22 @@
+# glasssim_core_tests: one binary for core/. Scene tests (ThesisScenes.*) take a minute each: they
+# are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
+add_executable(glasssim_core_tests
+  glass_viscosity_vft_test.cpp
+  heat_conduction_oda_test.cpp
+  kernels_muller2003_test.cpp
+  neighbor_grid_test.cpp
+  pressure_wcsph_test.cpp
+  simulation_cpu_test.cpp
+  stability_limits_test.cpp
+  test_cloud.cpp
+  thesis_scenes_test.cpp
+  tweezers_constriction_test.cpp
+)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
+gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+foreach(scene CoolingCube PullSpike)
+  add_test(NAME slow.ThesisScenes.${scene}
+           COMMAND glasssim_core_tests --gtest_filter=ThesisScenes.${scene}*)
+  set_tests_properties(slow.ThesisScenes.${scene} PROPERTIES LABELS slow TIMEOUT 180
+                       ENVIRONMENT "GLASSSIM_SLOW_TESTS=1;OMP_NUM_THREADS=2")
+endforeach()

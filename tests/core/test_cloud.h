@@ -1,0 +1,69 @@
+// Test fixtures: a particle cloud at given positions with a built grid and neighbour lists, by the
+// same sort_into_cells the step uses; random clouds; connected pieces of a particle set.
+#pragma once
+
+#include <vector>
+
+#include "core/cpu/openmp_executor.h"
+#include "core/particle_state.h"
+#include "core/step.h"
+#include "core/step_params.h"
+
+namespace gs::test {
+
+template <typename Real>
+class TestCloud {
+ public:
+  // Particles at `positions` in a box [lo, hi], support radius h; every optional field allocated.
+  TestCloud(const std::vector<Vec3d>& positions, Vec3d lo, Vec3d hi, double h, int capacity = 64)
+      : a_(static_cast<int>(positions.size()), {true, true, true}, true),
+        b_(static_cast<int>(positions.size()), {true, true, true}, true),
+        exec_(1) {
+    const int n = static_cast<int>(positions.size());
+    buffers_.particles = a_.view();
+    buffers_.spare = b_.view();
+    const ParticleView<Real> p = buffers_.particles;
+    for (int i = 0; i < n; ++i) {
+      p.x[i] = static_cast<Real>(positions[i].x);
+      p.y[i] = static_cast<Real>(positions[i].y);
+      p.z[i] = static_cast<Real>(positions[i].z);
+      p.id[i] = i;
+    }
+    NeighborView<Real>& nb = buffers_.neighbors;
+    nb.grid = make_grid<Real>(lo, hi, h);
+    cell_.resize(n);
+    order_.resize(n);
+    start_.resize(static_cast<std::size_t>(nb.grid.cells()) + 1);
+    list_.resize(static_cast<std::size_t>(n) * capacity);
+    count_.resize(n);
+    nb.list = list_.data();
+    nb.count = count_.data();
+    nb.capacity = capacity;
+    nb.row_stride = capacity;
+    nb.col_stride = 1;
+    buffers_.cell = cell_.data();
+    buffers_.order = order_.data();
+    buffers_.cell_start = start_.data();
+    sort();
+  }
+
+  void sort() { sort_into_cells(exec_, buffers_); }
+  ParticleView<Real> view() const { return buffers_.particles; }
+  const NeighborView<Real>& neighbors() const { return buffers_.neighbors; }
+  StepBuffers<Real>& buffers() { return buffers_; }
+  cpu::OpenMpExecutor& exec() { return exec_; }
+
+ private:
+  HostParticles<Real> a_, b_;
+  std::vector<int> cell_, order_, start_, list_, count_;
+  StepBuffers<Real> buffers_;
+  cpu::OpenMpExecutor exec_;
+};
+
+// n points uniform in [lo, hi], reproducible from seed.
+std::vector<Vec3d> random_cloud(int n, Vec3d lo, Vec3d hi, unsigned seed);
+
+// Number of connected pieces when particles closer than h are linked (union-find).
+int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* piece_of = nullptr);
+
+}  // namespace gs::test

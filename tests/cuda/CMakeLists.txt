@@ -1,0 +1,28 @@
+# glasssim_cuda_tests: the CUDA backend against the CPU reference (label gpu). Every test skips
+# with "no CUDA device" where none is usable, except the one that checks that very error.
+# glasssim_cuda_bench: the CUDA benchmark table tools/gpu-check prints.
+if(NOT GLASSSIM_HAVE_CUDA)
+  return()
+endif()
+
+# As in core/cuda: CMake 3.25 lacks nvcc's C++20 flag.
+if(NOT DEFINED CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
+  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+endif()
+
+add_executable(glasssim_cuda_tests
+  cell_sort_test.cu
+  cuda_graph_test.cu
+  cuda_device_test.cpp
+  simulation_cuda_parity_test.cpp
+  cuda_test_support.cpp
+)
+# The same sm_90 + compute_90 PTX list as the backend library.
+get_target_property(glasssim_cuda_architectures glasssim_core_cuda CUDA_ARCHITECTURES)
+set_target_properties(glasssim_cuda_tests PROPERTIES CUDA_ARCHITECTURES "${glasssim_cuda_architectures}")
+target_link_libraries(glasssim_cuda_tests PRIVATE glasssim_core GTest::gmock GTest::gtest_main glasssim_warnings)
+gtest_discover_tests(glasssim_cuda_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+
+add_executable(glasssim_cuda_bench cuda_bench_main.cpp cuda_test_support.cpp)
+target_link_libraries(glasssim_cuda_bench PRIVATE glasssim_core glasssim_warnings)

@@ -1,0 +1,17 @@
+file(GLOB GLASSSIM_FALCON_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(glasssim_falcon_tests ${GLASSSIM_FALCON_TEST_SOURCES})
+target_link_libraries(glasssim_falcon_tests PRIVATE glasssim_falcon GTest::gtest_main
+  glasssim_warnings)
+target_compile_definitions(glasssim_falcon_tests PRIVATE
+  GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(glasssim_falcon_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The libusb enumeration path against a described Falcon, where umockdev is installed.
+find_program(UMOCKDEV_RUN umockdev-run)
+if(UMOCKDEV_RUN)
+  add_test(NAME FalconLibusbUmockdev.UnderUmockdevRun
+    COMMAND ${UMOCKDEV_RUN} -d ${CMAKE_CURRENT_SOURCE_DIR}/falcon.umockdev --
+      $<TARGET_FILE:glasssim_falcon_tests> --gtest_filter=FalconLibusbUmockdev.*)
+  set_tests_properties(FalconLibusbUmockdev.UnderUmockdevRun PROPERTIES LABELS unit
+    FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
+endif()

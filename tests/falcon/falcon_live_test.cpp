@@ -1,0 +1,250 @@
+#include "io/falcon/falcon_live.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "io/falcon/falcon_force_feedback.h"
+#include "io/falcon/falcon_libusb.h"
+#include "io/falcon/falcon_simulated.h"
+
+namespace gs::falcon {
+namespace {
+
+std::string tmp(const std::string& name) {
+  return std::string(GS_TEST_TMP_DIR) + "/" + name;
+}
+
+std::vector<std::uint8_t> fake_firmware() {
+  std::vector<std::uint8_t> image(1000);
+  for (std::size_t i = 0; i < image.size(); ++i) image[i] = static_cast<std::uint8_t>(i * 37 + 11);
+  return image;
+}
+
+// A slow hand: 1 cm/s along x, mode pressed at 0.1 s, grip held from 0.2 s to 0.3 s.
+SimulatedHand slow_hand() {
+  SimulatedHand h;
+  h.position = [](double t) { return Vec3d{-0.02 + 0.01 * t, 0.005, -0.01}; };
+  h.buttons = [](double t) {
+    std::uint8_t b = 0;
+    if (t >= 0.10 && t < 0.12) b |= 0x2;
+    if (t >= 0.20 && t < 0.30) b |= 0x1;
+    return b;
+  };
+  return h;
+}
+
+struct Rig {
+  SimulatedFalcon* device;  // owned by the session
+  std::unique_ptr<LiveSession> session;
+};
+
+Rig rig(SimulatedFalconOptions device_options, LiveOptions options) {
+  auto device = std::make_unique<SimulatedFalcon>(std::move(device_options));
+  SimulatedFalcon* raw = device.get();
+  return {raw, std::make_unique<LiveSession>(std::move(device), std::move(options))};
+}
+
+void wait_for(const LiveSession& s, double seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (s.status().elapsed < seconds &&
+         std::chrono::steady_clock::now() < deadline + std::chrono::seconds(2))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+TEST(FalconLive, UploadsFirmwareHomesLoopsAndRecords) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  LiveOptions opt;
+  opt.firmware = fake_firmware();
+  opt.record_path = tmp("live_session.csv");
+  Rig r = rig(dev, opt);
+  r.session->start();
+  EXPECT_EQ(r.device->firmware_bytes(), 1000);
+  EXPECT_TRUE(r.device->running());
+  wait_for(*r.session, 0.4);
+  const LiveStatus s = r.session->status();
+  r.session->stop();
+  EXPECT_TRUE(s.running);
+  EXPECT_FALSE(s.unplugged);
+  EXPECT_EQ(s.error, "");
+  // The loop keeps near its 1 kHz.
+  EXPECT_GT(s.frames / s.elapsed, 700.0);
+  EXPECT_LE(s.missed, s.loops / 100);
+
+  const FalconLog log = read_falcon_log(opt.record_path);
+  ASSERT_GT(log.samples.size(), 250u);
+  const SimulatedHand hand = slow_hand();
+  double worst = 0;
+  bool saw_heat = false, saw_grip_in_heat = false;
+  for (const FalconSample& x : log.samples) {
+    // Encoder quantisation (~40 um of arm) and a few ms between device and host clocks.
+    worst = std::fmax(worst, length(x.position - hand.position(x.time)));
+    if (x.mode == FalconMode::kHeat) saw_heat = true;
+    if (x.mode == FalconMode::kHeat && (x.buttons & 1)) saw_grip_in_heat = true;
+    if (x.time < 0.09) {
+      EXPECT_EQ(x.mode, FalconMode::kPull);
+    }
+  }
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_TRUE(saw_heat);
+  EXPECT_TRUE(saw_grip_in_heat);
+  // Homing was honoured: the unhomed encoder offset never reached the log.
+  EXPECT_FALSE(r.device->last_host_frame().homing);
+  EXPECT_EQ(r.device->last_host_frame().motor, (std::array<std::int16_t, 3>{0, 0, 0}));
+}
+
+TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.hand.buttons = [](double t) -> std::uint8_t { return t >= 0.1 && t < 0.2 ? 0x1 : 0; };
+  dev.firmware_loaded = true;
+  LiveOptions opt;
+  opt.record_path = tmp("replay_session.csv");
+  opt.spec.scale = 0.3;
+  opt.spec.rotation_deg = {10, 20, 30};
+  Rig r = rig(dev, opt);
+  r.session->start();
+  // What the simulation saw live, polled at its own pace.
+  std::vector<std::pair<FalconSample, ToolCommands>> seen;
+  while (r.session->status().elapsed < 0.3) {
+    FalconSample sample;
+    const ToolCommands live = r.session->latest(&sample);
+    seen.emplace_back(sample, live);
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  }
+  r.session->stop();
+  const FalconDriver replay(read_falcon_log(opt.record_path), opt.spec);
+  int compared = 0;
+  for (const auto& [sample, live] : seen) {
+    if (sample.time <= 0) continue;
+    const ToolCommands back = replay.at(sample.time);
+    EXPECT_NEAR(length(back.tweezers[0].position - live.tweezers[0].position), 0, 1e-9);
+    EXPECT_EQ(back.tweezers[0].grip, live.tweezers[0].grip) << sample.time;
+    EXPECT_EQ(back.burners[0].heat, live.burners[0].heat);
+    ++compared;
+  }
+  EXPECT_GT(compared, 50);
+  // The grip closes in the replay when the scripted hand pressed, to within a few loop periods.
+  double closed_at = -1;
+  for (double t = 0; t < 0.3 && closed_at < 0; t += 1e-4)
+    if (replay.at(t).tweezers[0].grip) closed_at = t;
+  EXPECT_NEAR(closed_at, 0.1, 0.005);
+}
+
+TEST(FalconLive, UnplugEndsCleanlyAndKeepsTheLog) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.unplug_after = 0.15;
+  dev.firmware_loaded = true;
+  LiveOptions opt;
+  opt.record_path = tmp("unplug_session.csv");
+  Rig r = rig(dev, opt);
+  r.session->start();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (r.session->status().running && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const LiveStatus s = r.session->status();
+  EXPECT_FALSE(s.running);
+  EXPECT_TRUE(s.unplugged);
+  EXPECT_NO_THROW(r.session->stop());
+  const FalconLog log = read_falcon_log(opt.record_path);
+  EXPECT_GT(log.samples.size(), 100u);
+  EXPECT_NEAR(log.samples.back().time, 0.15, 0.01);
+}
+
+TEST(FalconLive, ForceFeedbackSendsJacobianTransposeTorques) {
+  SimulatedFalconOptions dev;
+  dev.hand.position = [](double) { return Vec3d{0.01, -0.01, 0.005}; };
+  dev.hand.buttons = [](double) -> std::uint8_t { return 1; };
+  dev.firmware_loaded = true;
+  LiveOptions opt;
+  opt.force_feedback = true;
+  opt.spec.force_scale = 100;  // glass forces are small; the scale brings them to the hand
+  opt.record_path = tmp("force_session.csv");
+  Rig r = rig(dev, opt);
+  r.session->start();
+  r.session->set_grip_reaction({-0.001, -0.002, -0.01});
+  wait_for(*r.session, 0.1);
+  const HostFrame sent = r.device->last_host_frame();
+  const FalconSample at = r.session->latest_sample();
+  r.session->stop();
+  const Vec3d force = feedback_force(SceneMapping(opt.spec), {-0.001, -0.002, -0.01});
+  EXPECT_NEAR(force.z, -1.0, 1e-12);
+  Vec3d torque;
+  ASSERT_TRUE(arm_torques(Geometry{}, device_to_kinematic(at.position), force, &torque));
+  const auto expected = motor_commands(torque);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NE(expected[i], 0);
+    EXPECT_NEAR(sent.motor[i], expected[i], 3) << i;
+  }
+  // The log records the force sent.
+  const FalconLog log = read_falcon_log(opt.record_path);
+  ASSERT_TRUE(log.has_force);
+  EXPECT_NEAR(log.samples.back().force.z, -1.0, 1e-6);
+}
+
+TEST(FalconLive, CorruptFirmwareEchoIsARunErrorNamingTheByte) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.corrupt_echo_at = 130;
+  LiveOptions opt;
+  opt.firmware = fake_firmware();
+  Rig r = rig(dev, opt);
+  try {
+    r.session->start();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "Falcon firmware upload on simulated Falcon: echo mismatch at byte 130 of 1000");
+  }
+}
+
+TEST(FalconLive, WithoutFirmwareTheUserIsToldToGiveIt) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  Rig r = rig(dev, LiveOptions{});
+  try {
+    r.session->start();
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "no firmware answers on simulated Falcon: pass the Novint firmware file with "
+              "--firmware FILE (glasssim does not ship it)");
+  }
+}
+
+TEST(FalconLive, HomingThatNeverFinishesTimesOut) {
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.homing_frames = 1 << 30;
+  LiveOptions opt;
+  opt.firmware = fake_firmware();
+  opt.homing_timeout = 0.05;
+  Rig r = rig(dev, opt);
+  EXPECT_THROW(r.session->start(), RunError);
+}
+
+TEST(FalconLive, RealUsbWithoutAFalconSaysSo) {
+  // No Falcon is plugged into a test machine; where one is, this test has nothing to show.
+  int count = 0;
+  try {
+    count = count_usb_falcons();
+  } catch (const RunError& e) {
+    GTEST_SKIP() << "libusb cannot run here: " << e.what();
+  }
+  if (count > 0) GTEST_SKIP() << "a real Falcon is connected";
+  try {
+    open_usb_falcon(0);
+    FAIL();
+  } catch (const RunError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "no Novint Falcon (USB 0403:cb48) number 0 found: 0 connected (try --device "
+              "simulated for the simulated Falcon)");
+  }
+}
+
+}  // namespace
+}  // namespace gs::falcon

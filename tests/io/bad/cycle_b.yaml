@@ -1,0 +1,2 @@
+# Base of cycle_a.yaml, which closes the cycle.
+base: cycle_a.yaml

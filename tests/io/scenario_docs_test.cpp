@@ -1,0 +1,55 @@
+// docs/scenario.md is generated from the schema tables; this fails when the two drift apart.
+// Regenerate on purpose with GLASSSIM_UPDATE_DOCS=1 glasssim_io_tests
+// --gtest_filter='ScenarioDocs.*'.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "io/scenario_schema.h"
+
+namespace gs {
+namespace {
+
+const std::string kDocsPath = GS_TEST_DATA_DIR "/../../docs/scenario.md";
+
+TEST(ScenarioDocs, MarkdownMatchesTheSchemaTable) {
+  const std::string generated = scenario_schema_markdown();
+  if (std::getenv("GLASSSIM_UPDATE_DOCS") != nullptr) {
+    std::ofstream(kDocsPath, std::ios::binary) << generated;
+    GTEST_SKIP() << "wrote " << kDocsPath;
+  }
+  std::ifstream in(kDocsPath, std::ios::binary);
+  ASSERT_TRUE(in) << kDocsPath << " is missing";
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (text.str() == generated) return;
+  std::istringstream file(text.str()), schema(generated);
+  std::string file_line, schema_line;
+  int line = 1;
+  while (std::getline(file, file_line) && std::getline(schema, schema_line) &&
+         file_line == schema_line)
+    ++line;
+  ADD_FAILURE() << kDocsPath << " is out of date with the schema from line " << line
+                << "; regenerate it with GLASSSIM_UPDATE_DOCS=1\n  file:   " << file_line
+                << "\n  schema: " << schema_line;
+}
+
+TEST(ScenarioDocs, EveryKeyOfTheTableIsDocumentedWithItsUnitAndRange) {
+  const std::string md = scenario_schema_markdown();
+  for (const schema::Field<Scenario>& f : schema::scenario_fields()) {
+    const std::string row = "| `" + f.key + "` | " + f.type + " | ";
+    EXPECT_NE(md.find(row), std::string::npos) << f.key;
+    EXPECT_FALSE(f.unit.empty()) << f.key;
+    EXPECT_FALSE(f.allowed.empty()) << f.key;
+    EXPECT_FALSE(f.doc.empty()) << f.key;
+  }
+  EXPECT_NE(md.find("| `body.spacing` | number | `0.001` | m | 0 < x <= 0.1 | lattice spacing |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| `solver.end_time` | number | none | s | > 0 |"), std::string::npos);
+  EXPECT_NE(md.find("| `heat` | bool | `false` | - | true, false |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gs
