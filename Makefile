@@ -21,8 +21,10 @@ build: configure
 demo: build
 	tools/demo $(BUILD)
 
+# Tests run side by side, one OpenMP thread each: two 2-thread processes on 2 cores would spend
+# their time waiting at barriers. Tests that need more threads ask for them (solver.threads).
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) $(CTEST_FLAGS)
+	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS) $(CTEST_FLAGS)
 
 bench: build
 	$(BUILD)/app/glasssim bench

@@ -17,6 +17,6 @@ gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 foreach(scene CoolingCube PullSpike)
   add_test(NAME slow.ThesisScenes.${scene}
            COMMAND glasssim_core_tests --gtest_filter=ThesisScenes.${scene}*)
-  set_tests_properties(slow.ThesisScenes.${scene} PROPERTIES LABELS slow TIMEOUT 180
-                       ENVIRONMENT "GLASSSIM_SLOW_TESTS=1;OMP_NUM_THREADS=2")
+  set_tests_properties(slow.ThesisScenes.${scene} PROPERTIES LABELS slow TIMEOUT 900
+                       ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")
 endforeach()

@@ -1,16 +1,14 @@
-// Golden frames (label `golden`): the scenes of render_test_scene.cpp drawn by Mesa's llvmpipe
-// through EGL surfaceless must match tests/golden/<scene>.png by the metric of frame_compare.h;
-// OSMesa must match EGL by the same metric. On a mismatch the frame and an amplified difference are
-// written to golden-out/ in the working directory. GLASSSIM_UPDATE_GOLDENS=1 (tools/update-goldens)
-// rewrites the goldens and tests/golden/RENDERER.txt instead. No GL context is a failure, never a
-// skip.
+// Golden frames of synthetic states (label `golden`): the scenes of render_test_scene.cpp drawn by
+// Mesa's llvmpipe through EGL surfaceless must match tests/golden/<scene>.png by the metric of
+// frame_compare.h (golden_file.h: updating, comparing, failure images); OSMesa must match EGL by
+// the same metric. The simulated golden scene is golden_scene_test.cpp. No GL context is a failure,
+// never a skip.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "frame_compare.h"
+#include "golden_file.h"
 #include "io/png_file.h"
 #include "render_test_scene.h"
 
@@ -21,50 +19,12 @@ namespace fs = std::filesystem;
 using testing::compare_frames;
 using testing::FrameDiff;
 
-const fs::path kGoldenDir = GLASSSIM_GOLDEN_DIR;
-
-bool updating() {
-  const char* v = std::getenv("GLASSSIM_UPDATE_GOLDENS");
-  return v != nullptr && std::string(v) == "1";
-}
-
-void write_failure(const std::string& name, const Image& image,
-                   const std::vector<std::uint8_t>& ref) {
-  fs::create_directories("golden-out");
-  const std::string frame = "golden-out/" + name + ".png";
-  const std::string diff = "golden-out/" + name + ".diff.png";
-  write_png(frame, image.width, image.height, image.rgba.data());
-  write_png(diff, image.width, image.height, testing::amplified_difference(image.rgba, ref).data());
-  ADD_FAILURE() << name << ": wrote " << fs::absolute(frame) << " and " << fs::absolute(diff);
-}
-
 class GoldenFrames : public ::testing::TestWithParam<testing::Scene> {};
 
 TEST_P(GoldenFrames, MesaEglMatchesTheGolden) {
   const testing::Scene& scene = GetParam();
   FrameRenderer renderer(scene.spec, create_egl_context(EglTarget::kMesaSurfaceless));
-  const Image image = testing::render_scene(renderer, scene);
-  const fs::path golden = kGoldenDir / (scene.name + ".png");
-  if (updating()) {
-    write_png(golden.string(), image.width, image.height, image.rgba.data());
-    std::ofstream(kGoldenDir / "RENDERER.txt")
-        << renderer.gl_renderer() << " (" << renderer.gl_provider() << ")\n";
-    return;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run tools/update-goldens";
-  const PngImage ref = read_png(golden.string());
-  ASSERT_EQ(ref.width, image.width);
-  ASSERT_EQ(ref.height, image.height);
-  const FrameDiff d = compare_frames(image.rgba, ref.rgba);
-  std::ifstream recorded_file(kGoldenDir / "RENDERER.txt");
-  std::string recorded;
-  std::getline(recorded_file, recorded);
-  RecordProperty("gl_renderer", renderer.gl_renderer());
-  if (!d.matches()) {
-    ADD_FAILURE() << scene.name << ": " << d.describe() << "; goldens from " << recorded
-                  << ", this run " << renderer.gl_renderer();
-    write_failure(scene.name, image, ref.rgba);
-  }
+  testing::check_golden(scene.name, scene.name, testing::render_scene(renderer, scene), renderer);
 }
 
 TEST_P(GoldenFrames, OsmesaMatchesEgl) {
@@ -84,7 +44,7 @@ TEST_P(GoldenFrames, OsmesaMatchesEgl) {
   const FrameDiff d = compare_frames(osmesa.rgba, egl.rgba);
   if (!d.matches()) {
     ADD_FAILURE() << scene.name << " osmesa vs egl: " << d.describe();
-    write_failure(scene.name + ".osmesa", osmesa, egl.rgba);
+    testing::write_failure(scene.name + ".osmesa", osmesa, egl.rgba);
   }
 }
 
@@ -92,7 +52,7 @@ TEST_P(GoldenFrames, OsmesaMatchesEgl) {
 // fails against the golden, while EGL vs OSMesa on Mesa are equal (OsmesaMatchesEgl).
 TEST(GoldenMetric, CatchesASlightlyChangedLook) {
   testing::Scene scene = testing::golden_scenes()[2];
-  const fs::path golden = kGoldenDir / (scene.name + ".png");
+  const fs::path golden = testing::golden_dir() / (scene.name + ".png");
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing: run tools/update-goldens";
   scene.spec.iso = 0.6;
   FrameRenderer renderer(scene.spec, create_egl_context(EglTarget::kMesaSurfaceless));
