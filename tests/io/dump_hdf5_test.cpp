@@ -13,31 +13,13 @@
 #include <random>
 
 #include "core/error.h"
+#include "tests/io/scratch_dir.h"
 #include "io/dump_hdf5.h"
 
 namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory for one test, removed when the test ends.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::path(testing::TempDir()) /
-              ("glasssim-dump-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() { fs::remove_all(path_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  operator const fs::path&() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 template <typename T>
 std::vector<T> values(int n, unsigned seed) {
@@ -127,7 +109,7 @@ std::string error_of(F&& f) {
 }
 
 TEST(DumpHdf5, RoundTripIsBitExactInFloatAndDouble) {
-  const Scratch dir("roundtrip");
+  const Scratch dir("dump-roundtrip");
   for (const Precision precision : {Precision::kFloat, Precision::kDouble}) {
     const std::string path = (dir / (precision == Precision::kFloat ? "f.h5" : "d.h5")).string();
     const std::vector<Snapshot> written = {make_snapshot(precision, 97, 0),
@@ -149,7 +131,7 @@ TEST(DumpHdf5, RoundTripIsBitExactInFloatAndDouble) {
 }
 
 TEST(DumpHdf5, EmptySnapshotRoundTrips) {
-  const Scratch dir("empty");
+  const Scratch dir("dump-empty");
   const std::string path = (dir / "e.h5").string();
   Snapshot s = make_snapshot(Precision::kFloat, 0, 3);
   s.tool_state.clear();
@@ -158,7 +140,7 @@ TEST(DumpHdf5, EmptySnapshotRoundTrips) {
 }
 
 TEST(DumpHdf5, AppendContinuesFrameNumbering) {
-  const Scratch dir("append");
+  const Scratch dir("dump-append");
   const std::string path = (dir / "run.h5").string();
   {
     DumpWriter writer(path, "name: a\n", "0.1.0");
@@ -188,7 +170,7 @@ TEST(DumpHdf5, AppendContinuesFrameNumbering) {
 }
 
 TEST(DumpHdf5, NewDumpReplacesAnOlderOneAndLeavesNoTemporary) {
-  const Scratch dir("replace");
+  const Scratch dir("dump-replace");
   const std::string path = (dir / "run.h5").string();
   DumpWriter(path, "name: old\n", "0.0.9").write_frame(make_snapshot(Precision::kFloat, 5, 0));
   DumpWriter writer(path, "name: new\n", "0.1.0");
@@ -223,7 +205,7 @@ void run_killed_child(F&& body) {
 }
 
 TEST(DumpHdf5, KilledRunKeepsEveryCompletedFrame) {
-  const Scratch dir("killed");
+  const Scratch dir("dump-killed");
   const std::string path = (dir / "run.h5").string();
   run_killed_child([&] {
     DumpWriter* writer = new DumpWriter(path, "name: k\n", "0.1.0");  // never destroyed: no close
@@ -241,7 +223,7 @@ TEST(DumpHdf5, KilledRunKeepsEveryCompletedFrame) {
 }
 
 TEST(DumpHdf5, FrameCutOffMidWriteIsNotCounted) {
-  const Scratch dir("partial");
+  const Scratch dir("dump-partial");
   const std::string path = (dir / "run.h5").string();
   run_killed_child([&] {
     DumpWriter writer(path, "name: p\n", "0.1.0");
@@ -273,7 +255,7 @@ TEST(DumpHdf5, FrameCutOffMidWriteIsNotCounted) {
 }
 
 TEST(DumpHdf5, CopyTakenBetweenFramesIsAValidDump) {
-  const Scratch dir("copy");
+  const Scratch dir("dump-copy");
   const std::string path = (dir / "run.h5").string();
   const std::string copy = (dir / "copy.h5").string();
   DumpWriter writer(path, "name: c\n", "0.1.0");
@@ -286,7 +268,7 @@ TEST(DumpHdf5, CopyTakenBetweenFramesIsAValidDump) {
 }
 
 TEST(DumpHdf5, FilesThatAreNotDumpsAreInputErrorsNamingTheFile) {
-  const Scratch dir("bad");
+  const Scratch dir("dump-bad");
   const std::string missing = (dir / "missing.h5").string();
   EXPECT_EQ(error_of<InputError>([&] { read_dump_info(missing); }),
             "cannot read dump '" + missing + "': No such file or directory");
@@ -314,7 +296,7 @@ TEST(DumpHdf5, FilesThatAreNotDumpsAreInputErrorsNamingTheFile) {
 }
 
 TEST(DumpHdf5, UnwritableDirectoryIsRunError) {
-  const Scratch dir("unwritable");
+  const Scratch dir("dump-unwritable");
   std::ofstream(dir / "file") << "a regular file\n";
   const std::string sub = (dir / "file" / "sub").string();
   EXPECT_EQ(error_of<RunError>([&] { DumpWriter(sub + "/run.h5", "", "0.1.0"); }),
@@ -322,7 +304,7 @@ TEST(DumpHdf5, UnwritableDirectoryIsRunError) {
 }
 
 TEST(DumpHdf5, InconsistentSnapshotIsRunErrorAndFrameIsNotCounted) {
-  const Scratch dir("inconsistent");
+  const Scratch dir("dump-inconsistent");
   const std::string path = (dir / "run.h5").string();
   DumpWriter writer(path, "", "0.1.0");
   Snapshot s = make_snapshot(Precision::kFloat, 10, 0);

@@ -11,31 +11,13 @@
 #include <sstream>
 
 #include "io/dump_hdf5.h"
+#include "tests/io/scratch_dir.h"
 #include "io/xdmf.h"
 
 namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory for one test, removed when the test ends.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::path(testing::TempDir()) /
-              ("glasssim-xdmf-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() { fs::remove_all(path_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  operator const fs::path&() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 struct Element {
   std::string name;
@@ -156,7 +138,7 @@ TEST(DumpXdmf, SidecarPathReplacesTheExtension) {
 }
 
 TEST(DumpXdmf, ReferencesEveryFrameWithCountsAndAttributes) {
-  const Scratch dir("frames");
+  const Scratch dir("xdmf-frames");
   const std::string path = (dir / "run.h5").string();
   const std::vector<std::pair<int, double>> frames = {{8, 0.0}, {8, 0.125}, {5, 0.25}};
   DumpWriter writer(path, "", "0.1.0");
@@ -215,7 +197,7 @@ TEST(DumpXdmf, ReferencesEveryFrameWithCountsAndAttributes) {
 }
 
 TEST(DumpXdmf, AppendKeepsTheEarlierFramesInTheSidecar) {
-  const Scratch dir("append");
+  const Scratch dir("xdmf-append");
   const std::string path = (dir / "run.h5").string();
   DumpWriter(path, "", "0.1.0").write_frame(snapshot(4, 0.0));
   DumpWriter::append(path).write_frame(snapshot(4, 1.0));

@@ -11,31 +11,13 @@
 #include <random>
 
 #include "core/error.h"
+#include "tests/io/scratch_dir.h"
 #include "io/png_file.h"
 
 namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory for one test, removed when the test ends.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::path(testing::TempDir()) /
-              ("glasssim-png-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() { fs::remove_all(path_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  operator const fs::path&() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 template <typename Error, typename F>
 std::string error_of(F&& f) {
@@ -84,7 +66,7 @@ bool write_raw_png(const std::string& path, const Source& source, int width,
 }
 
 TEST(PngFile, RgbaRoundTripIsExactAndLeavesNoTemporary) {
-  const Scratch dir("roundtrip");
+  const Scratch dir("png-roundtrip");
   const int width = 37, height = 23;
   std::vector<std::uint8_t> rgba(width * height * 4);
   std::mt19937 rng(5);
@@ -99,7 +81,7 @@ TEST(PngFile, RgbaRoundTripIsExactAndLeavesNoTemporary) {
 }
 
 TEST(PngFile, ReadsGrayPaletteAndSixteenBitAsEightBitRgba) {
-  const Scratch dir("convert");
+  const Scratch dir("png-convert");
   const std::string path = (dir / "in.png").string();
   std::vector<std::vector<png_byte>> gray = {{0, 128, 255}};
   ASSERT_TRUE(write_raw_png(path, {PNG_COLOR_TYPE_GRAY, 8, {}, {}}, 3, gray));
@@ -139,7 +121,7 @@ TEST(PngFile, ReadsGrayPaletteAndSixteenBitAsEightBitRgba) {
 }
 
 TEST(PngFile, ReadErrorsNameTheFileAndReason) {
-  const Scratch dir("errors");
+  const Scratch dir("png-errors");
   const std::string missing = (dir / "missing.png").string();
   EXPECT_EQ(error_of<InputError>([&] { read_png(missing); }),
             "cannot read PNG '" + missing + "': No such file or directory");
@@ -162,7 +144,7 @@ TEST(PngFile, ReadErrorsNameTheFileAndReason) {
 }
 
 TEST(PngFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
-  const Scratch dir("failed");
+  const Scratch dir("png-failed");
   const std::string path = (dir / "frame.png").string();
   const std::vector<std::uint8_t> old = {1, 2, 3, 4};
   write_png(path, 1, 1, old.data());
@@ -173,7 +155,7 @@ TEST(PngFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
 }
 
 TEST(PngFile, UnwritableDirectoryIsRunError) {
-  const Scratch dir("unwritable");
+  const Scratch dir("png-unwritable");
   std::ofstream(dir / "file") << "a regular file\n";
   const std::string sub = (dir / "file" / "sub").string();
   const std::vector<std::uint8_t> pixel = {0, 0, 0, 255};

@@ -8,31 +8,13 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "tests/io/scratch_dir.h"
 #include "io/run_report.h"
 
 namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh directory for one test, removed when the test ends.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : path_(fs::path(testing::TempDir()) /
-              ("glasssim-report-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~Scratch() { fs::remove_all(path_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  operator const fs::path&() const { return path_; }
-  fs::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  fs::path path_;
-};
 
 RunReport sample_report() {
   RunReport r;
@@ -130,7 +112,7 @@ TEST(ReportRun, NumbersRoundTripExactly) {
 }
 
 TEST(ReportRun, WritesAtomicallyOverAnOlderReport) {
-  const Scratch dir("write");
+  const Scratch dir("report-write");
   const std::string path = (dir / "report.json").string();
   std::ofstream(path) << "old";
   write_run_report(path, sample_report());
@@ -142,7 +124,7 @@ TEST(ReportRun, WritesAtomicallyOverAnOlderReport) {
 }
 
 TEST(ReportRun, UnwritableDirectoryIsRunError) {
-  const Scratch dir("unwritable");
+  const Scratch dir("report-unwritable");
   std::ofstream(dir / "file") << "a regular file\n";
   const std::string sub = (dir / "file" / "sub").string();
   try {
