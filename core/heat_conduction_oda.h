@@ -12,6 +12,12 @@
 
 namespace gs {
 
+// Pair term of (2.18) for neighbour j of a particle at temperature ti, w = W_poly6(r_ij).
+template <typename Real>
+GS_HD GS_INLINE Real heat_conduction_pair(const ParticleView<Real>& p, Real ti, int j, Real w) {
+  return (p.temperature[j] - ti) * w;
+}
+
 // (2.18) Temperature change of particle i over one step [degC].
 template <typename Real>
 GS_HD GS_INLINE Real heat_conduction_oda(const NeighborView<Real>& nb, const ParticleView<Real>& p,
@@ -19,7 +25,7 @@ GS_HD GS_INLINE Real heat_conduction_oda(const NeighborView<Real>& nb, const Par
   const Real ti = p.temperature[i];
   Real sum = 0;
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += (p.temperature[j] - ti) * poly6(sp.kernel, r2);
+    sum += heat_conduction_pair(p, ti, j, poly6(sp.kernel, r2));
   });
   return sp.conduction * sum;
 }

@@ -14,15 +14,55 @@
 
 namespace gs {
 
+// Pair term of (2.21) for neighbour j, w = W_poly6(r_ij), before the factor m.
+template <typename Real>
+GS_HD GS_INLINE Real color_field_pair(const ParticleView<Real>& p, int j, Real w) {
+  return w / p.density[j];
+}
+
 // (2.21) C_i = sum_j m / rho_j W_poly6(r_ij).
 template <typename Real>
 GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
                                  const StepParams<Real>& sp, int i) {
   Real sum = 0;
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += poly6(sp.kernel, r2) / p.density[j];
+    sum += color_field_pair(p, j, poly6(sp.kernel, r2));
   });
   return sp.mass * sum;
+}
+
+// Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m.
+template <typename Real>
+struct ColorSums {
+  Vec3<Real> n;  // [1/m] sum_j (C_j - C_i) / rho_j grad W_poly6
+  Real lap = 0;  // [1/m^2] sum_j (C_j - C_i) / rho_j lap W_poly6
+};
+
+// Adds neighbour j at (dx, dy, dz) = r_i - r_j, r2 = |r_i - r_j|^2 of a particle with colour ci.
+template <typename Real>
+GS_HD GS_INLINE void color_sums_add(ColorSums<Real>& s, const ParticleView<Real>& p,
+                                    const StepParams<Real>& sp, Real ci, int j, Real dx, Real dy,
+                                    Real dz, Real r2) {
+  const Real w = (p.color[j] - ci) / p.density[j];
+  const Real gf = w * poly6_grad_factor(sp.kernel, r2);
+  s.n.x += gf * dx;
+  s.n.y += gf * dy;
+  s.n.z += gf * dz;
+  s.lap += w * poly6_laplacian(sp.kernel, r2);
+}
+
+// (2.24, 2.25) the acceleration f / rho_i of a surface particle from its sums.
+template <typename Real>
+GS_HD GS_INLINE Vec3<Real> surface_tension_from_sums(const ColorSums<Real>& s,
+                                                     const StepParams<Real>& sp, Real rho_i) {
+  Vec3<Real> n = s.n;
+  Real lap = s.lap;
+  n *= sp.mass;
+  lap *= sp.mass;
+  const Real len = length(n);
+  // Below 1e-3 / h the normal is rounding noise, not an interface.
+  if (!(len * sp.kernel.h > Real(1e-3))) return {};
+  return n * (-sp.sigma * lap / (len * rho_i));
 }
 
 // (2.22-2.25) on surface particles: n = grad C, k = -lap C / |n|, f = sigma k n; returns f / rho_i.
@@ -32,22 +72,11 @@ GS_HD GS_INLINE Vec3<Real> surface_tension_acceleration(const NeighborView<Real>
                                                         const StepParams<Real>& sp, int i) {
   if (!is_surface_particle(sp, p.density[i])) return {};
   const Real ci = p.color[i];
-  Vec3<Real> n;
-  Real lap = 0;
+  ColorSums<Real> s;
   for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    const Real w = (p.color[j] - ci) / p.density[j];
-    const Real gf = w * poly6_grad_factor(sp.kernel, r2);
-    n.x += gf * dx;
-    n.y += gf * dy;
-    n.z += gf * dz;
-    lap += w * poly6_laplacian(sp.kernel, r2);
+    color_sums_add(s, p, sp, ci, j, dx, dy, dz, r2);
   });
-  n *= sp.mass;
-  lap *= sp.mass;
-  const Real len = length(n);
-  // Below 1e-3 / h the normal is rounding noise, not an interface.
-  if (!(len * sp.kernel.h > Real(1e-3))) return {};
-  return n * (-sp.sigma * lap / (len * p.density[i]));
+  return surface_tension_from_sums(s, sp, p.density[i]);
 }
 
 }  // namespace gs
