@@ -1,7 +1,6 @@
 #include "io/falcon/falcon_simulated.h"
 
 #include <algorithm>
-#include <cmath>
 #include <thread>
 
 namespace gs::falcon {
@@ -155,33 +154,34 @@ bool SimulatedFalcon::running() const {
 
 namespace {
 
-// Smooth 0 -> 1 between t0 and t1.
-double ease(double t, double t0, double t1) {
-  const double s = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
-  return s * s * (3 - 2 * s);
+// Linear 0 -> 1 between t0 and t1.
+double ramp(double t, double t0, double t1) {
+  return std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
 }
 
 }  // namespace
 
 SimulatedHand pull_spike_hand() {
-  // Device-frame waypoints for the default mapping (scale 0.25, offset z 0.03 m): device z 0.004
-  // is scene z 0.031, 3.5 mm above the body's top face at 0.0275; -0.014 is 1 mm inside it.
-  constexpr double kRestZ = 0.012, kHeatZ = 0.004, kGripZ = -0.014, kPullZ = 0.036;
-  constexpr double kCircle = 0.008;  // [m] device; a 2 mm circle over the top in the scene
+  // Device-frame heights for the default mapping (scale 0.25, offset z 0.03 m): device z -0.006 is
+  // scene z 0.0285, 1 mm above the body's top face at 0.0275; -0.020 is 0.025, 1 mm inside the top
+  // once the heated gather has sagged 1.5 mm; 0.016 is 0.034, where scenarios/pull-spike.yaml's
+  // pull ends.
+  constexpr double kHeatZ = -0.006, kGripZ = -0.020, kPullZ = 0.016;
+  // [s] The flame heats the spot from the start and dips to the grip point just before the switch:
+  // outside the flame the skin freezes within ~0.03 s, so the tweezers close at once.
+  constexpr double kHeatEnd = 0.30, kDip = 0.02;
+  // [s] 9 mm up in 0.6 s; a faster pull tears the gripped group off before the neck stretches.
+  constexpr double kPullEnd = 0.90;
   SimulatedHand hand;
   hand.position = [=](double t) {
-    constexpr double kTwoPi = 2 * 3.14159265358979323846;
-    const double heat_phase = ease(t, 0.3, 1.2);
-    const double r = kCircle * ease(t, 0.3, 0.45) * (1 - ease(t, 1.05, 1.2));
-    double z = kRestZ + (kHeatZ - kRestZ) * ease(t, 0.0, 0.18);
-    z += (kGripZ - kHeatZ) * ease(t, 1.3, 1.6);
-    z += (kPullZ - kGripZ) * ease(t, 1.7, 2.7);
-    return Vec3d{r * std::cos(kTwoPi * heat_phase), r * std::sin(kTwoPi * heat_phase), z};
+    const double z = kHeatZ + (kGripZ - kHeatZ) * ramp(t, kHeatEnd - kDip, kHeatEnd) +
+                     (kPullZ - kGripZ) * ramp(t, kHeatEnd, kPullEnd);
+    return Vec3d{0, 0, z};
   };
-  hand.buttons = [](double t) {
+  hand.buttons = [=](double t) {
     std::uint8_t b = 0;
-    if ((t >= 0.20 && t < 0.25) || (t >= 1.25 && t < 1.30)) b |= 0x2;  // mode: heat, then pull
-    if (t >= 1.62 && t < 2.75) b |= 0x1;                               // grip
+    if (t < 0.01 || (t >= kHeatEnd && t < kHeatEnd + 0.01)) b |= 0x2;  // mode: heat, then pull
+    if (t >= kHeatEnd) b |= 0x1;                                       // grip to the end
     return b;
   };
   return hand;

@@ -78,6 +78,6 @@ class SimulatedFalcon : public UsbLink {
 // The hand of `--device simulated` and of the sample session: heats a spot on the top of the
 // pull-spike body, then grips it and pulls up (see tools/make-falcon-session).
 SimulatedHand pull_spike_hand();
-inline constexpr double kPullSpikeSessionSeconds = 3.0;  // [s] the hand rests after this
+inline constexpr double kPullSpikeSessionSeconds = 0.8;  // [s] just after the neck splits
 
 }  // namespace gs::falcon

@@ -1,8 +1,8 @@
 # The pull-spike scene driven by a Falcon: replay the sample session with
 #   glasssim replay scenarios/falcon/pull-spike-session.csv --scenario scenarios/falcon/pull-spike-falcon.yaml
 # or drive it live with `glasssim live --scenario scenarios/falcon/pull-spike-falcon.yaml`.
-# The session lasts 3 s: it heats the top of the body in heat mode for about 1 s, switches to pull,
-# grips 1 mm inside the top face and pulls up by 12.5 mm.
+# The session lasts 0.8 s: it heats the top of the body in heat mode for 0.3 s, dips to 1 mm inside
+# the sagged top, switches to pull, grips there and pulls up at 15 mm/s; the neck splits at ~0.66 s.
 base: ../pull-spike.yaml
 name: pull-spike-falcon
 description: "pull-spike driven by a Novint Falcon (recorded session or live device)"
@@ -12,8 +12,10 @@ falcon:
   rotation_deg: [0, 0, 0]      # device x right, y away from the user, z up, as the scene's
   grip_button: 0               # button bit 0: hold to close the tweezers (pull mode)
   mode_button: 1               # button bit 1: each press toggles pull <-> heat
-  tweezers_radius: 1.5e-3      # [m]
+  tweezers_radius: 2.0e-3      # [m] as the scripted tweezers of pull-spike.yaml
   burner_radius: 5.0e-3        # [m]
   burner_temperature: 1500     # [degC]
   force_scale: 1.0             # [-] device newtons per scene newton (with --force-feedback)
   max_force: 4.0               # [N]
+solver:
+  steps: 40000                 # 0.8 s at dt = 2e-5 s: the whole session, just after the split

@@ -15,3 +15,9 @@ if(UMOCKDEV_RUN)
   set_tests_properties(FalconLibusbUmockdev.UnderUmockdevRun PROPERTIES LABELS unit
     FAIL_REGULAR_EXPRESSION "SKIPPED|FAILED")
 endif()
+
+# The sample session replayed through the pull-spike scene must split the glass (minutes on 2 cores).
+add_test(NAME slow.FalconSampleSession.Replay
+         COMMAND glasssim_falcon_tests --gtest_filter=FalconSampleSession.Replay*)
+set_tests_properties(slow.FalconSampleSession.Replay PROPERTIES LABELS slow TIMEOUT 900
+                     ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")

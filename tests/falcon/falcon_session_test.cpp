@@ -2,9 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <numeric>
 #include <sstream>
+#include <vector>
 
+#include "core/thesis_scenes.h"
 #include "io/falcon/falcon_driver.h"
 
 namespace gs::falcon {
@@ -12,6 +19,43 @@ namespace {
 
 const std::string kSessionPath =
     std::string(GS_SOURCE_DIR) + "/scenarios/falcon/pull-spike-session.csv";
+
+bool slow_tests_enabled() {
+  const char* v = std::getenv("GLASSSIM_SLOW_TESTS");
+  return v && std::string(v) == "1";
+}
+
+// Connected pieces of a cloud: particles closer than h are joined (union-find over a sweep in z).
+int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* piece_of) {
+  const int n = static_cast<int>(xyz.size() / 3);
+  std::vector<int> parent(n), by_z(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::iota(by_z.begin(), by_z.end(), 0);
+  std::sort(by_z.begin(), by_z.end(),
+            [&](int a, int b) { return xyz[3 * a + 2] < xyz[3 * b + 2]; });
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (int a = 0; a < n; ++a) {
+    const int i = by_z[a];
+    for (int b = a + 1; b < n && xyz[3 * by_z[b] + 2] - xyz[3 * i + 2] < h; ++b) {
+      const int j = by_z[b];
+      const double dx = xyz[3 * i] - xyz[3 * j], dy = xyz[3 * i + 1] - xyz[3 * j + 1],
+                   dz = xyz[3 * i + 2] - xyz[3 * j + 2];
+      if (dx * dx + dy * dy + dz * dz < h * h) parent[find(i)] = find(j);
+    }
+  }
+  int pieces = 0;
+  std::vector<int> label(n, -1);
+  piece_of->assign(n, -1);
+  for (int i = 0; i < n; ++i) {
+    const int r = find(i);
+    if (label[r] < 0) label[r] = pieces++;
+    (*piece_of)[i] = label[r];
+  }
+  return pieces;
+}
 
 TEST(FalconSampleSession, FileIsWhatTheGeneratorWrites) {
   std::ifstream in(kSessionPath);
@@ -24,10 +68,11 @@ TEST(FalconSampleSession, FileIsWhatTheGeneratorWrites) {
 }
 
 // The scene side of scenarios/pull-spike.yaml: a 16 mm cube centred at z = 0.02 m, top face at
-// z = 0.0275 m; scenarios/falcon/pull-spike-falcon.yaml keeps the default mapping.
+// z = 0.0275 m, sagging ~1.5 mm while heated; scenarios/falcon/pull-spike-falcon.yaml keeps the
+// default mapping.
 TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
   const FalconDriver d(read_falcon_log(kSessionPath), FalconSpec{});
-  constexpr double kTop = 0.0275;
+  constexpr double kTop = 0.0275, kSaggedTop = kTop - 0.0015;
   double heat_start = -1, heat_end = -1, grip_start = -1, grip_end = -1;
   double grip_z = 0, release_z = 0;
   for (double t = 0; t <= d.duration(); t += 1e-3) {
@@ -37,9 +82,10 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
     if (b.heat) {
       if (heat_start < 0) heat_start = t;
       heat_end = t;
-      // The flame stays over the top face, within its heating radius of it.
-      EXPECT_LT(std::hypot(b.position.x, b.position.y), 0.003);
-      EXPECT_GT(b.position.z, kTop);
+      // The flame stays on the axis over the top face, within its heating radius of the face; it
+      // dips no deeper than the grip point just before the switch.
+      EXPECT_LT(std::hypot(b.position.x, b.position.y), 1e-6);
+      EXPECT_GE(b.position.z, kSaggedTop - 1e-3 - 1e-9);
       EXPECT_LT(b.position.z - kTop, b.radius);
     }
     if (w.grip) {
@@ -51,13 +97,57 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
       release_z = w.position.z;
     }
   }
-  EXPECT_GE(heat_start, 0.0);
+  EXPECT_EQ(heat_start, 0.0);
+  EXPECT_GT(heat_end - heat_start, 0.25);  // long enough for the spot to stay fluid into the pull
   EXPECT_GT(grip_start, heat_end);
-  EXPECT_GT(heat_end - heat_start, 0.8);
-  EXPECT_LT(grip_z, kTop);               // closes inside the top layer
-  EXPECT_GT(grip_z, kTop - 0.0015);      // within one grip radius of the surface
-  EXPECT_GT(release_z - grip_z, 0.010);  // pulls a spike more than 10 mm long
-  EXPECT_GT(grip_end, grip_start + 0.9);
+  EXPECT_LT(grip_start - heat_end, 0.01);  // the skin freezes within ~0.03 s outside the flame
+  EXPECT_LT(grip_z, kSaggedTop);           // closes inside the sagged top layer
+  EXPECT_GT(grip_z, kSaggedTop - 0.0015);  // within one grip radius of its surface
+  EXPECT_GT(release_z - grip_z, 0.007);    // pulls up like scenarios/pull-spike.yaml (8 mm)
+  EXPECT_NEAR(grip_end, d.duration(), 1e-3);
+}
+
+// `glasssim replay scenarios/falcon/pull-spike-session.csv --scenario
+// scenarios/falcon/pull-spike-falcon.yaml` through the library: the pull-spike body (the base
+// scene, gs::pull_spike_scene()) driven by the session for the session's length, as
+// pull-spike-falcon.yaml's solver.steps; the neck splits and leaves a spike on the body.
+TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
+  if (!slow_tests_enabled())
+    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (40000 steps, 1.5-8 min)";
+  const Scene sc = pull_spike_scene();
+  FalconSpec spec;
+  spec.tweezers_radius = 2.0e-3;  // [m] as scenarios/falcon/pull-spike-falcon.yaml
+  const FalconDriver d(read_falcon_log(kSessionPath), spec);
+  auto sim = make_simulation(sc.setup);
+  const double dt = sc.setup.solver.dt;
+  const double h = sc.setup.physics.smoothing_length_ratio * sc.setup.body.spacing;
+  const long long steps = std::llround(d.duration() / dt);
+  std::vector<int> piece;
+  for (long long s = 1; s <= steps; ++s) {
+    sim->step(d.at(sim->time() + dt));
+    if (s % 5000 == 0)
+      std::printf("t %.2f s: gripped %d pieces %d\n", sim->time(), sim->stats().gripped,
+                  connected_pieces(sim->snapshot().find("position")->f32, h, &piece));
+  }
+  const Snapshot end = sim->snapshot();
+  const auto& x = end.find("position")->f32;
+  const int pieces = connected_pieces(x, h, &piece);
+  EXPECT_GE(pieces, 2);
+  std::vector<int> size(pieces, 0);
+  for (int p : piece) ++size[p];
+  const int main_piece =
+      static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  // Spike: the main piece's highest point near the pull axis above its top 4-6 mm off the axis.
+  double axis_top = -1e9, shoulder_top = -1e9;
+  for (int i = 0; i < end.count; ++i) {
+    if (piece[i] != main_piece) continue;
+    const double r = std::hypot(x[3 * i], x[3 * i + 1]), z = x[3 * i + 2];
+    if (r < 2e-3) axis_top = std::max(axis_top, z);
+    if (r > 4e-3 && r < 6e-3) shoulder_top = std::max(shoulder_top, z);
+  }
+  std::printf("%d pieces; main piece %d of %d particles; spike %.2f mm above the shoulder\n",
+              pieces, size[main_piece], end.count, (axis_top - shoulder_top) * 1e3);
+  EXPECT_GT(axis_top - shoulder_top, 1.0 * sc.setup.body.spacing);
 }
 
 }  // namespace
