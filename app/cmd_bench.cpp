@@ -57,10 +57,11 @@ void print_json(const std::vector<Row>& rows, const std::string& backend) {
   std::printf("{\"backend\": \"%s\", \"results\": [", backend.c_str());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const BenchResult& r = rows[i].result;
-    std::printf("%s\n  {\"label\": \"%s\", \"particles\": %d, \"steps_per_s\": %.6g, "
-                "\"particle_steps_per_s\": %.6g, \"neighbor_pairs\": %lld, \"pass_seconds\": {",
-                i ? "," : "", rows[i].label.c_str(), r.particles, r.steps_per_s,
-                r.particle_steps_per_s, r.neighbor_pairs);
+    std::printf(
+        "%s\n  {\"label\": \"%s\", \"particles\": %d, \"steps_per_s\": %.6g, "
+        "\"particle_steps_per_s\": %.6g, \"neighbor_pairs\": %lld, \"pass_seconds\": {",
+        i ? "," : "", rows[i].label.c_str(), r.particles, r.steps_per_s, r.particle_steps_per_s,
+        r.neighbor_pairs);
     for (std::size_t k = 0; k < r.pass_seconds.size(); ++k)
       std::printf("%s\"%s\": %.6g", k ? ", " : "", r.pass_seconds[k].first.c_str(),
                   r.pass_seconds[k].second);

@@ -31,7 +31,8 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = cli.add_subcommand("run", "Run a scenario: HDF5 dump, PNG frames, run report");
   run->add_option("scenario", args->scenario, "Scenario YAML file")->required();
-  run->add_option("--out", args->out, "Output directory (default: the scenario's outputs.directory)");
+  run->add_option("--out", args->out,
+                  "Output directory (default: the scenario's outputs.directory)");
   run->add_option("--backend", args->backend, "Simulation backend")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   run->add_option("--gl", args->gl, "GL context for frames")
@@ -65,8 +66,7 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);
       check_setup({s.body, s.material, s.physics, s.solver});
       std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
-                  s.body.particles_per_side * s.body.particles_per_side *
-                      s.body.particles_per_side,
+                  s.body.particles_per_side * s.body.particles_per_side * s.body.particles_per_side,
                   s.solver.steps, s.solver.dt);
       return 0;
     };

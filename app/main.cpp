@@ -12,9 +12,10 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  CLI::App cli{"glasssim: hot glass, heated by a burner and pulled with tweezers, simulated by SPH "
-               "and rendered by volume ray-marching.\n"
-               "Exit codes: 0 success, 1 failure at run time, 2 bad input."};
+  CLI::App cli{
+      "glasssim: hot glass, heated by a burner and pulled with tweezers, simulated by SPH "
+      "and rendered by volume ray-marching.\n"
+      "Exit codes: 0 success, 1 failure at run time, 2 bad input."};
   cli.set_version_flag("--version", std::string("glasssim ") + gs::app::kVersion);
   cli.require_subcommand(1);
   gs::app::Command chosen;

@@ -18,7 +18,9 @@ void copy_as_float(const SnapshotField& field, std::vector<float>& out) {
 FrameMaker::FrameMaker(const Scenario& scenario)
     : scenario_(scenario), renderer_(scenario.render) {}
 
-render::Image FrameMaker::render(const Simulation& sim) { return render(sim.snapshot()); }
+render::Image FrameMaker::render(const Simulation& sim) {
+  return render(sim.snapshot());
+}
 
 render::Image FrameMaker::render(const Snapshot& snapshot) {
   const SnapshotField* position = snapshot.find("position");

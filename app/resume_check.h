@@ -1,5 +1,6 @@
 // A dump resumes only the scenario it was written with: body, material, physics, time step,
-// precision and tool paths must match (solver.steps, backend, threads, outputs and render may differ).
+// precision and tool paths must match (solver.steps, backend, threads, outputs and render may
+// differ).
 #pragma once
 
 #include <string>

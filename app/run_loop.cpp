@@ -21,7 +21,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-SimulationSetup setup_of(const Scenario& s) { return {s.body, s.material, s.physics, s.solver}; }
+SimulationSetup setup_of(const Scenario& s) {
+  return {s.body, s.material, s.physics, s.solver};
+}
 
 // Creates the output directory and proves it writable before any step runs.
 fs::path prepare_output_dir(const std::string& dir) {
@@ -42,8 +44,8 @@ ToolDriver scripted_driver(const Scenario& scenario) {
 
 int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const fs::path out_dir = prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory
-                                                                      : options.out_dir);
+  const fs::path out_dir =
+      prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
   std::unique_ptr<Simulation> sim = make_simulation(setup_of(scenario));
 
   std::optional<DumpWriter> dump;
@@ -120,8 +122,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   }
   progress.done();
 
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
-                          .count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const StepStats stats = sim->stats();
   report.steps = sim->step_index() - first;
   report.total_steps = sim->step_index();

@@ -11,10 +11,10 @@
 namespace gs::app {
 
 struct RunOptions {
-  std::string out_dir;          // overrides outputs.directory when not empty
-  std::string resume_dump;      // continue from the last frame of this dump
-  bool quiet = false;           // no progress lines
-  std::string command_line;     // recorded in the report
+  std::string out_dir;       // overrides outputs.directory when not empty
+  std::string resume_dump;   // continue from the last frame of this dump
+  bool quiet = false;        // no progress lines
+  std::string command_line;  // recorded in the report
 };
 
 // Where a step's tool commands come from: scripted keyframes, a Falcon log, the live device.

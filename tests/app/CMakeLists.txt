@@ -2,6 +2,7 @@
 add_executable(glasssim_app_tests
   cli_test.cpp
   resume_test.cpp
+  shipped_scenes_test.cpp
 )
 target_link_libraries(glasssim_app_tests PRIVATE glasssim_app GTest::gtest_main glasssim_warnings)
 target_compile_definitions(glasssim_app_tests PRIVATE

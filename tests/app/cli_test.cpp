@@ -37,7 +37,8 @@ TEST(Cli, MissingScenarioNamesTheFile) {
 
 TEST(Cli, BadScenarioNamesLineAndColumn) {
   const fs::path dir = scratch_dir("cli-bad");
-  const std::string bad = write_file(dir / "bad.yaml", "body:\n  particles_per_side: 6\n  colour: red\n");
+  const std::string bad =
+      write_file(dir / "bad.yaml", "body:\n  particles_per_side: 6\n  colour: red\n");
   Result r = run_glasssim("run " + bad + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(bad + ":3:3"), std::string::npos) << r.output;

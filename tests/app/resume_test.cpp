@@ -29,12 +29,15 @@ void expect_bit_identical(const Snapshot& a, const Snapshot& b) {
 TEST(Resume, EqualsUninterruptedRunBitForBit) {
   for (const char* precision : {"float", "double"}) {
     const fs::path dir = scratch_dir(std::string("resume-") + precision);
-    const std::string common = " --quiet --backend cpu --set outputs.frame_every=0 --set "
-                               "solver.precision=" + std::string(precision);
-    ASSERT_EQ(run_glasssim("run " + kTiny + common + " --out " + (dir / "whole").string())
-                  .exit_code, 0);
-    ASSERT_EQ(run_glasssim("run " + kTiny + common + " --steps 25 --out " +
-                           (dir / "part").string()).exit_code, 0);
+    const std::string common =
+        " --quiet --backend cpu --set outputs.frame_every=0 --set "
+        "solver.precision=" +
+        std::string(precision);
+    ASSERT_EQ(
+        run_glasssim("run " + kTiny + common + " --out " + (dir / "whole").string()).exit_code, 0);
+    ASSERT_EQ(run_glasssim("run " + kTiny + common + " --steps 25 --out " + (dir / "part").string())
+                  .exit_code,
+              0);
     const std::string part = (dir / "part" / "tiny.h5").string();
     ASSERT_EQ(read_dump_frame(part, -1).step, 25);
     Result resumed = run_glasssim("run " + kTiny + common + " --steps 40 --resume " + part +
