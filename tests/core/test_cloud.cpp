@@ -1,5 +1,7 @@
 #include "test_cloud.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 
@@ -47,6 +49,26 @@ int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* 
     if (piece_of) (*piece_of)[i] = label[r];
   }
   return pieces;
+}
+
+SplitShape measure_split(const std::vector<float>& xyz, double h) {
+  std::vector<int> piece;
+  SplitShape shape;
+  shape.pieces = connected_pieces(xyz, h, &piece);
+  std::vector<int> size(shape.pieces, 0);
+  for (int p : piece) ++size[p];
+  const int main_piece =
+      static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  shape.main_piece_size = size[main_piece];
+  double axis_top = -1e9, shoulder_top = -1e9;
+  for (std::size_t i = 0; i < piece.size(); ++i) {
+    if (piece[i] != main_piece) continue;
+    const double r = std::hypot(xyz[3 * i], xyz[3 * i + 1]), z = xyz[3 * i + 2];
+    if (r < 2e-3) axis_top = std::max(axis_top, z);
+    if (r > 4e-3 && r < 6e-3) shoulder_top = std::max(shoulder_top, z);
+  }
+  shape.spike = axis_top - shoulder_top;
+  return shape;
 }
 
 }  // namespace gs::test

@@ -66,4 +66,14 @@ std::vector<Vec3d> random_cloud(int n, Vec3d lo, Vec3d hi, unsigned seed);
 // Number of connected pieces when particles closer than h are linked (union-find).
 int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* piece_of = nullptr);
 
+// A pulled body after the split: its pieces, the size of the largest, and how far that piece's
+// highest point within 2 mm of the pull axis (x = y = 0) stands above its highest point 4-6 mm off
+// the axis (the gather sags, so its original top is no reference).
+struct SplitShape {
+  int pieces = 0;
+  int main_piece_size = 0;
+  double spike = 0;  // [m]
+};
+SplitShape measure_split(const std::vector<float>& xyz, double h);
+
 }  // namespace gs::test

@@ -110,26 +110,11 @@ TEST(ThesisScenes, PullSpikeSplitsAndLeavesASpike) {
                 test::connected_pieces(sim->snapshot().find("position")->f32, h));
   }
   const Snapshot end = sim->snapshot();
-  const auto& x = end.find("position")->f32;
-  std::vector<int> piece;
-  const int pieces = test::connected_pieces(x, h, &piece);
-  EXPECT_GE(pieces, 2);
-  std::vector<int> size(pieces, 0);
-  for (int p : piece) ++size[p];
-  const int main_piece =
-      static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  // Spike: the main piece's highest point near the pull axis above its top 4-6 mm off the axis
-  // (the gather sags, so its original top is no reference).
-  double axis_top = -1e9, shoulder_top = -1e9;
-  for (int i = 0; i < end.count; ++i) {
-    if (piece[i] != main_piece) continue;
-    const double r = std::hypot(x[3 * i], x[3 * i + 1]), z = x[3 * i + 2];
-    if (r < 2e-3) axis_top = std::max(axis_top, z);
-    if (r > 4e-3 && r < 6e-3) shoulder_top = std::max(shoulder_top, z);
-  }
-  std::printf("main piece %d of %d particles; spike %.2f mm above the shoulder\n", size[main_piece],
-              end.count, (axis_top - shoulder_top) * 1e3);
-  EXPECT_GT(axis_top - shoulder_top, 2.5 * sc.setup.body.spacing);
+  const test::SplitShape shape = test::measure_split(end.find("position")->f32, h);
+  EXPECT_GE(shape.pieces, 2);
+  std::printf("main piece %d of %d particles; spike %.2f mm above the shoulder\n",
+              shape.main_piece_size, end.count, shape.spike * 1e3);
+  EXPECT_GT(shape.spike, 2.5 * sc.setup.body.spacing);
 }
 
 }  // namespace

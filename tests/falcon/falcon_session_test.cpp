@@ -1,4 +1,5 @@
 #include "io/falcon/falcon_session.h"
+#include "tests/core/test_cloud.h"
 
 #include <gtest/gtest.h>
 
@@ -23,38 +24,6 @@ const std::string kSessionPath =
 bool slow_tests_enabled() {
   const char* v = std::getenv("GLASSSIM_SLOW_TESTS");
   return v && std::string(v) == "1";
-}
-
-// Connected pieces of a cloud: particles closer than h are joined (union-find over a sweep in z).
-int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* piece_of) {
-  const int n = static_cast<int>(xyz.size() / 3);
-  std::vector<int> parent(n), by_z(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::iota(by_z.begin(), by_z.end(), 0);
-  std::sort(by_z.begin(), by_z.end(),
-            [&](int a, int b) { return xyz[3 * a + 2] < xyz[3 * b + 2]; });
-  auto find = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (int a = 0; a < n; ++a) {
-    const int i = by_z[a];
-    for (int b = a + 1; b < n && xyz[3 * by_z[b] + 2] - xyz[3 * i + 2] < h; ++b) {
-      const int j = by_z[b];
-      const double dx = xyz[3 * i] - xyz[3 * j], dy = xyz[3 * i + 1] - xyz[3 * j + 1],
-                   dz = xyz[3 * i + 2] - xyz[3 * j + 2];
-      if (dx * dx + dy * dy + dz * dz < h * h) parent[find(i)] = find(j);
-    }
-  }
-  int pieces = 0;
-  std::vector<int> label(n, -1);
-  piece_of->assign(n, -1);
-  for (int i = 0; i < n; ++i) {
-    const int r = find(i);
-    if (label[r] < 0) label[r] = pieces++;
-    (*piece_of)[i] = label[r];
-  }
-  return pieces;
 }
 
 TEST(FalconSampleSession, FileIsWhatTheGeneratorWrites) {
@@ -127,27 +96,14 @@ TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
     sim->step(d.at(sim->time() + dt));
     if (s % 5000 == 0)
       std::printf("t %.2f s: gripped %d pieces %d\n", sim->time(), sim->stats().gripped,
-                  connected_pieces(sim->snapshot().find("position")->f32, h, &piece));
+                  test::connected_pieces(sim->snapshot().find("position")->f32, h, &piece));
   }
   const Snapshot end = sim->snapshot();
-  const auto& x = end.find("position")->f32;
-  const int pieces = connected_pieces(x, h, &piece);
-  EXPECT_GE(pieces, 2);
-  std::vector<int> size(pieces, 0);
-  for (int p : piece) ++size[p];
-  const int main_piece =
-      static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-  // Spike: the main piece's highest point near the pull axis above its top 4-6 mm off the axis.
-  double axis_top = -1e9, shoulder_top = -1e9;
-  for (int i = 0; i < end.count; ++i) {
-    if (piece[i] != main_piece) continue;
-    const double r = std::hypot(x[3 * i], x[3 * i + 1]), z = x[3 * i + 2];
-    if (r < 2e-3) axis_top = std::max(axis_top, z);
-    if (r > 4e-3 && r < 6e-3) shoulder_top = std::max(shoulder_top, z);
-  }
+  const test::SplitShape shape = test::measure_split(end.find("position")->f32, h);
+  EXPECT_GE(shape.pieces, 2);
   std::printf("%d pieces; main piece %d of %d particles; spike %.2f mm above the shoulder\n",
-              pieces, size[main_piece], end.count, (axis_top - shoulder_top) * 1e3);
-  EXPECT_GT(axis_top - shoulder_top, 1.0 * sc.setup.body.spacing);
+              shape.pieces, shape.main_piece_size, end.count, shape.spike * 1e3);
+  EXPECT_GT(shape.spike, 1.0 * sc.setup.body.spacing);
 }
 
 }  // namespace
