@@ -6,6 +6,7 @@
 #include "app/commands.h"
 #include "app/run_loop.h"
 #include "core/error.h"
+#include "io/falcon/falcon_driver.h"
 #include "io/falcon/falcon_firmware.h"
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_live.h"
@@ -23,7 +24,8 @@ struct LiveArgs {
 };
 
 // Brings the device up (firmware, homing) and returns the driver; the session ends with the
-// driver (its closures own it). The run stops early when the device goes away.
+// driver (its closures own it); the scenario's heat passes burn as bench torches. The run stops
+// early when the device goes away.
 ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args) {
   std::unique_ptr<falcon::UsbLink> link;
   falcon::LiveOptions options;
@@ -47,7 +49,9 @@ ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args) {
   std::fprintf(stderr, "live: %s homed, I/O loop running%s\n", session->device_name().c_str(),
                args.record.empty() ? "" : (", recording to " + args.record).c_str());
   ToolDriver driver;
-  driver.commands = [session](double) { return session->latest(); };
+  driver.commands = [session, &scenario](double t) {
+    return falcon::with_bench_torches(session->latest(), scenario.heat_passes, t);
+  };
   if (args.force_feedback)
     driver.after_step = [session](const StepStats& s) {
       session->set_grip_reaction(s.grip_reaction);

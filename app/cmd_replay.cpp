@@ -9,12 +9,14 @@
 namespace gs::app {
 
 // The whole log is read and validated before anything runs; its samples map through the
-// scenario's falcon block. The scenario's own tools and heat passes are not used.
+// scenario's falcon block. The scenario's heat passes burn as bench torches; its tools are unused.
 ToolDriver replay_driver(const Scenario& scenario, const std::string& log_path) {
   auto replay = std::make_shared<const falcon::FalconDriver>(falcon::read_falcon_log(log_path),
                                                              scenario.falcon);
   ToolDriver driver;
-  driver.commands = [replay](double t) { return replay->at(t); };
+  driver.commands = [replay, &scenario](double t) {
+    return falcon::with_bench_torches(replay->at(t), scenario.heat_passes, t);
+  };
   return driver;
 }
 

@@ -82,4 +82,11 @@ ToolCommands FalconDriver::at(double t) const {
   return commands_for(mapping_, a.position + (b.position - a.position) * w, a.buttons, a.mode);
 }
 
+ToolCommands with_bench_torches(ToolCommands commands, const std::vector<HeatPass>& heat_passes,
+                                double t) {
+  for (const BurnerCommand& burner : evaluate_tool_paths({}, heat_passes, t).burners)
+    commands.burners.push_back(burner);
+  return commands;
+}
+
 }  // namespace gs::falcon

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/tool_command.h"
+#include "core/tool_path.h"
 #include "io/falcon/falcon_kinematics_stamper1997.h"
 #include "io/falcon/falcon_log.h"
 #include "io/scenario.h"
@@ -22,6 +23,12 @@ struct SceneMapping {
 // is held in pull mode, the burner heats in heat mode.
 ToolCommands commands_for(const SceneMapping& mapping, const Vec3d& device_position,
                           std::uint8_t buttons, FalconMode mode);
+
+// The Falcon's commands with the scene's own heat passes added: lampworkers hold the glass in a
+// torch fixed on the bench, so a scenario's heat passes burn while the device drives its tools
+// (the scenario's scripted tweezers are not used).
+ToolCommands with_bench_torches(ToolCommands commands, const std::vector<HeatPass>& heat_passes,
+                                double t);
 
 // Pull/heat mode from the mode button: each press (not release) flips it; sessions start in pull.
 class ModeToggle {

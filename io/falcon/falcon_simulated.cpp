@@ -162,16 +162,17 @@ double ramp(double t, double t0, double t1) {
 }  // namespace
 
 SimulatedHand pull_spike_hand() {
-  // Device-frame heights for the default mapping (scale 0.25, offset z 0.03 m): device z -0.006 is
-  // scene z 0.0285, 1 mm above the body's top face at 0.0275; -0.020 is 0.025, 1 mm inside the top
-  // once the heated gather has sagged 1.5 mm; 0.016 is 0.034, where scenarios/pull-spike.yaml's
-  // pull ends.
-  constexpr double kHeatZ = -0.006, kGripZ = -0.020, kPullZ = 0.016;
-  // [s] The flame heats the spot from the start and dips to the grip point just before the switch:
-  // outside the flame the skin freezes within ~0.03 s, so the tweezers close at once.
-  constexpr double kHeatEnd = 0.30, kDip = 0.02;
-  // [s] 9 mm up in 0.6 s; a faster pull tears the gripped group off before the neck stretches.
-  constexpr double kPullEnd = 0.90;
+  // The timeline of scenarios/pull-spike.yaml, by hand. Device-frame heights for the default
+  // mapping (scale 0.25, offset z 0.03 m): device z -0.006 is scene z 0.0285, the flame 1 mm above
+  // the body's top face at 0.0275; -0.016 is 0.026, where the scripted tweezers grip; 0.016 is
+  // 0.034, where its pull ends.
+  constexpr double kHeatZ = -0.006, kGripZ = -0.016, kPullZ = 0.016;
+  // [s] The hand's flame heats the spot, then dips to the grip point just before the switch; the
+  // scene's bench torch keeps the neck hot into the pull (scenarios/falcon/pull-spike-falcon.yaml).
+  constexpr double kHeatEnd = 0.20, kDip = 0.02;
+  // [s] 8 mm up in 0.6 s, as the scripted pull; a faster one tears the gripped group off before
+  // the neck stretches.
+  constexpr double kPullEnd = 0.80;
   SimulatedHand hand;
   hand.position = [=](double t) {
     const double z = kHeatZ + (kGripZ - kHeatZ) * ramp(t, kHeatEnd - kDip, kHeatEnd) +

@@ -1,8 +1,11 @@
 # The pull-spike scene driven by a Falcon: replay the sample session with
 #   glasssim replay scenarios/falcon/pull-spike-session.csv --scenario scenarios/falcon/pull-spike-falcon.yaml
 # or drive it live with `glasssim live --scenario scenarios/falcon/pull-spike-falcon.yaml`.
-# The session lasts 0.8 s: it heats the top of the body in heat mode for 0.3 s, dips to 1 mm inside
-# the sagged top, switches to pull, grips there and pulls up at 15 mm/s; the neck splits at ~0.66 s.
+# The session lasts 0.8 s and follows pull-spike.yaml's timeline by hand: it heats the top of the
+# body in heat mode for 0.2 s, dips to the scripted grip point 1.5 mm inside the top, switches to
+# pull, grips there and pulls up 8 mm in 0.6 s. A torch fixed on the bench (the heat pass below: a
+# scenario's heat passes burn during replay and live) keeps the neck hot for the first 0.3 s of the
+# pull, as the flame of pull-spike.yaml does; the neck then splits.
 base: ../pull-spike.yaml
 name: pull-spike-falcon
 description: "pull-spike driven by a Novint Falcon (recorded session or live device)"
@@ -17,5 +20,8 @@ falcon:
   burner_temperature: 1500     # [degC]
   force_scale: 1.0             # [-] device newtons per scene newton (with --force-feedback)
   max_force: 4.0               # [N]
+heat_passes:                   # the bench torch, on the spot from the grip until 0.5 s
+  - {from: [0, 0, 0.0285], to: [0, 0, 0.0285], start: 0.2, duration: 0.3, radius: 5.0e-3,
+     temperature: 1500}
 solver:
-  steps: 40000                 # 0.8 s at dt = 2e-5 s: the whole session, just after the split
+  steps: 35000                 # 0.7 s at dt = 2e-5 s: just after the split (the log goes on to 0.8 s)

@@ -14,12 +14,15 @@
 
 #include "core/thesis_scenes.h"
 #include "io/falcon/falcon_driver.h"
+#include "io/scenario_yaml.h"
 
 namespace gs::falcon {
 namespace {
 
 const std::string kSessionPath =
     std::string(GS_SOURCE_DIR) + "/scenarios/falcon/pull-spike-session.csv";
+const std::string kScenePath =
+    std::string(GS_SOURCE_DIR) + "/scenarios/falcon/pull-spike-falcon.yaml";
 
 bool slow_tests_enabled() {
   const char* v = std::getenv("GLASSSIM_SLOW_TESTS");
@@ -37,11 +40,11 @@ TEST(FalconSampleSession, FileIsWhatTheGeneratorWrites) {
 }
 
 // The scene side of scenarios/pull-spike.yaml: a 16 mm cube centred at z = 0.02 m, top face at
-// z = 0.0275 m, sagging ~1.5 mm while heated; scenarios/falcon/pull-spike-falcon.yaml keeps the
-// default mapping.
+// z = 0.0275 m, its tweezers gripping at z = 0.026 m from 0.2 s and pulling 8 mm up by 0.8 s;
+// scenarios/falcon/pull-spike-falcon.yaml keeps the default mapping.
 TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
   const FalconDriver d(read_falcon_log(kSessionPath), FalconSpec{});
-  constexpr double kTop = 0.0275, kSaggedTop = kTop - 0.0015;
+  constexpr double kTop = 0.0275, kGripZ = 0.026;
   double heat_start = -1, heat_end = -1, grip_start = -1, grip_end = -1;
   double grip_z = 0, release_z = 0;
   for (double t = 0; t <= d.duration(); t += 1e-3) {
@@ -54,7 +57,7 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
       // The flame stays on the axis over the top face, within its heating radius of the face; it
       // dips no deeper than the grip point just before the switch.
       EXPECT_LT(std::hypot(b.position.x, b.position.y), 1e-6);
-      EXPECT_GE(b.position.z, kSaggedTop - 1e-3 - 1e-9);
+      EXPECT_GE(b.position.z, kGripZ - 1e-9);
       EXPECT_LT(b.position.z - kTop, b.radius);
     }
     if (w.grip) {
@@ -67,34 +70,32 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
     }
   }
   EXPECT_EQ(heat_start, 0.0);
-  EXPECT_GT(heat_end - heat_start, 0.25);  // long enough for the spot to stay fluid into the pull
+  EXPECT_NEAR(heat_end, 0.2, 0.005);  // then the bench torch takes over
   EXPECT_GT(grip_start, heat_end);
-  EXPECT_LT(grip_start - heat_end, 0.01);  // the skin freezes within ~0.03 s outside the flame
-  EXPECT_LT(grip_z, kSaggedTop);           // closes inside the sagged top layer
-  EXPECT_GT(grip_z, kSaggedTop - 0.0015);  // within one grip radius of its surface
-  EXPECT_GT(release_z - grip_z, 0.007);    // pulls up like scenarios/pull-spike.yaml (8 mm)
+  EXPECT_LT(grip_start - heat_end, 0.01);  // the skin freezes within ~0.03 s outside a flame
+  EXPECT_NEAR(grip_z, kGripZ, 1e-6);       // where the scripted tweezers grip
+  EXPECT_GT(release_z - grip_z, 0.0075);   // pulls up like scenarios/pull-spike.yaml (8 mm)
   EXPECT_NEAR(grip_end, d.duration(), 1e-3);
 }
 
 // `glasssim replay scenarios/falcon/pull-spike-session.csv --scenario
-// scenarios/falcon/pull-spike-falcon.yaml` through the library: the pull-spike body (the base
-// scene, gs::pull_spike_scene()) driven by the session for the session's length, as
-// pull-spike-falcon.yaml's solver.steps; the neck splits and leaves a spike on the body.
+// scenarios/falcon/pull-spike-falcon.yaml` through the library: that scenario (the pull-spike body
+// and its bench torch) driven by the session for its solver.steps, as app/cmd_replay.cpp drives it;
+// the neck splits and leaves a spike on the body, as long as the scripted scene's (2.5 spacings,
+// tests/core ThesisScenes.PullSpike).
 TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
   if (!slow_tests_enabled())
     GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (40000 steps, 1.5-8 min)";
-  const Scene sc = pull_spike_scene();
-  FalconSpec spec;
-  spec.tweezers_radius = 2.0e-3;  // [m] as scenarios/falcon/pull-spike-falcon.yaml
-  const FalconDriver d(read_falcon_log(kSessionPath), spec);
-  auto sim = make_simulation(sc.setup);
-  const double dt = sc.setup.solver.dt;
-  const double h = sc.setup.physics.smoothing_length_ratio * sc.setup.body.spacing;
-  const long long steps = std::llround(d.duration() / dt);
+  const Scenario scene = load_scenario(kScenePath);
+  const FalconDriver d(read_falcon_log(kSessionPath), scene.falcon);
+  auto sim = make_simulation({scene.body, scene.material, scene.physics, scene.solver});
+  const double dt = scene.solver.dt;
+  const double h = scene.physics.smoothing_length_ratio * scene.body.spacing;
   std::vector<int> piece;
-  for (long long s = 1; s <= steps; ++s) {
-    sim->step(d.at(sim->time() + dt));
-    if (s % 5000 == 0)
+  while (sim->step_index() < scene.solver.steps) {
+    const double t = sim->time() + dt;
+    sim->step(with_bench_torches(d.at(t), scene.heat_passes, t));
+    if (sim->step_index() % 5000 == 0)
       std::printf("t %.2f s: gripped %d pieces %d\n", sim->time(), sim->stats().gripped,
                   test::connected_pieces(sim->snapshot().find("position")->f32, h, &piece));
   }
@@ -103,7 +104,7 @@ TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
   EXPECT_GE(shape.pieces, 2);
   std::printf("%d pieces; main piece %d of %d particles; spike %.2f mm above the shoulder\n",
               shape.pieces, shape.main_piece_size, end.count, shape.spike * 1e3);
-  EXPECT_GT(shape.spike, 1.0 * sc.setup.body.spacing);
+  EXPECT_GT(shape.spike, 2.5 * scene.body.spacing);
 }
 
 }  // namespace
