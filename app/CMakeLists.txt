@@ -21,6 +21,9 @@ add_library(glasssim_app STATIC
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(glasssim_app PUBLIC glasssim_core glasssim_io glasssim_render glasssim_falcon CLI11::CLI11
   Threads::Threads PRIVATE glasssim_warnings)
+if(GLASSSIM_HAVE_CUDA)
+  target_link_libraries(glasssim_app PUBLIC glasssim_render_cuda)
+endif()
 
 add_executable(glasssim main.cpp)
 target_link_libraries(glasssim PRIVATE glasssim_app glasssim_warnings)

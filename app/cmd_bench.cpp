@@ -10,6 +10,9 @@
 #include "core/bench.h"
 #include "core/error.h"
 #include "render/render_bench.h"
+#ifdef GLASSSIM_HAVE_CUDA
+#include "render/cuda/cuda_volume.h"
+#endif
 
 namespace gs::app {
 namespace {
@@ -70,6 +73,45 @@ void print_json(const std::vector<Row>& rows, const std::string& backend) {
   std::printf("\n]}\n");
 }
 
+#ifdef GLASSSIM_HAVE_CUDA
+// Frames of the pulled 16^3 bench scene simulated on CUDA, splatted on the GPU into the texture of
+// the NVIDIA EGL device (the path `run` takes there), camera 8 cm in front of the body's centre.
+void bench_render_cuda(const RenderSpec& spec) {
+  const Scene scene = bench_scene(16);
+  SimulationSetup setup = scene.setup;
+  setup.solver.backend = BackendKind::kCuda;
+  std::unique_ptr<Simulation> sim = make_simulation(setup);
+  for (int s = 0; s < 300; ++s) sim->step(scene.commands_at(sim->time() + setup.solver.dt));
+  const Snapshot snapshot = sim->snapshot();
+  const SnapshotField& position = *snapshot.find("position");
+  Vec3d lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
+  for (int i = 0; i < snapshot.count; ++i) {
+    double p[3];
+    for (int a = 0; a < 3; ++a)
+      p[a] = position.f32.empty() ? position.f64[3 * i + a] : position.f32[3 * i + a];
+    lo = {std::min(lo.x, p[0]), std::min(lo.y, p[1]), std::min(lo.z, p[2])};
+    hi = {std::max(hi.x, p[0]), std::max(hi.y, p[1]), std::max(hi.z, p[2])};
+  }
+  const Vec3d centre = (lo + hi) * 0.5;
+  CameraSpec lens;
+  lens.keyframes = {CameraKeyframe{0, centre + Vec3d{0, -0.08, 0.01}, centre}};
+  const LightSpec light;
+  RenderSpec egl = spec;
+  egl.gl = GlChoice::kEgl;
+  const double h = setup.body.spacing * setup.physics.smoothing_length_ratio;
+  std::unique_ptr<render::DeviceVolume> volume =
+      render::make_cuda_volume(*sim, h, setup.body.spacing);
+  const auto draw = [&](render::FrameRenderer& renderer) {
+    return renderer.render(*volume, render::camera_at(lens, 0), lens, render::light_at(light, 0),
+                           light);
+  };
+  std::printf("%s", render::format_bench(render::bench_render(egl, 10, draw,
+                                                              "pulled 16^3 bench scene, CUDA "
+                                                              "splat"))
+                        .c_str());
+}
+#endif
+
 int bench(const BenchArgs& args) {
   const BackendKind backend = args.backend == "cpu"    ? BackendKind::kCpu
                               : args.backend == "cuda" ? BackendKind::kCuda
@@ -110,8 +152,11 @@ int bench(const BenchArgs& args) {
     print_passes(rows.front().result);
   }
   if (args.render) {
-    RenderSpec spec;
+    const RenderSpec spec;
     std::printf("%s", render::format_bench(render::bench_render(spec, 10)).c_str());
+#ifdef GLASSSIM_HAVE_CUDA
+    if (backend_name.rfind("cuda", 0) == 0) bench_render_cuda(spec);
+#endif
   }
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "app/frame_writer.h"
 
+#include <algorithm>
 #include <exception>
 
 #include "core/error.h"
@@ -7,7 +8,12 @@
 
 namespace gs::app {
 
-FrameWriter::FrameWriter() : worker_([this] { work(); }) {}
+FrameWriter::FrameWriter(int workers) {
+  if (workers <= 0)
+    workers = std::clamp(static_cast<int>(std::thread::hardware_concurrency()) - 2, 1, 8);
+  max_queued_ = 2 * static_cast<std::size_t>(workers);
+  for (int w = 0; w < workers; ++w) workers_.emplace_back([this] { work(); });
+}
 
 FrameWriter::~FrameWriter() {
   {
@@ -15,19 +21,19 @@ FrameWriter::~FrameWriter() {
     stopping_ = true;
   }
   changed_.notify_all();
-  worker_.join();
+  for (std::thread& worker : workers_) worker.join();
 }
 
 void FrameWriter::write(std::string path, int width, int height, std::vector<std::uint8_t> rgba) {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.size() < kMaxQueued; });
+  changed_.wait(lock, [&] { return queue_.size() < max_queued_; });
   queue_.push_back({std::move(path), width, height, std::move(rgba)});
   changed_.notify_all();
 }
 
 void FrameWriter::finish() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [&] { return queue_.empty() && !busy_; });
+  changed_.wait(lock, [&] { return queue_.empty() && busy_ == 0; });
   if (!error_.empty()) throw RunError(error_);
 }
 
@@ -43,7 +49,7 @@ void FrameWriter::work() {
     if (queue_.empty()) return;
     Job job = std::move(queue_.front());
     queue_.pop_front();
-    busy_ = true;
+    ++busy_;
     changed_.notify_all();
     lock.unlock();
     std::string failure;
@@ -53,7 +59,7 @@ void FrameWriter::work() {
       failure = e.what();
     }
     lock.lock();
-    busy_ = false;
+    --busy_;
     if (failure.empty()) {
       ++written_;
     } else if (error_.empty()) {

@@ -1,4 +1,5 @@
-// Encodes and writes PNG frames on a worker thread so the simulation does not wait for libpng.
+// Encodes and writes PNG frames on worker threads so the simulation does not wait for libpng: a
+// frame every step at 1,000 steps/s needs several encoders at once.
 #pragma once
 
 #include <condition_variable>
@@ -13,16 +14,18 @@ namespace gs::app {
 
 class FrameWriter {
  public:
-  FrameWriter();
+  // workers = 0: one per hardware thread beyond the simulation's two, at least 1, at most 8.
+  explicit FrameWriter(int workers = 0);
   ~FrameWriter();  // waits for queued frames
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  // Queues one frame; blocks while `kMaxQueued` frames wait, so memory stays bounded.
+  // Queues one frame; blocks while two frames per worker wait, so memory stays bounded.
   void write(std::string path, int width, int height, std::vector<std::uint8_t> rgba);
   // Waits until every queued frame is on disk; rethrows the first write error as RunError.
   void finish();
   int written() const;
+  int workers() const { return static_cast<int>(workers_.size()); }
 
  private:
   struct Job {
@@ -30,16 +33,17 @@ class FrameWriter {
     int width, height;
     std::vector<std::uint8_t> rgba;
   };
-  static constexpr std::size_t kMaxQueued = 4;
   void work();
 
   mutable std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<Job> queue_;
-  bool busy_ = false, stopping_ = false;
+  std::size_t max_queued_ = 2;
+  int busy_ = 0;  // frames being encoded now
+  bool stopping_ = false;
   int written_ = 0;
   std::string error_;
-  std::thread worker_;
+  std::vector<std::thread> workers_;
 };
 
 }  // namespace gs::app

@@ -1,6 +1,11 @@
 #include "app/render_frame.h"
 
+#include <cstdio>
+
 #include "core/error.h"
+#ifdef GLASSSIM_HAVE_CUDA
+#include "render/cuda/cuda_volume.h"
+#endif
 
 namespace gs::app {
 namespace {
@@ -18,7 +23,34 @@ void copy_as_float(const SnapshotField& field, std::vector<float>& out) {
 FrameMaker::FrameMaker(const Scenario& scenario)
     : scenario_(scenario), renderer_(scenario.render) {}
 
+FrameMaker::~FrameMaker() = default;
+
 render::Image FrameMaker::render(const Simulation& sim) {
+#ifdef GLASSSIM_HAVE_CUDA
+  if (!device_volume_tried_) {
+    device_volume_tried_ = true;
+    // CUDA-GL interop needs the GL context on the NVIDIA device itself.
+    if (sim.device_state().on_device() && renderer_.gl_provider().rfind("egl device", 0) == 0)
+      device_volume_ = render::make_cuda_volume(
+          sim, scenario_.body.spacing * scenario_.physics.smoothing_length_ratio,
+          scenario_.body.spacing);
+  }
+  if (device_volume_) {
+    try {
+      render::Image image = renderer_.render(
+          *device_volume_, render::camera_at(scenario_.camera, sim.time()), scenario_.camera,
+          render::light_at(scenario_.light, sim.time()), scenario_.light);
+      ++device_frames_;
+      return image;
+    } catch (const RunError& e) {
+      // A driver without interop fails on the first frame: say so once and splat on the host.
+      if (device_frames_ > 0) throw;
+      std::fprintf(stderr, "glasssim: GPU volume unavailable (%s); splatting on the CPU\n",
+                   e.what());
+      device_volume_.reset();
+    }
+  }
+#endif
   return render(sim.snapshot());
 }
 

@@ -1,24 +1,34 @@
 // Turns simulation state (a live simulation or a dumped snapshot) into a rendered frame.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "core/simulation.h"
 #include "io/scenario.h"
+#include "render/device_volume.h"
 #include "render/renderer.h"
 
 namespace gs::app {
 
+// Frames of a simulation whose state is on a CUDA device are splatted there, into the GL texture,
+// when the GL context is the NVIDIA EGL device; otherwise from a snapshot on the host.
 class FrameMaker {
  public:
   explicit FrameMaker(const Scenario& scenario);
+  ~FrameMaker();
   render::Image render(const Simulation& sim);
   render::Image render(const Snapshot& snapshot);
   const render::FrameRenderer& renderer() const { return renderer_; }
+  // "cuda" when frames are splatted on the GPU, "cpu" otherwise (known after the first frame).
+  const char* volume_path() const { return device_volume_ ? "cuda" : "cpu"; }
 
  private:
   const Scenario& scenario_;
   render::FrameRenderer renderer_;
+  std::unique_ptr<render::DeviceVolume> device_volume_;
+  bool device_volume_tried_ = false;
+  long long device_frames_ = 0;
   std::vector<float> position_, temperature_;  // working copies in float
 };
 

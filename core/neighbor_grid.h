@@ -141,9 +141,9 @@ struct NeighborView {
   int row_stride = 0, col_stride = 1;
 };
 
-// Stores the neighbours of slot i (itself included) and their count. Writes are branch-free: a
-// candidate is written at the current end and kept only when it is a neighbour. On the host each
-// row is done in chunks: first the distance test over the chunk (a loop the compiler vectorises,
+// Stores the neighbours of slot i (itself included) and their count. On the host writes are
+// branch-free: a candidate is written at the current end and kept only when it is a neighbour, each
+// row in chunks: first the distance test over the chunk (a loop the compiler vectorises,
 // the candidates being contiguous slots), then the compaction, unclamped while the chunk cannot
 // reach the end of the list.
 template <typename Real>
@@ -158,12 +158,15 @@ GS_HD GS_INLINE void build_neighbor_list(const NeighborView<Real>& nb, const Par
   const Real xi = px[i], yi = py[i], zi = pz[i], h2 = nb.grid.h2;
   int count = 0;
 #if defined(__CUDA_ARCH__)
-  // One thread per particle on the device: a per-thread chunk buffer would live in local memory.
+  // One thread per particle on the device (a per-thread chunk buffer would live in local memory),
+  // storing only the neighbours: a store per candidate costs ~6x the list's memory traffic.
   for_each_candidate_row(nb.grid, xi, yi, zi, [&](int begin, int end) {
     for (int j = begin; j < end; ++j) {
       const Real dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-      out[static_cast<long long>(count < last ? count : last) * stride] = j;
-      count += (dx * dx + dy * dy + dz * dz < h2) ? 1 : 0;
+      if (dx * dx + dy * dy + dz * dz < h2) {
+        out[static_cast<long long>(count < last ? count : last) * stride] = j;
+        ++count;
+      }
     }
   });
 #else

@@ -2,6 +2,7 @@
 // snapshots. Backends (cpu/, cuda/) implement it; the physics they run is the same GS_HD code.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <utility>
@@ -22,19 +23,35 @@ struct SimulationSetup {
 
 // Whole-body figures for progress lines and the run report.
 struct StepStats {
-  double min_temperature = 0, max_temperature = 0;  // [degC]
-  double min_viscosity = 0, max_viscosity = 0;      // [Pa s] after clamping
-  double max_speed = 0;                             // [m/s]
-  double kinetic_energy = 0;                        // [J]
-  long long neighbor_pairs = 0;                     // pairs within h, each counted once
+  double min_temperature = 0, max_temperature = 0;        // [degC]
+  double min_viscosity = 0, max_viscosity = 0;            // [Pa s] after clamping
+  double max_speed = 0;                                   // [m/s]
+  double kinetic_energy = 0;                              // [J]
+  long long neighbor_pairs = 0;                           // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
-  Vec3d grip_reaction = {0, 0, 0};  // [N] minus the sum of tool + attraction forces on gripped particles (force feedback)
+  Vec3d grip_reaction = {
+      0, 0,
+      0};  // [N] minus the sum of tool + attraction forces on gripped particles (force feedback)
 };
 
 // Rejects a setup whose dt exceeds a stability limit (CFL, viscous, force) or whose body does not
 // fit the domain, without allocating the state: InputError naming the limit, the value and the
 // largest stable dt. make_simulation() runs it too; `glasssim validate` runs only this.
 void check_setup(const SimulationSetup& setup);
+
+// The fields a GPU renderer reads, where a backend keeps its state in device memory (all null on
+// the CPU). Valid until the next step() or restore(); written in the order of `stream`.
+struct DeviceState {
+  int count = 0;
+  bool double_precision = false;      // the arrays hold double, else float
+  const void* x = nullptr;            // [m] (count) device array, in the backend's slot order
+  const void* y = nullptr;            // [m] (count)
+  const void* z = nullptr;            // [m] (count)
+  const void* temperature = nullptr;  // [degC] (count), or null: heat off
+  const std::int32_t* id = nullptr;   // [-] (count) particle id of each slot
+  void* stream = nullptr;             // cudaStream_t the backend works on
+  bool on_device() const { return x != nullptr; }
+};
 
 class Simulation {
  public:
@@ -48,6 +65,8 @@ class Simulation {
   // Accumulated wall seconds per named pass since construction, in step order.
   virtual std::vector<std::pair<std::string, double>> pass_times() const = 0;
   virtual std::string backend_name() const = 0;  // "cpu (2 threads)", "cuda (NVIDIA H100 ...)"
+  // The state in device memory, for rendering without a copy to the host; empty on the CPU.
+  virtual DeviceState device_state() const { return {}; }
 
   long long step_index() const { return step_index_; }
   double time() const { return time_; }

@@ -52,3 +52,15 @@ target_include_directories(glasssim_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/g
 target_compile_options(glasssim_render PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-trapping-math>)
 target_link_libraries(glasssim_render PUBLIC glasssim_core
   PRIVATE glasssim_glad PkgConfig::EPOXY ${CMAKE_DL_LIBS} glasssim_warnings)
+
+# The GPU volume (render/cuda): splats the CUDA backend's device state straight into the renderer's
+# GL texture through CUDA-GL interop. Only the GL headers' types are used; nothing links libGL.
+if(GLASSSIM_HAVE_CUDA)
+  add_library(glasssim_render_cuda STATIC cuda/cuda_volume.cu)
+  get_target_property(glasssim_render_cuda_archs glasssim_core_cuda CUDA_ARCHITECTURES)
+  set_target_properties(glasssim_render_cuda PROPERTIES
+    CUDA_ARCHITECTURES "${glasssim_render_cuda_archs}"
+    POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(glasssim_render_cuda PUBLIC glasssim_render glasssim_core_cuda
+    PRIVATE glasssim_warnings)
+endif()

@@ -11,6 +11,16 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames) 
   const SyntheticBody body = lattice_body(16, 1e-3, {0, 0, 0.02}, 900.0, 1500.0);
   const CameraSpec lens;
   const LightSpec light;
+  return bench_render(
+      base, frames,
+      [&](FrameRenderer& renderer) {
+        return renderer.render(body.view(), camera_at(lens, 0), lens, light_at(light, 0), light);
+      },
+      "16^3 lattice, CPU splat");
+}
+
+std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
+                                            const BenchFrame& draw, const std::string& source) {
   std::vector<RenderBenchResult> results;
   for (int size : {256, 512}) {
     RenderSpec spec = base;
@@ -23,9 +33,10 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames) 
     r.frames = frames;
     r.provider = renderer.gl_provider();
     r.gl_renderer = renderer.gl_renderer();
-    renderer.render(body.view(), camera_at(lens, 0), lens, light_at(light, 0), light);
+    r.source = source;
+    draw(renderer);
     for (int f = 0; f < frames; ++f) {
-      renderer.render(body.view(), camera_at(lens, 0), lens, light_at(light, 0), light);
+      draw(renderer);
       const RenderTimings t = renderer.last_timings();
       r.splat_ms += t.splat_ms / frames;
       r.upload_ms += t.upload_ms / frames;
@@ -42,10 +53,11 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
   for (const RenderBenchResult& r : results) {
     char line[512];
     std::snprintf(line, sizeof line,
-                  "render %dx%d from %d^3: %.2f ms/frame (splat %.2f, upload %.2f, march %.2f, "
-                  "readback %.2f; %d frames) on %s, %s\n",
+                  "render %dx%d from %d^3: %.3f ms/frame (splat %.3f, upload %.3f, march %.3f, "
+                  "readback %.3f; %d frames of %s) on %s, %s\n",
                   r.width, r.height, r.volume_resolution, r.total_ms(), r.splat_ms, r.upload_ms,
-                  r.march_ms, r.readback_ms, r.frames, r.provider.c_str(), r.gl_renderer.c_str());
+                  r.march_ms, r.readback_ms, r.frames, r.source.c_str(), r.provider.c_str(),
+                  r.gl_renderer.c_str());
     out += line;
   }
   return out;

@@ -2,10 +2,12 @@
 // for a fixed synthetic body (16^3 particles at 1 mm, hot at the top) from the default camera.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "io/scenario.h"
+#include "render/renderer.h"
 
 namespace gs::render {
 
@@ -14,12 +16,19 @@ struct RenderBenchResult {
   int volume_resolution = 0;  // [voxels] along the longest side
   int frames = 0;             // [-] timed frames (after one warm-up frame)
   std::string provider, gl_renderer;
+  std::string source;  // what was drawn and where it was splatted
   double splat_ms = 0, upload_ms = 0, march_ms = 0, readback_ms = 0;  // [ms] mean per frame
   double total_ms() const { return splat_ms + upload_ms + march_ms + readback_ms; }
 };
 
+// Draws one frame with the renderer it is given (which holds the size and settings).
+using BenchFrame = std::function<Image(FrameRenderer&)>;
+
 // Renders 256^2 and 512^2 frames from a 128^3 volume with `base`'s settings otherwise (its gl
-// choice included), `frames` times each.
+// choice included), `frames` times each after one warm-up frame, each frame drawn by `draw`.
+std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
+                                            const BenchFrame& draw, const std::string& source);
+// The same for the synthetic 16^3 body splatted on the CPU.
 std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames);
 
 // One line per result, for the CLI: "256x256 from 128^3: 12.3 ms/frame (splat ... ) on ...".

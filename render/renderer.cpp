@@ -2,6 +2,7 @@
 
 #include <glad/gl.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/device_volume.h"
 #include "render/glow_cie1931.h"
 #include "render/glow_planck.h"
 #include "render/shaders.h"
@@ -65,6 +67,7 @@ struct FrameRenderer::Impl {
   GladGLContext gl{};
   GLuint program = 0, vao = 0, fbo = 0, color = 0, volume_texture = 0, glow_texture = 0;
   int texture_dims[3] = {0, 0, 0};
+  long long texture_id = 0;  // process-unique id of the volume texture's current storage
   Volume volume;
   VoxelBox active;  // where the density reaches iso/2: the only voxels that show or glow
   std::vector<std::uint8_t> pixels;  // [-] RGBA8 (height * width * 4), GL order: row 0 = bottom
@@ -141,23 +144,55 @@ struct FrameRenderer::Impl {
     pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * 4);
   }
 
-  void upload_volume() {
-    const VolumeGrid& g = volume.grid;
+  // Sizes the volume texture to nx * ny * nz texels; true when it was (re)created, with `texels`
+  // (or nothing) as its content.
+  bool size_volume_texture(int nx, int ny, int nz, const float* texels) {
+    static std::atomic<long long> textures_made{0};
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_3D, volume_texture);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    if (texture_dims[0] != g.nx || texture_dims[1] != g.ny || texture_dims[2] != g.nz) {
-      gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, g.nx, g.ny, g.nz, 0, GL_RG, GL_FLOAT,
-                    volume.texels.data());
-      texture_dims[0] = g.nx;
-      texture_dims[1] = g.ny;
-      texture_dims[2] = g.nz;
-    } else {
+    if (texture_dims[0] == nx && texture_dims[1] == ny && texture_dims[2] == nz) return false;
+    gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, nx, ny, nz, 0, GL_RG, GL_FLOAT, texels);
+    texture_dims[0] = nx;
+    texture_dims[1] = ny;
+    texture_dims[2] = nz;
+    texture_id = ++textures_made;
+    return true;
+  }
+
+  void upload_volume() {
+    const VolumeGrid& g = volume.grid;
+    if (!size_volume_texture(g.nx, g.ny, g.nz, volume.texels.data()))
       gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, g.nx, g.ny, g.nz, GL_RG, GL_FLOAT,
                        volume.texels.data());
-    }
+  }
+
+  // March and read back, from the volume texture as it stands.
+  Image draw(const CameraKeyframe& camera, const CameraSpec& lens, const LightKeyframe& light,
+             const LightSpec& light_spec, bool glow) {
+    auto t = std::chrono::steady_clock::now();
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_3D, volume_texture);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_1D, glow_texture);
+    set_uniforms(camera, lens, light, light_spec, glow);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.Viewport(0, 0, spec.width, spec.height);
+    gl.BindVertexArray(vao);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.Finish();
+    timings.march_ms = elapsed_ms(t);
+
+    t = std::chrono::steady_clock::now();
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.ReadPixels(0, 0, spec.width, spec.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    check_gl("render");
+    Image image{spec.width, spec.height, std::vector<std::uint8_t>(pixels.size())};
+    const std::size_t row = static_cast<std::size_t>(spec.width) * 4;
+    for (int y = 0; y < spec.height; ++y)  // GL's row 0 is the bottom, the image's is the top
+      std::memcpy(image.rgba.data() + y * row, pixels.data() + (spec.height - 1 - y) * row, row);
+    timings.readback_ms = elapsed_ms(t);
+    return image;
   }
 
   void set(const char* name, double v) {
@@ -178,7 +213,9 @@ struct FrameRenderer::Impl {
     const VolumeGrid& g = volume.grid;
     const Basis b = camera_basis(camera, lens.up);
     const double step = spec.step * g.voxel;  // [m]
-    const Vec3d size{g.nx * double(g.voxel), g.ny * double(g.voxel), g.nz * double(g.voxel)};
+    // The texture may be larger than the grid (a GPU volume fills a fixed texture from its corner).
+    const Vec3d size{texture_dims[0] * double(g.voxel), texture_dims[1] * double(g.voxel),
+                     texture_dims[2] * double(g.voxel)};
     gl.UseProgram(program);
     set("u_volume", 0);
     set("u_glow_table", 1);
@@ -286,26 +323,22 @@ Image FrameRenderer::render(const ParticlesView& particles, const CameraKeyframe
   m.upload_volume();
   m.gl.Finish();
   m.timings.upload_ms = elapsed_ms(t);
+  return m.draw(camera, lens, light, light_spec, particles.temperature != nullptr);
+}
 
-  t = std::chrono::steady_clock::now();
-  m.set_uniforms(camera, lens, light, light_spec, particles.temperature != nullptr);
-  m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-  m.gl.Viewport(0, 0, m.spec.width, m.spec.height);
-  m.gl.BindVertexArray(m.vao);
-  m.gl.DrawArrays(GL_TRIANGLES, 0, 3);
-  m.gl.Finish();
-  m.timings.march_ms = elapsed_ms(t);
-
-  t = std::chrono::steady_clock::now();
-  m.gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  m.gl.ReadPixels(0, 0, m.spec.width, m.spec.height, GL_RGBA, GL_UNSIGNED_BYTE, m.pixels.data());
-  m.check_gl("render");
-  Image image{m.spec.width, m.spec.height, std::vector<std::uint8_t>(m.pixels.size())};
-  const std::size_t row = static_cast<std::size_t>(m.spec.width) * 4;
-  for (int y = 0; y < m.spec.height; ++y)  // GL's row 0 is the bottom, the image's is the top
-    std::memcpy(image.rgba.data() + y * row, m.pixels.data() + (m.spec.height - 1 - y) * row, row);
-  m.timings.readback_ms = elapsed_ms(t);
-  return image;
+Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
+                            const CameraSpec& lens, const LightKeyframe& light,
+                            const LightSpec& light_spec) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  auto t = std::chrono::steady_clock::now();
+  const int r = m.spec.volume_resolution;
+  m.size_volume_texture(r, r, r, nullptr);
+  m.check_gl("volume texture");
+  volume.build(m.volume_texture, m.texture_id, r, float(0.5 * m.spec.iso), m.volume.grid, m.active);
+  m.timings.splat_ms = elapsed_ms(t);
+  m.timings.upload_ms = 0;  // the splat writes the texture in place
+  return m.draw(camera, lens, light, light_spec, volume.has_temperature());
 }
 
 RenderTimings FrameRenderer::last_timings() const {

@@ -29,11 +29,14 @@ struct ParticlesView {
 };
 
 struct RenderTimings {
-  double splat_ms = 0;     // [ms] CPU: fit the grid, splat, normalise
-  double upload_ms = 0;    // [ms] volume -> 3D texture
+  double splat_ms = 0;     // [ms] fit the grid, splat, normalise (CPU; on the GPU for a
+                           // DeviceVolume, its copy into the texture included)
+  double upload_ms = 0;    // [ms] volume -> 3D texture (host upload; 0 for a DeviceVolume)
   double march_ms = 0;     // [ms] the ray-march draw, to completion (glFinish)
   double readback_ms = 0;  // [ms] glReadPixels and the row flip
 };
+
+class DeviceVolume;
 
 class FrameRenderer {  // owns its GL context; not thread-safe; create once per run
  public:
@@ -48,6 +51,10 @@ class FrameRenderer {  // owns its GL context; not thread-safe; create once per 
 
   // camera and light are already interpolated to the frame's time (camera_at, light_at).
   Image render(const ParticlesView& particles, const CameraKeyframe& camera, const CameraSpec& lens,
+               const LightKeyframe& light, const LightSpec& light_spec);
+
+  // The same from a volume the GPU builds from device-resident particles (device_volume.h).
+  Image render(DeviceVolume& volume, const CameraKeyframe& camera, const CameraSpec& lens,
                const LightKeyframe& light, const LightSpec& light_spec);
 
   RenderTimings last_timings() const;

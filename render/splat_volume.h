@@ -1,8 +1,8 @@
 // Particle-to-volume splatting for the ray-marcher: the density volume (SPEC 2.34) and the
 // temperature volume (SPEC 2.37) of Kanamori's thesis (2010, sec. 2.4-2.5), sampled at voxel
-// centres. Written once as GS_HD functions over flat arrays: the CPU runs splat_particle_slice over
-// (slice, particle) with OpenMP and PlainAdd; a CUDA kernel can run the same function per
-// (particle, slice) with an atomic add.
+// centres. Written once as GS_HD functions: the CPU scatters with splat_particle_slice over (slice,
+// particle) with OpenMP; the CUDA volume (render/cuda/cuda_volume.cu) gathers, one thread per voxel
+// over the particles of nearby bins, with the same kernel weights and texel_from_sums.
 #pragma once
 
 #include <cmath>
@@ -24,6 +24,29 @@ struct VolumeGrid {
   float voxel = 0;              // [m] edge of a (cubic) voxel
   int nx = 0, ny = 0, nz = 0;   // [voxels]
 };
+
+// The grid for particles whose bounding box is [lo, hi]: the box grown by h on each side,
+// `resolution` cubic voxels along its longest side, the other sides rounded up to whole voxels and
+// centred on the box. In double, so host and device give the same grid.
+GS_HD GS_INLINE VolumeGrid fit_volume_grid_to_box(const double particles_lo[3],
+                                                  const double particles_hi[3],
+                                                  double support_radius, int resolution) {
+  double lo[3], hi[3], longest = 0;
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = particles_lo[a] - support_radius;
+    hi[a] = particles_hi[a] + support_radius;
+    longest = hi[a] - lo[a] > longest ? hi[a] - lo[a] : longest;
+  }
+  VolumeGrid g;
+  g.voxel = static_cast<float>(longest / resolution);
+  int* dims[3] = {&g.nx, &g.ny, &g.nz};
+  for (int a = 0; a < 3; ++a) {
+    const int cells = static_cast<int>(std::ceil((hi[a] - lo[a]) / g.voxel - 1e-6));
+    *dims[a] = min_int(max_int(cells, 1), resolution);
+    g.origin[a] = static_cast<float>(0.5 * (lo[a] + hi[a]) - 0.5 * *dims[a] * g.voxel);
+  }
+  return g;
+}
 
 struct SplatParticles {
   int count = 0;
@@ -121,15 +144,23 @@ GS_HD GS_INLINE void splat_particle_slice(const VolumeGrid& g, const SplatPartic
   }
 }
 
-// Writes voxel v of the texture the shader samples: density normalised by `density_scale` (so a
+// The texel the shader samples, from one voxel's sums: density normalised by `density_scale` (so a
 // full lattice at rest spacing reads 1 inside), and the weighted-average temperature sum T w / sum
 // w (a colour needs the temperature, not the weighted sum 2.37 defines; 0 where no particle
 // reaches).
+GS_HD GS_INLINE void texel_from_sums(float density_sum, float temperature_sum, float weight_sum,
+                                     float density_scale,
+                                     float* texel /* [-, degC] (2) density, temperature */) {
+  texel[0] = density_sum * density_scale;
+  texel[1] = weight_sum > 0.0f ? temperature_sum / weight_sum : 0.0f;
+}
+
+// Writes voxel v of the texture from the CPU's running sums.
 GS_HD GS_INLINE void finalise_voxel(int v, float density_scale, const SplatSums& sums,
                                     float* texel /* [-, degC] (n * 2) density, temperature */) {
-  texel[2 * v] = sums.density[v] * density_scale;
-  const float w = sums.temperature_weight != nullptr ? sums.temperature_weight[v] : 0.0f;
-  texel[2 * v + 1] = w > 0.0f ? sums.temperature[v] / w : 0.0f;
+  const bool heat = sums.temperature_weight != nullptr;
+  texel_from_sums(sums.density[v], heat ? sums.temperature[v] : 0.0f,
+                  heat ? sums.temperature_weight[v] : 0.0f, density_scale, texel + 2 * v);
 }
 
 }  // namespace gs::render

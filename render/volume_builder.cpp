@@ -20,21 +20,7 @@ VolumeGrid fit_volume_grid(const ParticlesView& p, int resolution) {
       hi[a] = i == 0 ? x : std::max(hi[a], x);
     }
   }
-  double longest = 0;
-  for (int a = 0; a < 3; ++a) {
-    lo[a] -= p.support_radius;
-    hi[a] += p.support_radius;
-    longest = std::max(longest, hi[a] - lo[a]);
-  }
-  VolumeGrid g;
-  g.voxel = static_cast<float>(longest / resolution);
-  int* dims[3] = {&g.nx, &g.ny, &g.nz};
-  for (int a = 0; a < 3; ++a) {
-    *dims[a] =
-        std::clamp(static_cast<int>(std::ceil((hi[a] - lo[a]) / g.voxel - 1e-6)), 1, resolution);
-    g.origin[a] = static_cast<float>(0.5 * (lo[a] + hi[a]) - 0.5 * *dims[a] * g.voxel);
-  }
-  return g;
+  return fit_volume_grid_to_box(lo, hi, p.support_radius, resolution);
 }
 
 double density_kernel_volume(double h) {
@@ -88,11 +74,16 @@ VoxelBox active_box(const Volume& volume, float threshold) {
         }
         any = true;
       }
-  if (!any) return VoxelBox{};
+  return any ? grow_active_box(box, g) : VoxelBox{};
+}
+
+VoxelBox grow_active_box(const VoxelBox& reached, const VolumeGrid& g) {
+  if (reached.empty()) return VoxelBox{};
   const int n[3] = {g.nx, g.ny, g.nz};
+  VoxelBox box;
   for (int a = 0; a < 3; ++a) {
-    box.lo[a] = std::max(0, box.lo[a] - 1);
-    box.hi[a] = std::min(n[a] - 1, box.hi[a] + 1);
+    box.lo[a] = std::max(0, reached.lo[a] - 1);
+    box.hi[a] = std::min(n[a] - 1, reached.hi[a] + 1);
   }
   return box;
 }

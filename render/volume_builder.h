@@ -17,6 +17,7 @@ struct Volume {
 
 // The particles' bounding box grown by one h on each side, `resolution` cubic voxels along its
 // longest side, the other sides rounded up to whole voxels and centred on the box.
+// (fit_volume_grid_to_box of the particles' bounding box.)
 VolumeGrid fit_volume_grid(const ParticlesView& particles, int resolution);
 
 // Integral of the unit splat kernel (2.34) over its ball: 4 pi h^3 (1/3 - 2/5 + 1/7) = 32 pi h^3 /
@@ -37,5 +38,8 @@ struct VoxelBox {
   bool empty() const { return lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]; }
 };
 VoxelBox active_box(const Volume& volume, float threshold);
+// The box of the voxels that reach the threshold, `reached`, grown by one voxel and clipped to g
+// (what active_box returns for it).
+VoxelBox grow_active_box(const VoxelBox& reached, const VolumeGrid& g);
 
 }  // namespace gs::render

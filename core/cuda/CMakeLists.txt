@@ -18,12 +18,6 @@ if(glasssim_cuda_newest)
   list(APPEND glasssim_cuda_architectures ${glasssim_cuda_newest}-virtual)
 endif()
 
-# CMake 3.25 does not know nvcc's C++20 flag (added in CMake 3.26), so CUDA_STANDARD 20 from the
-# top level fails at generate time; nvcc 12+ takes -std=c++20.
-if(NOT DEFINED CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
-  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
-  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
-endif()
 set(glasssim_cuda_flags --extended-lambda --expt-relaxed-constexpr)
 
 add_library(glasssim_core_cuda STATIC

@@ -179,6 +179,21 @@ std::string CudaSimulation<Real>::backend_name() const {
          ", " + mode + ")";
 }
 
+template <typename Real>
+DeviceState CudaSimulation<Real>::device_state() const {
+  const ParticleView<Real>& p = buffers_.particles;
+  DeviceState d;
+  d.count = n_;
+  d.double_precision = std::is_same_v<Real, double>;
+  d.x = p.x;
+  d.y = p.y;
+  d.z = p.z;
+  d.temperature = p.temperature;
+  d.id = p.id;
+  d.stream = stream_.get();
+  return d;
+}
+
 template class CudaSimulation<float>;
 template class CudaSimulation<double>;
 

@@ -40,6 +40,7 @@ class CudaSimulation final : public Simulation {
   StepStats stats() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
   std::string backend_name() const override;
+  DeviceState device_state() const override;
 
   // Device memory the setup needs, state, grid and sort scratch together.
   static std::size_t device_bytes(const SimulationSetup& setup);

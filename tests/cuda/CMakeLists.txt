@@ -5,23 +5,23 @@ if(NOT GLASSSIM_HAVE_CUDA)
   return()
 endif()
 
-# As in core/cuda: CMake 3.25 lacks nvcc's C++20 flag.
-if(NOT DEFINED CMAKE_CUDA20_STANDARD_COMPILE_OPTION)
-  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
-  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
-endif()
-
 add_executable(glasssim_cuda_tests
   cell_sort_test.cu
   cuda_graph_test.cu
   cuda_device_test.cpp
   simulation_cuda_parity_test.cpp
   cuda_test_support.cpp
+  cuda_volume_test.cpp
+  ../render/frame_compare.cpp
+  ../render/golden_file.cpp
 )
 # The same sm_90 + compute_90 PTX list as the backend library.
 get_target_property(glasssim_cuda_architectures glasssim_core_cuda CUDA_ARCHITECTURES)
 set_target_properties(glasssim_cuda_tests PROPERTIES CUDA_ARCHITECTURES "${glasssim_cuda_architectures}")
-target_link_libraries(glasssim_cuda_tests PRIVATE glasssim_core GTest::gmock GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_cuda_tests PRIVATE glasssim_core glasssim_render_cuda glasssim_io
+  GTest::gmock GTest::gtest_main glasssim_warnings)
+target_compile_definitions(glasssim_cuda_tests PRIVATE
+  GLASSSIM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(glasssim_cuda_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 add_executable(glasssim_cuda_bench cuda_bench_main.cpp cuda_test_support.cpp)

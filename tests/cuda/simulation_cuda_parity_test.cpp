@@ -187,9 +187,10 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
     total += seconds;
     EXPECT_GT(seconds, 0.0) << name;
   }
-  EXPECT_THAT(names, ::testing::IsSupersetOf({"grid.cell", "grid.sort", "grid.reorder", "neighbors",
-                                              "density", "color", "temperature", "viscosity",
-                                              "tools", "forces", "integrate"}));
+  // The recipe's fused passes (core/step.h), in step order.
+  EXPECT_THAT(
+      names, ::testing::ElementsAre("grid.cell", "grid.sort", "grid.reorder", "neighbors+density",
+                                    "color+temperature", "viscosity+tools", "forces", "integrate"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
   ASSERT_EQ(steps.size(), 1u);

@@ -1,0 +1,31 @@
+// A volume built on the GPU from particles that already live there (the CUDA backend's state) and
+// written straight into the renderer's 3D texture, so a frame copies nothing through the host but
+// the rendered pixels. render/cuda/cuda_volume.h makes one; FrameRenderer::render draws it.
+#pragma once
+
+#include <vector>
+
+#include "render/splat_volume.h"
+#include "render/volume_builder.h"
+
+namespace gs::render {
+
+class DeviceVolume {
+ public:
+  virtual ~DeviceVolume() = default;
+  // Fits the grid to the particles, splats them and writes the texels into `texture`: the GL name
+  // of an RG32F 3D texture of resolution^3 texels, which the grid fills from its (0, 0, 0) corner
+  // (texels beyond the grid are zero). `texture_id` is unique to that texture in the process (the
+  // texture is registered with CUDA once per id). The GL context must be current on this thread.
+  // Texture 0: splat only (download_texels reads the result).
+  // Gives the same grid, texels and active box as build_volume and active_box on the host, up to
+  // float summation order. Throws RunError for a non-finite position, naming the particle.
+  virtual void build(unsigned texture, long long texture_id, int resolution, float active_threshold,
+                     VolumeGrid& grid, VoxelBox& active) = 0;
+  virtual bool has_temperature() const = 0;
+  // The last build's texels of the grid, laid out as Volume::texels (waits for the GPU): for
+  // checks.
+  virtual std::vector<float> download_texels() const = 0;
+};
+
+}  // namespace gs::render
