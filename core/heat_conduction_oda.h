@@ -12,10 +12,11 @@
 
 namespace gs {
 
-// Pair term of (2.18) for neighbour j of a particle at temperature ti, w = W_poly6(r_ij).
-template <typename Real>
-GS_HD GS_INLINE Real heat_conduction_pair(const ParticleView<Real>& p, Real ti, int j, Real w) {
-  return (p.temperature[j] - ti) * w;
+// Pair term of (2.18) for a neighbour at temperature tj of a particle at ti, w = W_poly6(r_ij).
+// V: Real or a CPU lane vector.
+template <typename V>
+GS_HD GS_INLINE V heat_conduction_pair(V ti, V tj, V w) {
+  return (tj - ti) * w;
 }
 
 // (2.18) Temperature change of particle i over one step [degC].
@@ -25,7 +26,7 @@ GS_HD GS_INLINE Real heat_conduction_oda(const NeighborView<Real>& nb, const Par
   const Real ti = p.temperature[i];
   Real sum = 0;
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += heat_conduction_pair(p, ti, j, poly6(sp.kernel, r2));
+    sum += heat_conduction_pair(ti, p.temperature[j], poly6(sp.kernel, r2));
   });
   return sp.conduction * sum;
 }

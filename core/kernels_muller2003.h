@@ -2,7 +2,9 @@
 // Interactive Applications", SCA 2003 (SPEC.md 2.4-2.10). Coefficients are precomputed once because
 // h is constant. The thesis prints the gradients with the wrong sign and a wrong poly6 Laplacian;
 // these are the true derivatives (tests/core/kernels_muller2003_test.cpp checks them numerically).
-// Gradients are returned as a scalar factor g with grad W(r_vec) = g * r_vec.
+// Gradients are returned as a scalar factor g with grad W(r_vec) = g * r_vec. The kernels of the
+// neighbour passes take r as V: Real, or on the CPU a GCC vector of lanes (the ternaries then
+// select per lane, and each lane rounds exactly as the scalar code).
 #pragma once
 
 #include <cmath>
@@ -40,23 +42,23 @@ KernelCoeffs<Real> make_kernel_coeffs(double h) {
 }
 
 // (2.4) W_poly6 = 315/(64 pi h^9) (h^2 - r^2)^3, r2 = |r|^2 < h^2.
-template <typename Real>
-GS_HD GS_INLINE Real poly6(const KernelCoeffs<Real>& k, Real r2) {
-  const Real d = k.h2 - r2;
-  return r2 < k.h2 ? k.poly6 * d * d * d : Real(0);
+template <typename Real, typename V>
+GS_HD GS_INLINE V poly6(const KernelCoeffs<Real>& k, V r2) {
+  const V d = k.h2 - r2;
+  return r2 < k.h2 ? k.poly6 * d * d * d : V{};
 }
 
 // (2.5, sign fixed) grad W_poly6 = -945/(32 pi h^9) (h^2 - r^2)^2 r_vec.
-template <typename Real>
-GS_HD GS_INLINE Real poly6_grad_factor(const KernelCoeffs<Real>& k, Real r2) {
-  const Real d = k.h2 - r2;
-  return r2 < k.h2 ? k.poly6_grad * d * d : Real(0);
+template <typename Real, typename V>
+GS_HD GS_INLINE V poly6_grad_factor(const KernelCoeffs<Real>& k, V r2) {
+  const V d = k.h2 - r2;
+  return r2 < k.h2 ? k.poly6_grad * d * d : V{};
 }
 
 // (2.6, corrected) lap W_poly6 = -945/(32 pi h^9) (h^2 - r^2) (3 h^2 - 7 r^2).
-template <typename Real>
-GS_HD GS_INLINE Real poly6_laplacian(const KernelCoeffs<Real>& k, Real r2) {
-  return r2 < k.h2 ? k.poly6_grad * (k.h2 - r2) * (Real(3) * k.h2 - Real(7) * r2) : Real(0);
+template <typename Real, typename V>
+GS_HD GS_INLINE V poly6_laplacian(const KernelCoeffs<Real>& k, V r2) {
+  return r2 < k.h2 ? k.poly6_grad * (k.h2 - r2) * (Real(3) * k.h2 - Real(7) * r2) : V{};
 }
 
 // (2.7) W_spiky = 15/(pi h^6) (h - r)^3.
@@ -67,10 +69,10 @@ GS_HD GS_INLINE Real spiky(const KernelCoeffs<Real>& k, Real r) {
 }
 
 // (2.8, sign fixed) grad W_spiky = -45/(pi h^6) (h - r)^2 r_vec / r; zero at r = 0 by symmetry.
-template <typename Real>
-GS_HD GS_INLINE Real spiky_grad_factor(const KernelCoeffs<Real>& k, Real r) {
-  const Real d = k.h - r;
-  return (r < k.h && r > Real(0)) ? k.spiky_grad * d * d / r : Real(0);
+template <typename Real, typename V>
+GS_HD GS_INLINE V spiky_grad_factor(const KernelCoeffs<Real>& k, V r) {
+  const V d = k.h - r;
+  return (r < k.h && r > Real(0)) ? k.spiky_grad * d * d / r : V{};
 }
 
 // (2.9) W_visc = 15/(2 pi h^3) (-r^3/(2h^3) + r^2/h^2 + h/(2r) - 1), r > 0.
@@ -82,9 +84,9 @@ GS_HD GS_INLINE Real viscosity_kernel(const KernelCoeffs<Real>& k, Real r) {
 }
 
 // (2.10) lap W_visc = 45/(pi h^6) (h - r).
-template <typename Real>
-GS_HD GS_INLINE Real viscosity_laplacian(const KernelCoeffs<Real>& k, Real r) {
-  return r < k.h ? k.visc_lap * (k.h - r) : Real(0);
+template <typename Real, typename V>
+GS_HD GS_INLINE V viscosity_laplacian(const KernelCoeffs<Real>& k, V r) {
+  return r < k.h ? k.visc_lap * (k.h - r) : V{};
 }
 
 }  // namespace gs

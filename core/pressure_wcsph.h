@@ -16,13 +16,13 @@ GS_HD GS_INLINE Real pressure_wcsph(const StepParams<Real>& sp, Real rho) {
   return sp.kp * (rho - sp.rho0);
 }
 
-// Pair factor s of (2.14) for neighbour j at distance r of a particle with pressure pi: the sum
-// a -= s (r_i - r_j) over j, times m / rho_i, is the acceleration (the fused force pass in
-// core/step.h sums it too).
-template <typename Real>
-GS_HD GS_INLINE Real pressure_pair(const ParticleView<Real>& p, const StepParams<Real>& sp, Real pi,
-                                   int j, Real r) {
-  return (pi + p.pressure[j]) / (Real(2) * p.density[j]) * spiky_grad_factor(sp.kernel, r);
+// Pair factor s of (2.14) for a neighbour with pressure pj and density rhoj at distance r of a
+// particle with pressure pi: the sum a -= s (r_i - r_j) over j, times m / rho_i, is the
+// acceleration (the fused force pass in core/force_pass.h sums it too). V: Real or a CPU lane
+// vector.
+template <typename Real, typename V>
+GS_HD GS_INLINE V pressure_pair(const StepParams<Real>& sp, V pi, V pj, V rhoj, V r) {
+  return (pi + pj) / (Real(2) * rhoj) * spiky_grad_factor(sp.kernel, r);
 }
 
 // (2.14) divided by rho_i: a_i = -sum_j m (p_i + p_j) / (2 rho_i rho_j) grad W_spiky(r_ij).
@@ -34,7 +34,7 @@ GS_HD GS_INLINE Vec3<Real> pressure_acceleration(const NeighborView<Real>& nb,
   const Real pi = p.pressure[i];
   Vec3<Real> a;
   for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    const Real s = pressure_pair(p, sp, pi, j, std::sqrt(r2));
+    const Real s = pressure_pair(sp, pi, p.pressure[j], p.density[j], std::sqrt(r2));
     a.x -= s * dx;
     a.y -= s * dy;
     a.z -= s * dz;

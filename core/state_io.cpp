@@ -161,19 +161,20 @@ StepStats compute_stats(const ParticleView<Real>& p, const GridView<Real>& g,
 template <typename Real>
 void check_finite(const ParticleView<Real>& p, long long step, const SimulationSetup& setup,
                   double rho0) {
+  auto finite = [&](int i) {
+    return std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] +
+                         (p.temperature ? p.temperature[i] : Real(0)));
+  };
   int bad = -1;
+  for (int i = 0; i < p.n; ++i)
+    if (!finite(i) && (bad < 0 || p.id[i] < p.id[bad])) bad = i;
+  if (bad < 0) return;
+  // Only for the message: a sqrt per particle every step would cost more than the check.
   double vmax = 0;
-  for (int i = 0; i < p.n; ++i) {
-    const Real s = p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] +
-                   (p.temperature ? p.temperature[i] : Real(0));
-    if (!std::isfinite(s)) {
-      if (bad < 0 || p.id[i] < p.id[bad]) bad = i;
-    } else {
+  for (int i = 0; i < p.n; ++i)
+    if (finite(i))
       vmax = std::max(vmax, std::sqrt(double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i] +
                                       double(p.vz[i]) * p.vz[i]));
-    }
-  }
-  if (bad < 0) return;
   std::ostringstream msg;
   msg << "non-finite state at step " << step << ": particle " << p.id[bad] << " (position "
       << p.x[bad] << ", " << p.y[bad] << ", " << p.z[bad] << " m, velocity " << p.vx[bad] << ", "

@@ -8,9 +8,13 @@
 // slot of the particle that goes to slot k. The executor times each call by its label.
 // Lambdas capture views and params by value (`[=] GS_HD`), never host objects, so the CUDA backend
 // runs the same bodies as device lambdas.
+// A host executor may also offer SIMD lanes (the CPU; kHasLanes in core/neighbor_lanes.h):
+//   Exec::Lanes<Real>  // value / mask vector types of `width` lanes, bits(mask), store8
+//   exec.parallel_for_blocks(const char* label, int n, int width, block)  // block(i0), host only
+// and the neighbour passes then run their lane forms (one particle per lane, each lane summing its
+// own neighbours in list order): the same pair functions, the same results bit for bit.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <utility>
 
@@ -18,18 +22,18 @@
 #include "core/burner_heating.h"
 #include "core/density_sph.h"
 #include "core/domain_box.h"
+#include "core/force_pass.h"
 #include "core/glass_viscosity_vft.h"
-#include "core/gravity.h"
 #include "core/heat_conduction_oda.h"
 #include "core/integrate_symplectic_euler.h"
 #include "core/neighbor_grid.h"
+#include "core/neighbor_lanes.h"
 #include "core/particle_state.h"
 #include "core/pressure_wcsph.h"
 #include "core/step_params.h"
 #include "core/surface_particles.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/tweezers_constriction.h"
-#include "core/viscosity_muller2003.h"
 
 namespace gs {
 
@@ -82,93 +86,133 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
   exec.parallel_for("neighbors", p.n, [=] GS_HD(int i) { build_neighbor_list(nb, p, i); });
 }
 
+// Per particle, with no neighbour reads: VFT viscosity from the temperature and the tweezers' grip.
+template <typename Real>
+GS_HD GS_INLINE void viscosity_tools(const ParticleView<Real>& p, const StepParams<Real>& sp,
+                                     int i) {
+  if (sp.viscosity) glass_viscosity_vft(p, sp, i);
+  if (sp.tweezers) tweezers_grip(p, sp, i);
+}
+
+// (2.15) pressure and the surface flag of particle i from its density.
+template <typename Real>
+GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
+                                 Real rho) {
+  p.density[i] = rho;
+  p.pressure[i] = pressure_wcsph(sp, rho);
+  p.flags[i] =
+      is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
+}
+
 // Neighbour lists, then (2.13, 2.15) density, pressure and the surface flag in the same loop: the
-// density reads positions only, and the list it walks was just written.
+// density reads positions only, and the list it walks was just written. With lanes (the CPU): the
+// lists of a block, then its densities one particle per lane.
 template <typename Real, typename Exec>
 void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
-  exec.parallel_for("neighbors+density", p.n, [=] GS_HD(int i) {
-    build_neighbor_list(nb, p, i);
-    const Real rho = density_sph(nb, p, sp, i);
-    p.density[i] = rho;
-    p.pressure[i] = pressure_wcsph(sp, rho);
-    p.flags[i] = is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface)
-                                              : (p.flags[i] & ~flag::kSurface);
+  if constexpr (kHasLanes<Real, Exec>) {
+    using L = typename Exec::template Lanes<Real>;
+    using V = typename L::value;
+    exec.parallel_for_blocks("neighbors+density", p.n, L::width, [=](int i0) {
+      for (int i = i0; i < i0 + L::width && i < p.n; ++i)
+        build_neighbor_list_lanes<Real, L>(nb, p, i);
+      const LaneBlock<L::width> b = lane_block<L::width>(nb, p.n, i0);
+      V sum{};
+      for_each_neighbor_lanes<Real, V, typename L::mask>(
+          nb, p, b, [&](const int*, auto keep, V, V, V, V r2) __attribute__((always_inline)) {
+            sum = keep ? sum + poly6(sp.kernel, r2) : sum;
+          });
+      for (int l = 0; l < b.lanes; ++l) {
+        const int i = b.slot[l];
+        set_density(p, sp, i, b.count[l] ? sp.mass * sum[l] : density_sph(nb, p, sp, i));
+      }
+    });
+  } else {
+    exec.parallel_for("neighbors+density", p.n, [=] GS_HD(int i) {
+      build_neighbor_list(nb, p, i);
+      set_density(p, sp, i, density_sph(nb, p, sp, i));
+    });
+  }
+}
+
+// The end of color_temperature_pass for particle i at temperature t with its sums.
+template <typename Real>
+GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
+                                           int i, Real t, Real csum, Real tsum) {
+  if (sp.surface_tension) p.color[i] = sp.mass * csum;
+  if (!sp.heat) return;
+  Real dt = sp.conduction * tsum;
+  if (p.flags[i] & flag::kSurface)
+    dt += air_cooling(sp, t) + burner_heating(sp, p.x[i], p.y[i], p.z[i], t);
+  p.temperature_next[i] = t + dt;
+}
+
+// Colour field and next temperature of particle i, one neighbour at a time.
+template <typename Real>
+GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
+                                             const ParticleView<Real>& p,
+                                             const StepParams<Real>& sp, int i) {
+  const bool color = sp.surface_tension, heat = sp.heat;
+  const Real t = heat ? p.temperature[i] : Real(0);
+  Real csum = 0, tsum = 0;
+  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
+    const Real w = poly6(sp.kernel, r2);
+    if (color) csum += color_field_pair(w, p.density[j]);
+    if (heat) tsum += heat_conduction_pair(t, p.temperature[j], w);
   });
+  set_color_temperature(p, sp, i, t, csum, tsum);
 }
 
 // (2.21) colour field and (2.18-2.20) next temperature from conduction, air cooling and the burner,
 // in one loop over the neighbours sharing W_poly6; then the next temperature becomes current.
 // Each keeps its own sum, so the results equal color_field and heat_conduction_oda bit for bit.
+// With lanes (the CPU) and both terms on, the same loop also does viscosity_tools for each
+// particle after its new temperature (it reads nothing of the neighbours): one loop and one
+// barrier fewer. Returns whether it did.
 template <typename Real, typename Exec>
-void color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
+bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
-  if (!sp.surface_tension && !sp.heat) return;
+  if (!sp.surface_tension && !sp.heat) return false;
   const ParticleView<Real> p = state;
   const bool color = sp.surface_tension, heat = sp.heat;
-  exec.parallel_for(color ? (heat ? "color+temperature" : "color") : "temperature", p.n,
-                    [=] GS_HD(int i) {
-                      const Real t = heat ? p.temperature[i] : Real(0);
-                      Real csum = 0, tsum = 0;
-                      for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-                        const Real w = poly6(sp.kernel, r2);
-                        if (color) csum += color_field_pair(p, j, w);
-                        if (heat) tsum += heat_conduction_pair(p, t, j, w);
-                      });
-                      if (color) p.color[i] = sp.mass * csum;
-                      if (!heat) return;
-                      Real dt = sp.conduction * tsum;
-                      if (p.flags[i] & flag::kSurface)
-                        dt += air_cooling(sp, t) + burner_heating(sp, p.x[i], p.y[i], p.z[i], t);
-                      p.temperature_next[i] = t + dt;
-                    });
-  if (heat) std::swap(state.temperature, state.temperature_next);
-}
-
-// (2.14, 2.16, 2.25, 2.39, gravity) acceleration of every particle that moves.
-template <typename Real, typename Exec>
-void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
-                const StepParams<Real>& sp) {
-  exec.parallel_for("forces", p.n, [=] GS_HD(int i) {
-    Vec3<Real> a;
-    const std::uint32_t f = p.flags[i];
-    if (f & flag::kGripped) {
-      // Held by the tweezers: only the pull toward S acts besides following M.
-      a = tweezers_attraction(p, sp, i);
-    } else if (!(f & (flag::kFixed | flag::kFrozen))) {
-      // One loop over the neighbours for all three pair forces (one sqrt per pair); each term
-      // keeps its own sum, so the result equals that of the per-term functions bit for bit.
-      const Real pi = p.pressure[i], mui = sp.viscosity ? p.viscosity[i] : Real(0);
-      const Real rhoi = p.density[i], ci = sp.surface_tension ? p.color[i] : Real(0);
-      const Real vxi = p.vx[i], vyi = p.vy[i], vzi = p.vz[i];
-      const bool visc = sp.viscosity;
-      const bool surface = sp.surface_tension && is_surface_particle(sp, rhoi);
-      Vec3<Real> ap, av;
-      ColorSums<Real> cs;
-      for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-        const Real r = std::sqrt(r2);
-        const Real s = pressure_pair(p, sp, pi, j, r);
-        ap.x -= s * dx;
-        ap.y -= s * dy;
-        ap.z -= s * dz;
-        if (visc) {
-          const Real sv = viscosity_pair(p, sp, mui, j, r);
-          av.x += sv * (p.vx[j] - vxi);
-          av.y += sv * (p.vy[j] - vyi);
-          av.z += sv * (p.vz[j] - vzi);
-        }
-        if (surface) color_sums_add(cs, p, sp, ci, j, dx, dy, dz, r2);
-      });
-      const Real m_rho = sp.mass / rhoi;
-      a = gravity_acceleration(sp) + ap * m_rho;
-      if (visc) a += av * m_rho;
-      if (surface) a += surface_tension_from_sums(cs, sp, rhoi);
-      if (sp.tweezers) a += tweezers_attraction(p, sp, i);
-    }
-    p.ax[i] = a.x;
-    p.ay[i] = a.y;
-    p.az[i] = a.z;
-  });
+  const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
+  if constexpr (kHasLanes<Real, Exec>) {
+    const bool tools = color && heat && (sp.viscosity || sp.tweezers);
+    ParticleView<Real> after = p;  // the state once this pass is done
+    if (heat) after.temperature = p.temperature_next;
+    using L = typename Exec::template Lanes<Real>;
+    using V = typename L::value;
+    constexpr int W = L::width;
+    exec.parallel_for_blocks(
+        tools ? "color+temperature+viscosity+tools" : label, p.n, W, [=](int i0) {
+          const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
+          const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
+          V csum{}, tsum{};
+          for_each_neighbor_lanes<Real, V, typename L::mask>(
+              nb, p, b, [&](const int* j, auto keep, V, V, V, V r2) __attribute__((always_inline)) {
+                const V w = poly6(sp.kernel, r2);
+                if (color)
+                  csum = keep ? csum + color_field_pair(w, gather<V, W>(p.density, j)) : csum;
+                if (heat)
+                  tsum = keep ? tsum + heat_conduction_pair(t, gather<V, W>(p.temperature, j), w)
+                              : tsum;
+              });
+          for (int l = 0; l < b.lanes; ++l) {
+            const int i = b.slot[l];
+            if (b.count[l])
+              set_color_temperature(p, sp, i, t[l], csum[l], tsum[l]);
+            else
+              color_temperature_alone(nb, p, sp, i);
+            if (tools) viscosity_tools(after, sp, i);
+          }
+        });
+    if (heat) std::swap(state.temperature, state.temperature_next);
+    return tools;
+  } else {
+    exec.parallel_for(label, p.n, [=] GS_HD(int i) { color_temperature_alone(nb, p, sp, i); });
+    if (heat) std::swap(state.temperature, state.temperature_next);
+    return false;
+  }
 }
 
 // One step: grid -> neighbour lists + density -> colour field + temperature -> viscosity from T +
@@ -180,14 +224,10 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   sort_and_reorder(exec, b);
   const NeighborView<Real> nb = b.neighbors;
   neighbors_density_pass(exec, b.particles, nb, sp);
-  color_temperature_pass(exec, b.particles, nb, sp);
+  const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp);
   const ParticleView<Real> p = b.particles;
-  // Per particle, with no neighbour reads: one loop for both.
-  if (sp.viscosity || sp.tweezers)
-    exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) {
-      if (sp.viscosity) glass_viscosity_vft(p, sp, i);
-      if (sp.tweezers) tweezers_grip(p, sp, i);
-    });
+  if (!tools_done && (sp.viscosity || sp.tweezers))
+    exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { viscosity_tools(p, sp, i); });
   force_pass(exec, p, nb, sp);
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {
     integrate_symplectic_euler(p, sp, i);

@@ -14,10 +14,11 @@
 
 namespace gs {
 
-// Pair term of (2.21) for neighbour j, w = W_poly6(r_ij), before the factor m.
-template <typename Real>
-GS_HD GS_INLINE Real color_field_pair(const ParticleView<Real>& p, int j, Real w) {
-  return w / p.density[j];
+// Pair term of (2.21) for a neighbour of density rhoj, w = W_poly6(r_ij), before the factor m.
+// V: Real or a CPU lane vector.
+template <typename V>
+GS_HD GS_INLINE V color_field_pair(V w, V rhoj) {
+  return w / rhoj;
 }
 
 // (2.21) C_i = sum_j m / rho_j W_poly6(r_ij).
@@ -26,29 +27,30 @@ GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleVie
                                  const StepParams<Real>& sp, int i) {
   Real sum = 0;
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += color_field_pair(p, j, poly6(sp.kernel, r2));
+    sum += color_field_pair(poly6(sp.kernel, r2), p.density[j]);
   });
   return sp.mass * sum;
 }
 
-// Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m.
-template <typename Real>
+// Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m. V: Real, or a CPU
+// lane vector (one particle per lane).
+template <typename V>
 struct ColorSums {
-  Vec3<Real> n;  // [1/m] sum_j (C_j - C_i) / rho_j grad W_poly6
-  Real lap = 0;  // [1/m^2] sum_j (C_j - C_i) / rho_j lap W_poly6
+  Vec3<V> n;  // [1/m] sum_j (C_j - C_i) / rho_j grad W_poly6
+  V lap{};    // [1/m^2] sum_j (C_j - C_i) / rho_j lap W_poly6
 };
 
-// Adds neighbour j at (dx, dy, dz) = r_i - r_j, r2 = |r_i - r_j|^2 of a particle with colour ci.
-template <typename Real>
-GS_HD GS_INLINE void color_sums_add(ColorSums<Real>& s, const ParticleView<Real>& p,
-                                    const StepParams<Real>& sp, Real ci, int j, Real dx, Real dy,
-                                    Real dz, Real r2) {
-  const Real w = (p.color[j] - ci) / p.density[j];
-  const Real gf = w * poly6_grad_factor(sp.kernel, r2);
-  s.n.x += gf * dx;
-  s.n.y += gf * dy;
-  s.n.z += gf * dz;
-  s.lap += w * poly6_laplacian(sp.kernel, r2);
+// Adds a neighbour with colour cj and density rhoj at (dx, dy, dz) = r_i - r_j, r2 = |r_i - r_j|^2
+// of a particle with colour ci, where `keep` (true, or a lane mask) holds.
+template <typename Real, typename V, typename Keep>
+GS_HD GS_INLINE void color_sums_add(ColorSums<V>& s, const StepParams<Real>& sp, Keep keep, V ci,
+                                    V cj, V rhoj, V dx, V dy, V dz, V r2) {
+  const V w = (cj - ci) / rhoj;
+  const V gf = w * poly6_grad_factor(sp.kernel, r2);
+  s.n.x = keep ? s.n.x + gf * dx : s.n.x;
+  s.n.y = keep ? s.n.y + gf * dy : s.n.y;
+  s.n.z = keep ? s.n.z + gf * dz : s.n.z;
+  s.lap = keep ? s.lap + w * poly6_laplacian(sp.kernel, r2) : s.lap;
 }
 
 // (2.24, 2.25) the acceleration f / rho_i of a surface particle from its sums.
@@ -74,7 +76,7 @@ GS_HD GS_INLINE Vec3<Real> surface_tension_acceleration(const NeighborView<Real>
   const Real ci = p.color[i];
   ColorSums<Real> s;
   for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    color_sums_add(s, p, sp, ci, j, dx, dy, dz, r2);
+    color_sums_add(s, sp, true, ci, p.color[j], p.density[j], dx, dy, dz, r2);
   });
   return surface_tension_from_sums(s, sp, p.density[i]);
 }

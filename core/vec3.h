@@ -1,4 +1,5 @@
-// A three-component vector for per-particle physics, usable on host and device.
+// A three-component vector for per-particle physics, usable on host and device. Real may also be a
+// GCC vector type (the CPU force pass holds one lane per particle), hence the value-initialisation.
 #pragma once
 
 #include <cmath>
@@ -9,7 +10,7 @@ namespace gs {
 
 template <typename Real>
 struct Vec3 {
-  Real x = 0, y = 0, z = 0;
+  Real x{}, y{}, z{};
 
   // Defaulted: host and device already (nvcc warns that GS_HD would be ignored here).
   constexpr Vec3() = default;

@@ -13,12 +13,12 @@
 
 namespace gs {
 
-// Pair factor s of (2.16) for neighbour j at distance r of a particle with viscosity mui: the sum
-// a += s (v_j - v_i) over j, times m / rho_i, is the acceleration.
-template <typename Real>
-GS_HD GS_INLINE Real viscosity_pair(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                    Real mui, int j, Real r) {
-  return (mui + p.viscosity[j]) / (Real(2) * p.density[j]) * viscosity_laplacian(sp.kernel, r);
+// Pair factor s of (2.16) for a neighbour with viscosity muj and density rhoj at distance r of a
+// particle with viscosity mui: the sum a += s (v_j - v_i) over j, times m / rho_i, is the
+// acceleration. V: Real or a CPU lane vector.
+template <typename Real, typename V>
+GS_HD GS_INLINE V viscosity_pair(const StepParams<Real>& sp, V mui, V muj, V rhoj, V r) {
+  return (mui + muj) / (Real(2) * rhoj) * viscosity_laplacian(sp.kernel, r);
 }
 
 // (2.16) divided by rho_i: a_i = sum_j m (mu_i + mu_j) / 2 (v_j - v_i) / (rho_i rho_j) lap W_visc.
@@ -30,7 +30,7 @@ GS_HD GS_INLINE Vec3<Real> viscosity_acceleration(const NeighborView<Real>& nb,
   const Real vxi = p.vx[i], vyi = p.vy[i], vzi = p.vz[i];
   Vec3<Real> a;
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    const Real s = viscosity_pair(p, sp, mui, j, std::sqrt(r2));
+    const Real s = viscosity_pair(sp, mui, p.viscosity[j], p.density[j], std::sqrt(r2));
     a.x += s * (p.vx[j] - vxi);
     a.y += s * (p.vy[j] - vyi);
     a.z += s * (p.vz[j] - vzi);

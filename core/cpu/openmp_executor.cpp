@@ -1,23 +1,37 @@
 #include "core/cpu/openmp_executor.h"
 
+#include <algorithm>
+
 namespace gs::cpu {
 
 void OpenMpExecutor::sort_by_cell(const char* label, int n, int cells, const int* cell,
                                   const std::int32_t* id, int* cell_start, int* order) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::memset(cell_start, 0, sizeof(int) * (static_cast<std::size_t>(cells) + 1));
-  for (int i = 0; i < n; ++i) ++cell_start[cell[i] + 1];
-  for (int c = 0; c < cells; ++c) cell_start[c + 1] += cell_start[c];
+  // Prefix sum and scatter cursors over the occupied cells [lo, hi] only: the body fills a few
+  // layers of the domain's grid (the bench domain has 150,000 cells). Below lo every start is 0,
+  // above hi it is n.
+  int lo = cells, hi = -1;
+  for (int i = 0; i < n; ++i) {
+    lo = cell[i] < lo ? cell[i] : lo;
+    hi = cell[i] > hi ? cell[i] : hi;
+  }
+  if (n == 0) lo = hi = 0;
+  std::memset(cell_start, 0, sizeof(int) * (static_cast<std::size_t>(hi) + 1));
+  std::fill(cell_start + hi + 1, cell_start + cells + 1, n);
+  cursor_.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
+  for (int i = 0; i < n; ++i) ++cursor_[cell[i] - lo];
+  for (int c = lo, sum = 0; c <= hi; ++c) {
+    cell_start[c] = sum;
+    sum += cursor_[c - lo];
+    cursor_[c - lo] = cell_start[c];
+  }
   // Scatter in id order so the order within a cell does not depend on the previous order.
   slot_of_id_.resize(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) slot_of_id_[id[i]] = i;
   for (int k = 0; k < n; ++k) {
     const int i = slot_of_id_[k];
-    order[cell_start[cell[i]]++] = i;
+    order[cursor_[cell[i] - lo]++] = i;
   }
-  // The scatter advanced each start to the next cell's start: shift back.
-  for (int c = cells; c > 0; --c) cell_start[c] = cell_start[c - 1];
-  cell_start[0] = 0;
   record(label, t0);
 }
 

@@ -8,6 +8,7 @@ add_executable(glasssim_core_tests
   pressure_wcsph_test.cpp
   simulation_cpu_test.cpp
   stability_limits_test.cpp
+  step_lanes_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp

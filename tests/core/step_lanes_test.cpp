@@ -1,0 +1,101 @@
+// The CPU executor runs the neighbour passes over SIMD lanes (core/neighbor_lanes.h,
+// core/force_pass.h); an executor without lanes runs the scalar loops the CUDA backend runs. Both
+// must give the same state bit for bit, including blocks cut short at n and overflowing lists.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/cpu/openmp_executor.h"
+#include "core/initial_state.h"
+#include "core/step.h"
+#include "core/thesis_scenes.h"
+#include "test_cloud.h"
+
+namespace gs {
+namespace {
+
+// The OpenMP executor's loops without its lanes: step() takes the scalar loops.
+struct ScalarExecutor {
+  cpu::OpenMpExecutor inner{2};
+
+  template <typename Fn>
+  void parallel_for(const char* label, int n, const Fn& fn) {
+    inner.parallel_for(label, n, fn);
+  }
+  void sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
+                    int* cell_start, int* order) {
+    inner.sort_by_cell(label, n, cells, cell, id, cell_start, order);
+  }
+};
+
+constexpr int kCount = 1001;   // not a multiple of any lane width
+constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
+
+// A random cloud of the bench body's density, hot and moving, with some particles held fixed.
+template <typename Real>
+test::TestCloud<Real> hot_cloud(const SimulationSetup& s) {
+  const double a = s.body.spacing * std::cbrt(static_cast<double>(kCount));
+  const Vec3d lo = s.body.center - Vec3d{a / 2, a / 2, a / 2};
+  test::TestCloud<Real> cloud(test::random_cloud(kCount, lo, lo + Vec3d{a, a, a}, 9),
+                              s.physics.domain_min, s.physics.domain_max,
+                              s.physics.smoothing_length_ratio * s.body.spacing, kCapacity);
+  const ParticleView<Real> p = cloud.view();
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> v(-0.02, 0.02), t(1000, 1400);
+  for (int i = 0; i < p.n; ++i) {
+    p.vx[i] = static_cast<Real>(v(rng));
+    p.vy[i] = static_cast<Real>(v(rng));
+    p.vz[i] = static_cast<Real>(v(rng));
+    p.temperature[i] = static_cast<Real>(t(rng));
+    p.flags[i] = i % 97 == 0 ? flag::kFixed : 0u;
+  }
+  return cloud;
+}
+
+template <typename Real>
+void expect_lanes_equal_scalar() {
+  Scene sc = bench_scene(10);
+  const SimulationSetup& s = sc.setup;
+  StepParams<Real> sp = make_step_params<Real>(s, rest_density(s));
+  ToolState tools;
+  test::TestCloud<Real> lanes = hot_cloud<Real>(s), scalar = hot_cloud<Real>(s);
+  ScalarExecutor plain;
+  int overflowed = 0;
+  for (int k = 0; k < 4; ++k) {
+    set_tool_params(sp, tools, sc.commands_at((k + 1) * s.solver.dt));
+    step(lanes.exec(), lanes.buffers(), sp);
+    step(plain, scalar.buffers(), sp);
+    for (int i = 0; i < kCount; ++i) overflowed += lanes.neighbors().count[i] >= kCapacity;
+  }
+  EXPECT_GT(overflowed, 0);
+  const ParticleView<Real> a = lanes.view(), b = scalar.view();
+  EXPECT_EQ(std::memcmp(a.id, b.id, sizeof(std::int32_t) * kCount), 0);
+  EXPECT_EQ(std::memcmp(a.flags, b.flags, sizeof(std::uint32_t) * kCount), 0);
+  struct Field {
+    const char* name;
+    const Real *lanes, *scalar;
+  };
+  for (const Field& f :
+       {Field{"x", a.x, b.x}, Field{"y", a.y, b.y}, Field{"z", a.z, b.z}, Field{"vx", a.vx, b.vx},
+        Field{"vy", a.vy, b.vy}, Field{"vz", a.vz, b.vz}, Field{"ax", a.ax, b.ax},
+        Field{"ay", a.ay, b.ay}, Field{"az", a.az, b.az}, Field{"density", a.density, b.density},
+        Field{"pressure", a.pressure, b.pressure}, Field{"viscosity", a.viscosity, b.viscosity},
+        Field{"temperature", a.temperature, b.temperature}, Field{"color", a.color, b.color}})
+    EXPECT_EQ(std::memcmp(f.lanes, f.scalar, sizeof(Real) * kCount), 0) << f.name;
+  double amax = 0;
+  for (int i = 0; i < kCount; ++i) amax = std::max(amax, std::abs(double(a.ax[i])));
+  EXPECT_GT(amax, 0.0);  // forces acted: equal zeros would prove nothing
+}
+
+TEST(StepLanes, FloatLanesEqualScalarLoops) {
+  expect_lanes_equal_scalar<float>();
+}
+TEST(StepLanes, DoubleLanesEqualScalarLoops) {
+  expect_lanes_equal_scalar<double>();
+}
+
+}  // namespace
+}  // namespace gs
