@@ -65,9 +65,13 @@ struct FrameRenderer::Impl {
   RenderSpec spec;
   std::unique_ptr<GlContext> context;
   GladGLContext gl{};
-  GLuint program = 0, vao = 0, fbo = 0, color = 0, volume_texture = 0, glow_texture = 0;
+  GLuint program = 0, vao = 0, fbo = 0, color = 0, glow_texture = 0;
+  // The host volume's texture, sized to each grid, and a DeviceVolume's: resolution^3, allocated
+  // once, registered with CUDA (a registered texture must not be re-specified).
+  GLuint volume_texture = 0, device_texture = 0;
   int texture_dims[3] = {0, 0, 0};
-  long long texture_id = 0;  // process-unique id of the volume texture's current storage
+  int device_resolution = 0;
+  long long device_texture_id = 0;  // process-unique id of device_texture's storage
   Volume volume;
   VoxelBox active;  // where the density reaches iso/2: the only voxels that show or glow
   std::vector<std::uint8_t> pixels;  // [-] RGBA8 (height * width * 4), GL order: row 0 = bottom
@@ -127,12 +131,14 @@ struct FrameRenderer::Impl {
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RunError("render: RGBA8 framebuffer of " + std::to_string(spec.width) + " x " +
                      std::to_string(spec.height) + " is incomplete");
-    gl.GenTextures(1, &volume_texture);
-    gl.BindTexture(GL_TEXTURE_3D, volume_texture);
-    gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-      gl.TexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    for (GLuint* texture : {&volume_texture, &device_texture}) {
+      gl.GenTextures(1, texture);
+      gl.BindTexture(GL_TEXTURE_3D, *texture);
+      gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      gl.TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        gl.TexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_EDGE);
+    }
     const std::vector<float> table = cie_glow_table(kGlowTableEntries);
     gl.GenTextures(1, &glow_texture);
     gl.BindTexture(GL_TEXTURE_1D, glow_texture);
@@ -144,38 +150,45 @@ struct FrameRenderer::Impl {
     pixels.resize(static_cast<std::size_t>(spec.width) * spec.height * 4);
   }
 
-  // Sizes the volume texture to nx * ny * nz texels; true when it was (re)created, with `texels`
-  // (or nothing) as its content.
-  bool size_volume_texture(int nx, int ny, int nz, const float* texels) {
-    static std::atomic<long long> textures_made{0};
+  // Sizes the host volume's texture to the grid and fills it.
+  void upload_volume() {
+    const VolumeGrid& g = volume.grid;
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_3D, volume_texture);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    if (texture_dims[0] == nx && texture_dims[1] == ny && texture_dims[2] == nz) return false;
-    gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, nx, ny, nz, 0, GL_RG, GL_FLOAT, texels);
-    texture_dims[0] = nx;
-    texture_dims[1] = ny;
-    texture_dims[2] = nz;
-    texture_id = ++textures_made;
-    return true;
-  }
-
-  void upload_volume() {
-    const VolumeGrid& g = volume.grid;
-    if (!size_volume_texture(g.nx, g.ny, g.nz, volume.texels.data()))
+    if (texture_dims[0] == g.nx && texture_dims[1] == g.ny && texture_dims[2] == g.nz) {
       gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, g.nx, g.ny, g.nz, GL_RG, GL_FLOAT,
                        volume.texels.data());
+    } else {
+      gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, g.nx, g.ny, g.nz, 0, GL_RG, GL_FLOAT,
+                    volume.texels.data());
+      texture_dims[0] = g.nx;
+      texture_dims[1] = g.ny;
+      texture_dims[2] = g.nz;
+    }
+  }
+
+  // The device texture at resolution^3 texels (re-specified only when the resolution changes).
+  void size_device_texture(int resolution) {
+    static std::atomic<long long> textures_made{0};
+    if (device_resolution == resolution) return;
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_3D, device_texture);
+    gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, resolution, resolution, resolution, 0, GL_RG,
+                  GL_FLOAT, nullptr);
+    device_resolution = resolution;
+    device_texture_id = ++textures_made;
   }
 
   // March and read back, from the volume texture as it stands.
-  Image draw(const CameraKeyframe& camera, const CameraSpec& lens, const LightKeyframe& light,
-             const LightSpec& light_spec, bool glow) {
+  Image draw(GLuint texture, const int* dims, const CameraKeyframe& camera, const CameraSpec& lens,
+             const LightKeyframe& light, const LightSpec& light_spec, bool glow) {
     auto t = std::chrono::steady_clock::now();
     gl.ActiveTexture(GL_TEXTURE0);
-    gl.BindTexture(GL_TEXTURE_3D, volume_texture);
+    gl.BindTexture(GL_TEXTURE_3D, texture);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_1D, glow_texture);
-    set_uniforms(camera, lens, light, light_spec, glow);
+    set_uniforms(dims, camera, lens, light, light_spec, glow);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl.Viewport(0, 0, spec.width, spec.height);
     gl.BindVertexArray(vao);
@@ -208,14 +221,14 @@ struct FrameRenderer::Impl {
   void set(const char* name, const Vec3d& v) { set(name, v.x, v.y, v.z); }
   void set(const char* name, const std::array<double, 3>& v) { set(name, v[0], v[1], v[2]); }
 
-  void set_uniforms(const CameraKeyframe& camera, const CameraSpec& lens,
+  // `dims`: texels of the sampled texture, which a GPU volume fills only from its corner.
+  void set_uniforms(const int* dims, const CameraKeyframe& camera, const CameraSpec& lens,
                     const LightKeyframe& light, const LightSpec& light_spec, bool glow) {
     const VolumeGrid& g = volume.grid;
     const Basis b = camera_basis(camera, lens.up);
     const double step = spec.step * g.voxel;  // [m]
-    // The texture may be larger than the grid (a GPU volume fills a fixed texture from its corner).
-    const Vec3d size{texture_dims[0] * double(g.voxel), texture_dims[1] * double(g.voxel),
-                     texture_dims[2] * double(g.voxel)};
+    const Vec3d size{dims[0] * double(g.voxel), dims[1] * double(g.voxel),
+                     dims[2] * double(g.voxel)};
     gl.UseProgram(program);
     set("u_volume", 0);
     set("u_glow_table", 1);
@@ -302,6 +315,7 @@ FrameRenderer::~FrameRenderer() {
     return;  // the context is gone, and its objects with it
   }
   m.gl.DeleteTextures(1, &m.volume_texture);
+  m.gl.DeleteTextures(1, &m.device_texture);
   m.gl.DeleteTextures(1, &m.glow_texture);
   m.gl.DeleteFramebuffers(1, &m.fbo);
   m.gl.DeleteRenderbuffers(1, &m.color);
@@ -323,7 +337,8 @@ Image FrameRenderer::render(const ParticlesView& particles, const CameraKeyframe
   m.upload_volume();
   m.gl.Finish();
   m.timings.upload_ms = elapsed_ms(t);
-  return m.draw(camera, lens, light, light_spec, particles.temperature != nullptr);
+  return m.draw(m.volume_texture, m.texture_dims, camera, lens, light, light_spec,
+                particles.temperature != nullptr);
 }
 
 Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
@@ -333,12 +348,14 @@ Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
   m.context->make_current();
   auto t = std::chrono::steady_clock::now();
   const int r = m.spec.volume_resolution;
-  m.size_volume_texture(r, r, r, nullptr);
+  m.size_device_texture(r);
   m.check_gl("volume texture");
-  volume.build(m.volume_texture, m.texture_id, r, float(0.5 * m.spec.iso), m.volume.grid, m.active);
+  volume.build(m.device_texture, m.device_texture_id, r, float(0.5 * m.spec.iso), m.volume.grid,
+               m.active);
   m.timings.splat_ms = elapsed_ms(t);
   m.timings.upload_ms = 0;  // the splat writes the texture in place
-  return m.draw(camera, lens, light, light_spec, volume.has_temperature());
+  const int dims[3] = {r, r, r};
+  return m.draw(m.device_texture, dims, camera, lens, light, light_spec, volume.has_temperature());
 }
 
 RenderTimings FrameRenderer::last_timings() const {
