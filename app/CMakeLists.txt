@@ -12,6 +12,7 @@ add_library(glasssim_app STATIC
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
+  driven_command.cpp
   frame_writer.cpp
   progress.cpp
   render_frame.cpp

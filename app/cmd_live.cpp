@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/driven_command.h"
 #include "app/run_loop.h"
 #include "core/error.h"
 #include "io/falcon/falcon_driver.h"
@@ -11,7 +12,6 @@
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_live.h"
 #include "io/falcon/falcon_simulated.h"
-#include "io/scenario_yaml.h"
 
 namespace gs::app {
 
@@ -70,43 +70,26 @@ ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args) {
 }
 
 void add_live_command(CLI::App& cli, Command& chosen, const std::string& command_line) {
-  struct Args {
-    LiveArgs live;
-    std::string scenario, out;
-    std::vector<std::string> sets;
-    bool quiet = false;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<DrivenRunArgs>();
+  auto live_args = std::make_shared<LiveArgs>();
+  LiveArgs& live_options = *live_args;
   CLI::App* live = cli.add_subcommand("live", "Drive the tools with a Novint Falcon");
-  live->add_option("--scenario", args->scenario,
-                   "Scenario YAML file (its falcon: block maps the "
-                   "device into the scene)")
-      ->required();
-  live->add_option("--device", args->live.device,
+  add_driven_run_options(live, *args);
+  live->add_option("--device", live_options.device,
                    "usb: a Falcon on USB; simulated: a simulated Falcon with a scripted hand")
       ->check(CLI::IsMember({"usb", "simulated"}));
-  live->add_option("--index", args->live.index, "Which Falcon on the bus (0 = first)")
+  live->add_option("--index", live_options.index, "Which Falcon on the bus (0 = first)")
       ->check(CLI::NonNegativeNumber);
-  live->add_option("--firmware", args->live.firmware,
+  live->add_option("--firmware", live_options.firmware,
                    "Novint firmware file to upload (not shipped with glasssim)")
       ->check(CLI::ExistingFile);
-  live->add_option("--record", args->live.record, "Write the session to this Falcon log (CSV)");
-  live->add_flag("--force-feedback", args->live.force_feedback,
+  live->add_option("--record", live_options.record, "Write the session to this Falcon log (CSV)");
+  live->add_flag("--force-feedback", live_options.force_feedback,
                  "Send the pull of the gripped glass to the motors");
-  live->add_option("--out", args->out,
-                   "Output directory (default: the scenario's outputs.directory)");
-  live->add_option("--set", args->sets, "Override a scenario field: key.path=value (repeatable)");
-  live->add_flag("--quiet", args->quiet, "No progress on stderr");
-  live->callback([args, &chosen, command_line] {
-    chosen = [args, command_line] {
-      const Scenario scenario = load_scenario(args->scenario, args->sets);
-      const ToolDriver driver = live_driver(scenario, args->live);
-      RunOptions options;
-      options.out_dir = args->out;
-      options.quiet = args->quiet;
-      options.command_line = command_line;
-      return run_scenario(scenario, driver, options);
-    };
+  live->callback([args, live_args, &chosen, command_line] {
+    choose_driven_run(chosen, args, command_line, [live_args](const Scenario& scenario) {
+      return live_driver(scenario, *live_args);
+    });
   });
 }
 

@@ -1,0 +1,32 @@
+// What `replay` and `live` share: a scenario whose tools a Falcon drives, run like `run` with
+// --scenario, --out, --set and --quiet.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/run_loop.h"
+
+namespace gs::app {
+
+struct DrivenRunArgs {
+  std::string scenario, out;
+  std::vector<std::string> sets;
+  bool quiet = false;
+};
+
+// Adds --scenario (required), --out, --set and --quiet to `command`, filling `args`.
+void add_driven_run_options(CLI::App* command, DrivenRunArgs& args);
+
+// Once parsing succeeded: loads the scenario (with its --set overrides), makes its driver and
+// runs it as `run` does.
+void choose_driven_run(Command& chosen, std::shared_ptr<const DrivenRunArgs> args,
+                       const std::string& command_line,
+                       std::function<ToolDriver(const Scenario&)> make_driver);
+
+}  // namespace gs::app
