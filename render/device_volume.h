@@ -3,6 +3,8 @@
 // the rendered pixels. render/cuda/cuda_volume.h makes one; FrameRenderer::render draws it.
 #pragma once
 
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "render/splat_volume.h"
@@ -23,6 +25,8 @@ class DeviceVolume {
   virtual void build(unsigned texture, long long texture_id, int resolution, float active_threshold,
                      VolumeGrid& grid, VoxelBox& active) = 0;
   virtual bool has_temperature() const = 0;
+  // [ms] GPU time of the last build's phases, in order (CUDA events; read after build() waited).
+  virtual std::vector<std::pair<std::string, double>> last_phases() const = 0;
   // The last build's texels of the grid, laid out as Volume::texels (waits for the GPU): for
   // checks.
   virtual std::vector<float> download_texels() const = 0;

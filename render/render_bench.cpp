@@ -42,6 +42,12 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
       r.upload_ms += t.upload_ms / frames;
       r.march_ms += t.march_ms / frames;
       r.readback_ms += t.readback_ms / frames;
+      r.march_gpu_ms += t.march_gpu_ms / frames;
+      r.splat_phases.resize(t.splat_phases_ms.size());
+      for (std::size_t p = 0; p < t.splat_phases_ms.size(); ++p) {
+        r.splat_phases[p].first = t.splat_phases_ms[p].first;
+        r.splat_phases[p].second += t.splat_phases_ms[p].second / frames;
+      }
     }
     results.push_back(r);
   }
@@ -59,6 +65,14 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
                   r.march_ms, r.readback_ms, r.frames, r.source.c_str(), r.provider.c_str(),
                   r.gl_renderer.c_str());
     out += line;
+    std::snprintf(line, sizeof line, "  march by GL timer query %.3f ms", r.march_gpu_ms);
+    out += line;
+    if (!r.splat_phases.empty()) out += "; splat on the GPU:";
+    for (const auto& [name, ms] : r.splat_phases) {
+      std::snprintf(line, sizeof line, " %s %.3f", name.c_str(), ms);
+      out += line;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -18,6 +18,8 @@ struct RenderBenchResult {
   std::string provider, gl_renderer;
   std::string source;  // what was drawn and where it was splatted
   double splat_ms = 0, upload_ms = 0, march_ms = 0, readback_ms = 0;  // [ms] mean per frame
+  double march_gpu_ms = 0;                                            // [ms] GPU time of the draw
+  std::vector<std::pair<std::string, double>> splat_phases;           // [ms] a GPU volume's, mean
   double total_ms() const { return splat_ms + upload_ms + march_ms + readback_ms; }
 };
 

@@ -65,7 +65,7 @@ struct FrameRenderer::Impl {
   RenderSpec spec;
   std::unique_ptr<GlContext> context;
   GladGLContext gl{};
-  GLuint program = 0, vao = 0, fbo = 0, color = 0, glow_texture = 0;
+  GLuint program = 0, vao = 0, fbo = 0, color = 0, glow_texture = 0, march_query = 0;
   // The host volume's texture, sized to each grid, and a DeviceVolume's: resolution^3, allocated
   // once, registered with CUDA (a registered texture must not be re-specified).
   GLuint volume_texture = 0, device_texture = 0;
@@ -122,6 +122,7 @@ struct FrameRenderer::Impl {
 
   void build_targets() {
     gl.GenVertexArrays(1, &vao);  // core profile draws need a vertex array, even an empty one
+    gl.GenQueries(1, &march_query);
     gl.GenRenderbuffers(1, &color);
     gl.BindRenderbuffer(GL_RENDERBUFFER, color);
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, spec.width, spec.height);
@@ -192,9 +193,14 @@ struct FrameRenderer::Impl {
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl.Viewport(0, 0, spec.width, spec.height);
     gl.BindVertexArray(vao);
+    gl.BeginQuery(GL_TIME_ELAPSED, march_query);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.EndQuery(GL_TIME_ELAPSED);
     gl.Finish();
     timings.march_ms = elapsed_ms(t);
+    GLuint64 march_ns = 0;  // available: the draw has finished
+    gl.GetQueryObjectui64v(march_query, GL_QUERY_RESULT, &march_ns);
+    timings.march_gpu_ms = 1e-6 * double(march_ns);
 
     t = std::chrono::steady_clock::now();
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
@@ -320,6 +326,7 @@ FrameRenderer::~FrameRenderer() {
   m.gl.DeleteFramebuffers(1, &m.fbo);
   m.gl.DeleteRenderbuffers(1, &m.color);
   m.gl.DeleteVertexArrays(1, &m.vao);
+  m.gl.DeleteQueries(1, &m.march_query);
   m.gl.DeleteProgram(m.program);
 }
 
@@ -330,6 +337,7 @@ Image FrameRenderer::render(const ParticlesView& particles, const CameraKeyframe
   m.context->make_current();
   auto t = std::chrono::steady_clock::now();
   build_volume(particles, m.spec.volume_resolution, m.volume);
+  m.timings.splat_phases_ms.clear();
   m.active = active_box(m.volume, float(0.5 * m.spec.iso));
   m.timings.splat_ms = elapsed_ms(t);
 
@@ -353,6 +361,7 @@ Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
   volume.build(m.device_texture, m.device_texture_id, r, float(0.5 * m.spec.iso), m.volume.grid,
                m.active);
   m.timings.splat_ms = elapsed_ms(t);
+  m.timings.splat_phases_ms = volume.last_phases();
   m.timings.upload_ms = 0;  // the splat writes the texture in place
   const int dims[3] = {r, r, r};
   return m.draw(m.device_texture, dims, camera, lens, light, light_spec, volume.has_temperature());

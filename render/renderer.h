@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/scenario.h"
@@ -29,11 +30,14 @@ struct ParticlesView {
 };
 
 struct RenderTimings {
-  double splat_ms = 0;     // [ms] fit the grid, splat, normalise (CPU; on the GPU for a
-                           // DeviceVolume, its copy into the texture included)
-  double upload_ms = 0;    // [ms] volume -> 3D texture (host upload; 0 for a DeviceVolume)
-  double march_ms = 0;     // [ms] the ray-march draw, to completion (glFinish)
-  double readback_ms = 0;  // [ms] glReadPixels and the row flip
+  double splat_ms = 0;      // [ms] fit the grid, splat, normalise (CPU; on the GPU for a
+                            // DeviceVolume, its copy into the texture included)
+  double upload_ms = 0;     // [ms] volume -> 3D texture (host upload; 0 for a DeviceVolume)
+  double march_ms = 0;      // [ms] the ray-march draw, to completion (glFinish)
+  double march_gpu_ms = 0;  // [ms] of it, the GPU's own time for the draw (GL timer query)
+  double readback_ms = 0;   // [ms] glReadPixels and the row flip
+  // A DeviceVolume's phases of splat_ms, GPU time between CUDA events (its last_phases()).
+  std::vector<std::pair<std::string, double>> splat_phases_ms;
 };
 
 class DeviceVolume;

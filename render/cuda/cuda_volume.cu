@@ -232,10 +232,12 @@ class CudaVolume final : public DeviceVolume {
     sorted_ = cuda::DeviceBuffer<float4>(n);
     bin_start_ = cuda::DeviceBuffer<int>(kBins + 1);
     sort_ = std::make_unique<cuda::CellSort>(n_, kBins);
+    for (cudaEvent_t& e : marks_) GS_CUDA_CHECK(cudaEventCreate(&e));
   }
 
   ~CudaVolume() override {
     if (resource_ != nullptr) cudaGraphicsUnregisterResource(resource_);
+    for (cudaEvent_t e : marks_) cudaEventDestroy(e);
   }
 
   void build(unsigned texture, long long texture_id, int resolution, float threshold,
@@ -254,6 +256,7 @@ class CudaVolume final : public DeviceVolume {
     else
       splat<float>(s, resolution, threshold);
     if (texture != 0) copy_into_texture();
+    GS_CUDA_CHECK(cudaEventRecord(marks_[kPhases], stream_));
     GS_CUDA_CHECK(cudaStreamSynchronize(stream_));
     const Layout& l = *layout_host_.get();
     if (l.first_bad < n_) {
@@ -271,6 +274,20 @@ class CudaVolume final : public DeviceVolume {
   }
 
   bool has_temperature() const override { return heat_; }
+
+  std::vector<std::pair<std::string, double>> last_phases() const override {
+    static constexpr const char* kNames[kPhases] = {"bounds+bins", "sort", "gather+splat",
+                                                    "into texture"};
+    std::vector<std::pair<std::string, double>> phases;
+    for (int p = 0; p < kPhases; ++p) {
+      // Timing is for reports only: a phase that cannot be timed reads NaN, it never stops a run.
+      float ms = 0;
+      const bool timed = cudaEventElapsedTime(&ms, marks_[p], marks_[p + 1]) == cudaSuccess;
+      if (!timed) cudaGetLastError();  // clear it, or the next launch check would report it
+      phases.emplace_back(kNames[p], timed ? double(ms) : std::nan(""));
+    }
+    return phases;
+  }
 
   std::vector<float> download_texels() const override {
     const VolumeGrid& g = layout_host_.get()->grid;
@@ -308,13 +325,16 @@ class CudaVolume final : public DeviceVolume {
     int* reduce = reduce_.data();
     Layout* layout = layout_.data();
 
+    GS_CUDA_CHECK(cudaEventRecord(marks_[0], stream_));
     init_reduce<<<1, 32, 0, stream_>>>(reduce, n_);
     reduce_bounds<Real>
         <<<std::min(blocks_for(n_), 1024), kBlock, 0, stream_>>>(n_, x, y, z, reduce);
     fit_layout<<<1, 1, 0, stream_>>>(reduce, h_, resolution, layout);
     assign_bins<Real><<<blocks_for(n_), kBlock, 0, stream_>>>(n_, x, y, z, layout, bin_.data());
     GS_CUDA_CHECK_LAUNCH("render bounds and bins");
+    GS_CUDA_CHECK(cudaEventRecord(marks_[1], stream_));
     sort_->run(*exec_, n_, kBins, bin_.data(), s.id, bin_start_.data(), order_.data());
+    GS_CUDA_CHECK(cudaEventRecord(marks_[2], stream_));
     gather_sorted<Real><<<blocks_for(n_), kBlock, 0, stream_>>>(n_, order_.data(), x, y, z,
                                                                 temperature, sorted_.data());
     const float scale = static_cast<float>(density_scale(h_, spacing_));
@@ -325,6 +345,7 @@ class CudaVolume final : public DeviceVolume {
     GS_CUDA_CHECK_LAUNCH("render splat");
     GS_CUDA_CHECK(cudaMemcpyAsync(layout_host_.get(), layout, sizeof(Layout),
                                   cudaMemcpyDeviceToHost, stream_));
+    GS_CUDA_CHECK(cudaEventRecord(marks_[3], stream_));
   }
 
   void copy_into_texture() {
@@ -359,6 +380,8 @@ class CudaVolume final : public DeviceVolume {
   cuda::DeviceBuffer<float2> texels_;         // [-, degC] (resolution^3) density, temperature
   std::unique_ptr<cuda::CellSort> sort_;
   int resolution_ = 0;
+  static constexpr int kPhases = 4;
+  cudaEvent_t marks_[kPhases + 1] = {};        // phase boundaries on the stream (last_phases)
   cudaGraphicsResource_t resource_ = nullptr;  // the registered GL texture
   long long texture_id_ = -1;
 };
