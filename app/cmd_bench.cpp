@@ -100,7 +100,7 @@ void bench_render_cuda(const RenderSpec& spec) {
   egl.gl = GlChoice::kEgl;
   const double h = setup.body.spacing * setup.physics.smoothing_length_ratio;
   std::unique_ptr<render::DeviceVolume> volume =
-      render::make_cuda_volume(*sim, h, setup.body.spacing);
+      render::make_cuda_volume(*sim, h, setup.body.spacing, setup.body.temperature);
   const auto draw = [&](render::FrameRenderer& renderer) {
     return renderer.render(*volume, render::camera_at(lens, 0), lens, render::light_at(light, 0),
                            light);

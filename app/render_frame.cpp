@@ -33,7 +33,7 @@ render::Image FrameMaker::render(const Simulation& sim) {
     if (sim.device_state().on_device() && renderer_.gl_provider().rfind("egl device", 0) == 0)
       device_volume_ = render::make_cuda_volume(
           sim, scenario_.body.spacing * scenario_.physics.smoothing_length_ratio,
-          scenario_.body.spacing);
+          scenario_.body.spacing, scenario_.body.temperature);
   }
   if (device_volume_) {
     try {

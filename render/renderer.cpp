@@ -364,7 +364,7 @@ Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
   m.timings.splat_phases_ms = volume.last_phases();
   m.timings.upload_ms = 0;  // the splat writes the texture in place
   const int dims[3] = {r, r, r};
-  return m.draw(m.device_texture, dims, camera, lens, light, light_spec, volume.has_temperature());
+  return m.draw(m.device_texture, dims, camera, lens, light, light_spec, true);
 }
 
 RenderTimings FrameRenderer::last_timings() const {

@@ -142,12 +142,12 @@ __global__ void assign_bins(int n, const Real* x, const Real* y, const Real* z,
 
 template <typename Real>
 __global__ void gather_sorted(int n, const int* order, const Real* x, const Real* y, const Real* z,
-                              const Real* temperature, float4* sorted) {
+                              const Real* temperature, float uniform_temperature, float4* sorted) {
   const int k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k >= n) return;
   const int i = order[k];
   sorted[k] = make_float4(float(x[i]), float(y[i]), float(z[i]),
-                          temperature != nullptr ? float(temperature[i]) : 0.0f);
+                          temperature != nullptr ? float(temperature[i]) : uniform_temperature);
 }
 
 // Texel v of the resolution^3 texture (i fastest).
@@ -209,8 +209,11 @@ int blocks_for(long long n) {
 
 class CudaVolume final : public DeviceVolume {
  public:
-  CudaVolume(const Simulation& sim, double h, double spacing)
-      : sim_(sim), h_(h), spacing_(spacing) {
+  CudaVolume(const Simulation& sim, double h, double spacing, double uniform_temperature)
+      : sim_(sim),
+        h_(h),
+        spacing_(spacing),
+        uniform_temperature_(static_cast<float>(uniform_temperature)) {
     const DeviceState s = sim.device_state();
     if (!s.on_device())
       throw RunError("render: the CUDA volume needs a simulation whose state is on the GPU");
@@ -218,7 +221,6 @@ class CudaVolume final : public DeviceVolume {
       throw RunError("render: the CUDA volume needs h and spacing > 0, got h = " +
                      std::to_string(h) + " m, spacing = " + std::to_string(spacing) + " m");
     n_ = s.count;
-    heat_ = s.temperature != nullptr;
     stream_ = static_cast<cudaStream_t>(s.stream);
     int device = 0, multiprocessors = 0;
     GS_CUDA_CHECK(cudaGetDevice(&device));
@@ -272,8 +274,6 @@ class CudaVolume final : public DeviceVolume {
     }
     active = grow_active_box(reached, l.grid);
   }
-
-  bool has_temperature() const override { return heat_; }
 
   std::vector<std::pair<std::string, double>> last_phases() const override {
     static constexpr const char* kNames[kPhases] = {"bounds+bins", "sort", "gather+splat",
@@ -335,8 +335,8 @@ class CudaVolume final : public DeviceVolume {
     GS_CUDA_CHECK(cudaEventRecord(marks_[1], stream_));
     sort_->run(*exec_, n_, kBins, bin_.data(), s.id, bin_start_.data(), order_.data());
     GS_CUDA_CHECK(cudaEventRecord(marks_[2], stream_));
-    gather_sorted<Real><<<blocks_for(n_), kBlock, 0, stream_>>>(n_, order_.data(), x, y, z,
-                                                                temperature, sorted_.data());
+    gather_sorted<Real><<<blocks_for(n_), kBlock, 0, stream_>>>(
+        n_, order_.data(), x, y, z, temperature, uniform_temperature_, sorted_.data());
     const float scale = static_cast<float>(density_scale(h_, spacing_));
     const long long texel_count = static_cast<long long>(resolution) * resolution * resolution;
     splat_voxels<<<blocks_for(texel_count), kBlock, 0, stream_>>>(
@@ -364,10 +364,10 @@ class CudaVolume final : public DeviceVolume {
   }
 
   const Simulation& sim_;
-  double h_;        // [m] splat radius
-  double spacing_;  // [m] rest lattice spacing
+  double h_;                   // [m] splat radius
+  double spacing_;             // [m] rest lattice spacing
+  float uniform_temperature_;  // [degC] of every particle when the state has no temperatures
   int n_ = 0;
-  bool heat_ = false;
   cudaStream_t stream_ = nullptr;
   std::unique_ptr<cuda::CudaExecutor> exec_;  // direct launches on the simulation's stream
   cuda::DeviceBuffer<int> reduce_;            // [-] (7) bounds keys, first bad slot
@@ -389,8 +389,8 @@ class CudaVolume final : public DeviceVolume {
 }  // namespace
 
 std::unique_ptr<DeviceVolume> make_cuda_volume(const Simulation& sim, double support_radius,
-                                               double spacing) {
-  return std::make_unique<CudaVolume>(sim, support_radius, spacing);
+                                               double spacing, double uniform_temperature) {
+  return std::make_unique<CudaVolume>(sim, support_radius, spacing, uniform_temperature);
 }
 
 }  // namespace gs::render

@@ -78,7 +78,7 @@ TEST(CudaVolume, EqualsTheHostVolume) {
   const render::VoxelBox host_active = render::active_box(host, 0.25f);
 
   std::unique_ptr<render::DeviceVolume> gpu =
-      render::make_cuda_volume(*body.sim, body.h(), body.spacing());
+      render::make_cuda_volume(*body.sim, body.h(), body.spacing(), 0.0);
   render::VolumeGrid grid;
   render::VoxelBox active;
   gpu->build(0, 0, resolution, 0.25f, grid, active);
@@ -116,13 +116,37 @@ TEST(CudaVolume, IsDeterministic) {
   GS_REQUIRE_NVIDIA_EGL();
   PulledBody body;
   std::unique_ptr<render::DeviceVolume> gpu =
-      render::make_cuda_volume(*body.sim, body.h(), body.spacing());
+      render::make_cuda_volume(*body.sim, body.h(), body.spacing(), 0.0);
   render::VolumeGrid grid;
   render::VoxelBox active;
   gpu->build(0, 0, 64, 0.25f, grid, active);
   const std::vector<float> first = gpu->download_texels();
   gpu->build(0, 0, 64, 0.25f, grid, active);
   EXPECT_EQ(first, gpu->download_texels());
+}
+
+// Without a heat module the state has no temperatures: the volume glows at the given uniform
+// temperature, as the host path glows at the body's.
+TEST(CudaVolume, HeatOffGlowsAtTheUniformTemperature) {
+  GS_REQUIRE_NVIDIA_EGL();
+  Scene scene = bench_scene(16);
+  scene.setup.physics.heat = false;
+  const std::unique_ptr<Simulation> sim = test::run_scene(scene, BackendKind::kCuda, 10);
+  ASSERT_EQ(sim->device_state().temperature, nullptr);
+  const double h = scene.setup.body.spacing * scene.setup.physics.smoothing_length_ratio;
+  std::unique_ptr<render::DeviceVolume> gpu =
+      render::make_cuda_volume(*sim, h, scene.setup.body.spacing, 1234.0);
+  render::VolumeGrid grid;
+  render::VoxelBox active;
+  gpu->build(0, 0, 64, 0.25f, grid, active);
+  const std::vector<float> texels = gpu->download_texels();
+  int inside = 0;
+  for (std::size_t v = 0; v < texels.size() / 2; ++v) {
+    if (texels[2 * v] < 0.5f) continue;
+    ++inside;
+    EXPECT_NEAR(texels[2 * v + 1], 1234.0f, 1e-3f) << "voxel " << v;
+  }
+  EXPECT_GT(inside, 1000);
 }
 
 TEST(CudaVolume, NamesANonFiniteParticle) {
@@ -139,7 +163,7 @@ TEST(CudaVolume, NamesANonFiniteParticle) {
     position->f64[3 * 77 + 1] = NAN;
   body.sim->restore(snapshot);
   std::unique_ptr<render::DeviceVolume> gpu =
-      render::make_cuda_volume(*body.sim, body.h(), body.spacing());
+      render::make_cuda_volume(*body.sim, body.h(), body.spacing(), 0.0);
   render::VolumeGrid grid;
   render::VoxelBox active;
   try {
@@ -161,7 +185,8 @@ TEST(CudaVolume, GoldenSceneOnTheGpuMatchesTheGoldens) {
   std::unique_ptr<Simulation> sim = make_simulation({s.body, s.material, s.physics, s.solver});
   render::FrameRenderer renderer(s.render, render::create_egl_context(render::EglTarget::kDevice));
   const double h = s.body.spacing * s.physics.smoothing_length_ratio;
-  std::unique_ptr<render::DeviceVolume> gpu = render::make_cuda_volume(*sim, h, s.body.spacing);
+  std::unique_ptr<render::DeviceVolume> gpu =
+      render::make_cuda_volume(*sim, h, s.body.spacing, s.body.temperature);
   for (const long long frame_step : {400LL, 1000LL, 1600LL}) {
     while (sim->step_index() < frame_step)
       sim->step(evaluate_tool_paths(s.tools, s.heat_passes, sim->time() + s.solver.dt));
