@@ -10,6 +10,7 @@
 #include "core/bench.h"
 #include "core/error.h"
 #include "render/render_bench.h"
+#include "render/snapshot_particles.h"
 #ifdef GLASSSIM_HAVE_CUDA
 #include "render/cuda/cuda_volume.h"
 #endif
@@ -82,15 +83,15 @@ void bench_render_cuda(const RenderSpec& spec) {
   setup.solver.backend = BackendKind::kCuda;
   std::unique_ptr<Simulation> sim = make_simulation(setup);
   for (int s = 0; s < 300; ++s) sim->step(scene.commands_at(sim->time() + setup.solver.dt));
-  const Snapshot snapshot = sim->snapshot();
-  const SnapshotField& position = *snapshot.find("position");
+  const double h = setup.body.spacing * setup.physics.smoothing_length_ratio;
+  render::SnapshotParticles particles;
+  const render::ParticlesView view =
+      particles.view(sim->snapshot(), h, setup.body.spacing, setup.body.temperature);
   Vec3d lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
-  for (int i = 0; i < snapshot.count; ++i) {
-    double p[3];
-    for (int a = 0; a < 3; ++a)
-      p[a] = position.f32.empty() ? position.f64[3 * i + a] : position.f32[3 * i + a];
-    lo = {std::min(lo.x, p[0]), std::min(lo.y, p[1]), std::min(lo.z, p[2])};
-    hi = {std::max(hi.x, p[0]), std::max(hi.y, p[1]), std::max(hi.z, p[2])};
+  for (int i = 0; i < view.count; ++i) {
+    const float* p = view.position + 3 * i;
+    lo = {std::min(lo.x, double(p[0])), std::min(lo.y, double(p[1])), std::min(lo.z, double(p[2]))};
+    hi = {std::max(hi.x, double(p[0])), std::max(hi.y, double(p[1])), std::max(hi.z, double(p[2]))};
   }
   const Vec3d centre = (lo + hi) * 0.5;
   CameraSpec lens;
@@ -98,7 +99,6 @@ void bench_render_cuda(const RenderSpec& spec) {
   const LightSpec light;
   RenderSpec egl = spec;
   egl.gl = GlChoice::kEgl;
-  const double h = setup.body.spacing * setup.physics.smoothing_length_ratio;
   std::unique_ptr<render::DeviceVolume> volume =
       render::make_cuda_volume(*sim, h, setup.body.spacing, setup.body.temperature);
   const auto draw = [&](render::FrameRenderer& renderer) {

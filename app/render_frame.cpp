@@ -10,12 +10,8 @@
 namespace gs::app {
 namespace {
 
-void copy_as_float(const SnapshotField& field, std::vector<float>& out) {
-  if (!field.f32.empty()) {
-    out.assign(field.f32.begin(), field.f32.end());
-  } else {
-    out.assign(field.f64.begin(), field.f64.end());
-  }
+double support_radius(const Scenario& s) {
+  return s.body.spacing * s.physics.smoothing_length_ratio;
 }
 
 }  // namespace
@@ -31,9 +27,8 @@ render::Image FrameMaker::render(const Simulation& sim) {
     device_volume_tried_ = true;
     // CUDA-GL interop needs the GL context on the NVIDIA device itself.
     if (sim.device_state().on_device() && renderer_.gl_provider().rfind("egl device", 0) == 0)
-      device_volume_ = render::make_cuda_volume(
-          sim, scenario_.body.spacing * scenario_.physics.smoothing_length_ratio,
-          scenario_.body.spacing, scenario_.body.temperature);
+      device_volume_ = render::make_cuda_volume(sim, support_radius(scenario_),
+                                                scenario_.body.spacing, scenario_.body.temperature);
   }
   if (device_volume_) {
     try {
@@ -55,21 +50,8 @@ render::Image FrameMaker::render(const Simulation& sim) {
 }
 
 render::Image FrameMaker::render(const Snapshot& snapshot) {
-  const SnapshotField* position = snapshot.find("position");
-  if (!position) throw RunError("snapshot has no position field to render");
-  copy_as_float(*position, position_);
-  const SnapshotField* temperature = snapshot.find("temperature");
-  if (temperature) {
-    copy_as_float(*temperature, temperature_);
-  } else {
-    temperature_.assign(snapshot.count, static_cast<float>(scenario_.body.temperature));
-  }
-  render::ParticlesView view;
-  view.count = snapshot.count;
-  view.position = position_.data();
-  view.temperature = temperature_.data();
-  view.support_radius = scenario_.body.spacing * scenario_.physics.smoothing_length_ratio;
-  view.spacing = scenario_.body.spacing;
+  const render::ParticlesView view = particles_.view(
+      snapshot, support_radius(scenario_), scenario_.body.spacing, scenario_.body.temperature);
   return renderer_.render(view, render::camera_at(scenario_.camera, snapshot.time),
                           scenario_.camera, render::light_at(scenario_.light, snapshot.time),
                           scenario_.light);

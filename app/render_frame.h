@@ -2,12 +2,12 @@
 #pragma once
 
 #include <memory>
-#include <vector>
 
 #include "core/simulation.h"
 #include "io/scenario.h"
 #include "render/device_volume.h"
 #include "render/renderer.h"
+#include "render/snapshot_particles.h"
 
 namespace gs::app {
 
@@ -29,7 +29,7 @@ class FrameMaker {
   std::unique_ptr<render::DeviceVolume> device_volume_;
   bool device_volume_tried_ = false;
   long long device_frames_ = 0;
-  std::vector<float> position_, temperature_;  // working copies in float
+  render::SnapshotParticles particles_;  // float copies of the snapshot being drawn
 };
 
 }  // namespace gs::app

@@ -42,6 +42,7 @@ add_library(glasssim_render STATIC
   gl/osmesa_context.cpp
   render_bench.cpp
   renderer.cpp
+  snapshot_particles.cpp
   synthetic_body.cpp
   volume_builder.cpp
 )

@@ -20,6 +20,7 @@
 #include "render/cuda/cuda_volume.h"
 #include "render/gl/gl_context.h"
 #include "render/renderer.h"
+#include "render/snapshot_particles.h"
 #include "render/volume_builder.h"
 
 namespace gs {
@@ -33,28 +34,6 @@ using render::testing::compare_frames;
     GS_REQUIRE_CUDA_DEVICE();                                                                \
     if (!fs::exists("/dev/nvidia0")) GTEST_SKIP() << "no NVIDIA device node (/dev/nvidia0)"; \
   } while (false)
-
-// The snapshot's positions and temperatures in float, as app/render_frame.cpp converts them.
-struct HostParticlesCopy {
-  std::vector<float> position, temperature;
-  render::ParticlesView view(const Snapshot& s, double h, double spacing) {
-    auto copy = [](const SnapshotField& f, std::vector<float>& out) {
-      if (!f.f32.empty())
-        out.assign(f.f32.begin(), f.f32.end());
-      else
-        out.assign(f.f64.begin(), f.f64.end());
-    };
-    copy(*s.find("position"), position);
-    copy(*s.find("temperature"), temperature);
-    render::ParticlesView v;
-    v.count = s.count;
-    v.position = position.data();
-    v.temperature = temperature.data();
-    v.support_radius = h;
-    v.spacing = spacing;
-    return v;
-  }
-};
 
 // The pulled bench scene after 300 steps: hot, moving, gripped.
 struct PulledBody {
@@ -71,10 +50,10 @@ TEST(CudaVolume, EqualsTheHostVolume) {
   GS_REQUIRE_NVIDIA_EGL();
   PulledBody body;
   const Snapshot snapshot = body.sim->snapshot();
-  HostParticlesCopy copy;
+  render::SnapshotParticles copy;
   render::Volume host;
   const int resolution = 96;
-  render::build_volume(copy.view(snapshot, body.h(), body.spacing()), resolution, host);
+  render::build_volume(copy.view(snapshot, body.h(), body.spacing(), 0.0), resolution, host);
   const render::VoxelBox host_active = render::active_box(host, 0.25f);
 
   std::unique_ptr<render::DeviceVolume> gpu =
@@ -197,9 +176,10 @@ TEST(CudaVolume, GoldenSceneOnTheGpuMatchesTheGoldens) {
     render::testing::check_golden(name, name + ".cuda", frame, renderer);
 
     const Snapshot snapshot = sim->snapshot();
-    HostParticlesCopy copy;
+    render::SnapshotParticles copy;
     const render::Image host =
-        renderer.render(copy.view(snapshot, h, s.body.spacing), camera, s.camera, light, s.light);
+        renderer.render(copy.view(snapshot, h, s.body.spacing, s.body.temperature), camera,
+                        s.camera, light, s.light);
     const render::testing::FrameDiff diff = compare_frames(frame.rgba, host.rgba);
     EXPECT_LE(diff.max_error, 2) << name << ": " << diff.describe();
   }

@@ -21,6 +21,7 @@
 #include "frame_compare.h"
 #include "golden_file.h"
 #include "io/scenario_yaml.h"
+#include "render/snapshot_particles.h"
 
 namespace gs::render {
 namespace {
@@ -58,32 +59,22 @@ std::string frame_name(long long step) {
   return "golden_scene_step" + std::to_string(step);
 }
 
-std::vector<float> as_float(const Snapshot& snapshot, const std::string& name) {
-  const SnapshotField* field = snapshot.find(name);
-  if (!field) throw RunError("golden scene: snapshot has no " + name + " field");
-  if (!field->f32.empty()) return {field->f32.begin(), field->f32.end()};
-  return {field->f64.begin(), field->f64.end()};
-}
-
 // The frame app/render_frame.cpp makes of this snapshot, through the given renderer.
 Image render_snapshot(FrameRenderer& renderer, const Scenario& s, const Snapshot& snapshot) {
-  const std::vector<float> position = as_float(snapshot, "position");
-  const std::vector<float> temperature = as_float(snapshot, "temperature");
-  ParticlesView view;
-  view.count = snapshot.count;
-  view.position = position.data();
-  view.temperature = temperature.data();
-  view.support_radius = s.body.spacing * s.physics.smoothing_length_ratio;
-  view.spacing = s.body.spacing;
+  SnapshotParticles particles;
+  const ParticlesView view =
+      particles.view(snapshot, s.body.spacing * s.physics.smoothing_length_ratio, s.body.spacing,
+                     s.body.temperature);
   return renderer.render(view, camera_at(s.camera, snapshot.time), s.camera,
                          light_at(s.light, snapshot.time), s.light);
 }
 
 // Highest particle [m]: where the top of the glass is.
 double top_z(const Snapshot& snapshot) {
-  const std::vector<float> position = as_float(snapshot, "position");
-  double top = position[2];
-  for (int i = 0; i < snapshot.count; ++i) top = std::max(top, double(position[3 * i + 2]));
+  SnapshotParticles particles;
+  const ParticlesView view = particles.view(snapshot, 1, 1, 0);
+  double top = view.position[2];
+  for (int i = 0; i < view.count; ++i) top = std::max(top, double(view.position[3 * i + 2]));
   return top;
 }
 
