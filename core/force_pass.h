@@ -11,6 +11,7 @@
 
 #include "core/gravity.h"
 #include "core/neighbor_grid.h"
+#include "core/neighbor_groups.h"
 #include "core/neighbor_lanes.h"
 #include "core/particle_state.h"
 #include "core/pressure_wcsph.h"
@@ -82,6 +83,33 @@ GS_HD GS_INLINE ForceSums<Real> force_sums(const ParticleView<Real>& p,
     force_pair_add(f, sp, surface, true, a, force_operand(p, sp.viscosity != 0, surface, j), dx, dy,
                    dz, r2, std::sqrt(r2));
   });
+  return f;
+}
+
+// This lane's share of force_sums (core/neighbor_groups.h).
+template <typename Real>
+GS_HD GS_INLINE ForceSums<Real> force_sums_group(const ParticleView<Real>& p,
+                                                 const NeighborView<Real>& nb,
+                                                 const StepParams<Real>& sp, bool surface, int i,
+                                                 LaneGroup g) {
+  const ForceOperand<Real> a = force_operand(p, sp.viscosity != 0, surface, i);
+  ForceSums<Real> f;
+  for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    force_pair_add(f, sp, surface, true, a, force_operand(p, sp.viscosity != 0, surface, j), dx, dy,
+                   dz, r2, std::sqrt(r2));
+  });
+  return f;
+}
+
+// The group's total of every lane's sums (those the terms that are on use).
+template <typename Real>
+GS_HD GS_INLINE ForceSums<Real> group_sum(LaneGroup g, ForceSums<Real> f, bool visc, bool surface) {
+  f.ap = {g.sum(f.ap.x), g.sum(f.ap.y), g.sum(f.ap.z)};
+  if (visc) f.av = {g.sum(f.av.x), g.sum(f.av.y), g.sum(f.av.z)};
+  if (surface) {
+    f.cs.n = {g.sum(f.cs.n.x), g.sum(f.cs.n.y), g.sum(f.cs.n.z)};
+    f.cs.lap = g.sum(f.cs.lap);
+  }
   return f;
 }
 
@@ -172,10 +200,12 @@ void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real
                                                              lane_block<L::width>(nb, p.n, i0));
     });
   } else {
-    exec.parallel_for("forces", p.n, [=] GS_HD(int i) {
-      store_acceleration(p, i, particle_acceleration(p, sp, i, [&](bool surface) {
-                           return force_sums(p, nb, sp, surface, i);
-                         }));
+    parallel_for_groups(exec, "forces", p.n, [=] GS_HD(int i, LaneGroup g) {
+      // Whether and which sums a particle needs depends on it alone: a group takes one branch.
+      const Vec3<Real> a = particle_acceleration(p, sp, i, [&](bool surface) {
+        return group_sum(g, force_sums_group(p, nb, sp, surface, i, g), sp.viscosity != 0, surface);
+      });
+      if (g.rank == 0) store_acceleration(p, i, a);
     });
   }
 }

@@ -27,6 +27,7 @@
 #include "core/heat_conduction_oda.h"
 #include "core/integrate_symplectic_euler.h"
 #include "core/neighbor_grid.h"
+#include "core/neighbor_groups.h"
 #include "core/neighbor_lanes.h"
 #include "core/particle_state.h"
 #include "core/pressure_wcsph.h"
@@ -128,9 +129,14 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
       }
     });
   } else {
-    exec.parallel_for("neighbors+density", p.n, [=] GS_HD(int i) {
-      build_neighbor_list(nb, p, i);
-      set_density(p, sp, i, density_sph(nb, p, sp, i));
+    parallel_for_groups(exec, "neighbors+density", p.n, [=] GS_HD(int i, LaneGroup g) {
+      build_neighbor_list_group(nb, p, i, g);
+      g.sync();
+      Real sum = 0;
+      for_each_neighbor_group(nb, p, i, g,
+                              [&](int, Real, Real, Real, Real r2) { sum += poly6(sp.kernel, r2); });
+      sum = g.sum(sum);
+      if (g.rank == 0) set_density(p, sp, i, sp.mass * sum);
     });
   }
 }
@@ -176,10 +182,10 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
   const ParticleView<Real> p = state;
   const bool color = sp.surface_tension, heat = sp.heat;
   const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
+  const bool tools = color && heat && (sp.viscosity || sp.tweezers);
+  ParticleView<Real> after = p;  // the state once this pass is done
+  if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
-    const bool tools = color && heat && (sp.viscosity || sp.tweezers);
-    ParticleView<Real> after = p;  // the state once this pass is done
-    if (heat) after.temperature = p.temperature_next;
     using L = typename Exec::template Lanes<Real>;
     using V = typename L::value;
     constexpr int W = L::width;
@@ -209,9 +215,24 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
     if (heat) std::swap(state.temperature, state.temperature_next);
     return tools;
   } else {
-    exec.parallel_for(label, p.n, [=] GS_HD(int i) { color_temperature_alone(nb, p, sp, i); });
+    parallel_for_groups(exec, tools ? "color+temperature+viscosity+tools" : label, p.n,
+                        [=] GS_HD(int i, LaneGroup g) {
+                          const Real t = heat ? p.temperature[i] : Real(0);
+                          Real csum = 0, tsum = 0;
+                          for_each_neighbor_group(
+                              nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
+                                const Real w = poly6(sp.kernel, r2);
+                                if (color) csum += color_field_pair(w, p.density[j]);
+                                if (heat) tsum += heat_conduction_pair(t, p.temperature[j], w);
+                              });
+                          csum = g.sum(csum);
+                          tsum = g.sum(tsum);
+                          if (g.rank != 0) return;
+                          set_color_temperature(p, sp, i, t, csum, tsum);
+                          if (tools) viscosity_tools(after, sp, i);
+                        });
     if (heat) std::swap(state.temperature, state.temperature_next);
-    return false;
+    return tools;
   }
 }
 

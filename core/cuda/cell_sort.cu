@@ -26,7 +26,10 @@ CellSort::CellSort(int n, int cells)
       cells_(cells),
       counts_(2 * (static_cast<std::size_t>(cells) + 1)),
       unsorted_(static_cast<std::size_t>(n)),
-      scan_storage_(scan_bytes(cells)) {}
+      scan_storage_(scan_bytes(cells)) {
+  // Zero once: each run leaves the counts and cursors of the cells it used at zero again.
+  GS_CUDA_CHECK(cudaMemset(counts_.data(), 0, counts_.bytes()));
+}
 
 void CellSort::run(CudaExecutor& exec, int n, int cells, const int* cell, const std::int32_t* id,
                    int* cell_start, int* order) {
@@ -39,10 +42,7 @@ void CellSort::run(CudaExecutor& exec, int n, int cells, const int* cell, const 
   int* const unsorted = unsorted_.data();
   void* const storage = scan_storage_.data();
   std::size_t storage_bytes = scan_storage_.size();
-  const std::size_t count_bytes = counts_.bytes();
 
-  exec.fixed(
-      [=](cudaStream_t stream) { GS_CUDA_CHECK(cudaMemsetAsync(counts, 0, count_bytes, stream)); });
   exec.launch(n, [=] __device__(int i) { atomicAdd(&counts[cell[i]], 1); });
   exec.fixed([=](cudaStream_t stream) mutable {
     GS_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(storage, storage_bytes, counts, cell_start,
@@ -61,6 +61,10 @@ void CellSort::run(CudaExecutor& exec, int n, int cells, const int* cell, const 
     int rank = 0;
     for (int s = begin; s < end; ++s) rank += id[unsorted[s]] < mine ? 1 : 0;
     order[begin + rank] = i;
+    // Nothing reads them any more this run: clear them for the next (instead of a memset of
+    // every cell, most of them empty).
+    counts[c] = 0;
+    cursor[c] = 0;
   });
 }
 

@@ -2,7 +2,8 @@
 // the particles of each cell, a CUB exclusive scan turns counts into cell_start (with the guard
 // entry cell_start[cells] = n), atomics scatter each particle into its cell's range, and a rank by
 // id inside each cell fixes the order within the cell. The result is the CPU's stable order by
-// (cell, id) exactly, so both backends sum neighbours in the same order.
+// (cell, id) exactly, so both backends build the same neighbour lists. The counts start at zero
+// and each run clears the cells it used, so no step clears the whole grid.
 #pragma once
 
 #include <cstddef>

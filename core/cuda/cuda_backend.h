@@ -19,6 +19,9 @@ struct Options {
   // [steps] how often the state is checked for NaN/Inf on the device (the check never waits for
   // the GPU; a bad value is reported at most two checks late, and always at snapshot/stats).
   int finite_check_every = 100;
+  // Lanes (threads) sharing one particle in the neighbour passes: 1, 4, 8 or 16; 0 picks by the
+  // particle count (a small scene gets several lanes per particle to fill the GPU).
+  int lanes_per_particle = 0;
 };
 
 // Throws RunError with the CUDA error text when no device is usable or memory does not suffice.

@@ -19,6 +19,7 @@
 
 #include "core/cuda/cuda_check.h"
 #include "core/cuda/pass_timer.h"
+#include "core/neighbor_groups.h"
 
 namespace gs::cuda {
 
@@ -28,6 +29,17 @@ template <typename Fn>
 __global__ void for_each_index(int n, Fn fn) {
   const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
   if (i < n) fn(i);
+}
+
+// The group of `lanes` consecutive threads (a power of two up to 32) that global thread t belongs
+// to. Blocks are whole warps, so a group never straddles one.
+__device__ inline LaneGroup lane_group_of(int t, int lanes) {
+  LaneGroup g;
+  g.size = lanes;
+  g.rank = t & (lanes - 1);
+  g.first = (t & 31) & ~(lanes - 1);
+  g.mask = lanes == 32 ? 0xffffffffu : ((1u << lanes) - 1) << g.first;
+  return g;
 }
 
 enum class LaunchMode {
@@ -48,8 +60,10 @@ struct CapturedKernel {
 
 class CudaExecutor {
  public:
-  CudaExecutor(cudaStream_t stream, int multiprocessors)
-      : stream_(stream), multiprocessors_(multiprocessors) {}
+  // lanes_per_particle: 1, 4, 8 or 16 lanes share a particle in parallel_for_groups; 0 picks by
+  // particle count (lanes_for).
+  CudaExecutor(cudaStream_t stream, int multiprocessors, int lanes_per_particle = 0)
+      : stream_(stream), multiprocessors_(multiprocessors), lanes_(lanes_per_particle) {}
 
   cudaStream_t stream() const { return stream_; }
   LaunchMode mode() const { return mode_; }
@@ -60,6 +74,29 @@ class CudaExecutor {
     const bool timed = begin_timing(label);
     launch(n, fn);
     if (timed) end_timing();
+  }
+
+  static constexpr bool kLaneGroups = true;
+  // fn(i, group) for i in [0, n), `lanes_for(n)` lanes per particle (core/neighbor_groups.h).
+  template <typename Fn>
+  void parallel_for_groups(const char* label, int n, Fn fn) {
+    const bool timed = begin_timing(label);
+    const int lanes = lanes_for(n);
+    // One lane: a literal group, so the compiler sees size 1 and emits the plain serial loops.
+    if (lanes == 1)
+      launch(n, [=] __device__(int i) { fn(i, LaneGroup{}); });
+    else
+      launch(n * lanes, [=] __device__(int t) { fn(t / lanes, lane_group_of(t, lanes)); });
+    if (timed) end_timing();
+  }
+
+  // Lanes per particle for n particles: as many as keep the threads within about 1,024 per
+  // multiprocessor, so that a small scene still fills the GPU.
+  int lanes_for(int n) const {
+    if (lanes_ > 0) return lanes_;
+    for (const int g : {16, 8, 4})
+      if (static_cast<long long>(n) * g <= 1024ll * multiprocessors_) return g;
+    return 1;
   }
 
   // exec.sort_by_cell of core/step.h: counting sort by (cell, id), see cell_sort.h.
@@ -117,6 +154,7 @@ class CudaExecutor {
 
   cudaStream_t stream_;
   int multiprocessors_;
+  int lanes_;
   LaunchMode mode_ = LaunchMode::kDirect;
   PassTimer* timer_ = nullptr;
   CellSort* cell_sort_ = nullptr;

@@ -1,5 +1,6 @@
 #include "core/cuda/simulation_cuda.h"
 
+#include <string>
 #include <type_traits>
 
 #include "core/error.h"
@@ -38,6 +39,13 @@ void find_first_non_finite(CudaExecutor& exec, const ParticleView<Real>& p, int*
   });
 }
 
+int checked_lanes(int lanes) {
+  if (lanes != 0 && lanes != 1 && lanes != 4 && lanes != 8 && lanes != 16)
+    throw InputError("CUDA lanes per particle must be 0 (automatic), 1, 4, 8 or 16, not " +
+                     std::to_string(lanes));
+  return lanes;
+}
+
 }  // namespace
 
 template <typename Real>
@@ -69,7 +77,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
       neighbor_count_(static_cast<std::size_t>(n_)),
       first_bad_(1),
       sort_(n_, grid_.cells()),
-      exec_(stream_.get(), device.multiprocessors),
+      exec_(stream_.get(), device.multiprocessors, checked_lanes(options.lanes_per_particle)),
       params_(make_step_params<Real>(setup, rho0_)),
       host_(n_, particle_fields(setup.physics), setup.physics.heat) {
   count_ = n_;

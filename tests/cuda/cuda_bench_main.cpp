@@ -100,6 +100,15 @@ int main(int argc, char** argv) {
         std::printf("| %lld | %s | %.0f | %.3g |\n", n, name, t.steps_per_s,
                     t.particle_steps_per_s);
       }
+      // The lanes-per-particle choice (0 = automatic) against each fixed one.
+      for (const int lanes : {1, 4, 8, 16}) {
+        if (n > 100000 && lanes > 1) break;
+        gs::cuda::Options fixed;
+        fixed.lanes_per_particle = lanes;
+        const Timing t = time_mode(scene, fixed, warmup, steps, 5);
+        std::printf("| %lld | graphs, %d lanes per particle | %.0f | %.3g |\n", n, lanes,
+                    t.steps_per_s, t.particle_steps_per_s);
+      }
       gs::SimulationSetup setup = scene.setup;
       setup.solver.backend = gs::BackendKind::kCuda;
       const gs::BenchResult r = gs::run_bench(setup, warmup, steps);

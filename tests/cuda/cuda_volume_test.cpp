@@ -104,12 +104,13 @@ TEST(CudaVolume, IsDeterministic) {
   EXPECT_EQ(first, gpu->download_texels());
 }
 
-// Without a heat module the state has no temperatures: the volume glows at the given uniform
-// temperature, as the host path glows at the body's.
+// Without heat and VFT viscosity (which reads temperatures) the state has no temperatures: the
+// volume glows at the given uniform temperature, as the host path glows at the body's.
 TEST(CudaVolume, HeatOffGlowsAtTheUniformTemperature) {
   GS_REQUIRE_NVIDIA_EGL();
   Scene scene = bench_scene(16);
   scene.setup.physics.heat = false;
+  scene.setup.physics.viscosity = false;
   const std::unique_ptr<Simulation> sim = test::run_scene(scene, BackendKind::kCuda, 10);
   ASSERT_EQ(sim->device_state().temperature, nullptr);
   const double h = scene.setup.body.spacing * scene.setup.physics.smoothing_length_ratio;

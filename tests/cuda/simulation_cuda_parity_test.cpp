@@ -131,6 +131,38 @@ TEST(CudaGraphs, ReplayEqualsDirectLaunchesBitForBitWhileToolsMove) {
       << describe(deviation(launches, graphs), scene.setup.body.spacing);
 }
 
+// Lanes per particle change only the order of each particle's neighbour sums: every count must
+// agree with one lane per particle as closely as the backends agree with each other.
+TEST(CudaLanes, EveryLanesPerParticleCountAgreesWithOneLaneToRounding) {
+  GS_REQUIRE_CUDA_DEVICE();
+  const Scene scene = early_grip_pull_spike_scene();
+  const double s = scene.setup.body.spacing;
+  cuda::Options one;
+  one.lanes_per_particle = 1;
+  const Snapshot reference = run_scene(scene, BackendKind::kCuda, 10, one)->snapshot();
+  for (const int lanes : {4, 8, 16}) {
+    cuda::Options options;
+    options.lanes_per_particle = lanes;
+    const Deviation d =
+        deviation(reference, run_scene(scene, BackendKind::kCuda, 10, options)->snapshot());
+    EXPECT_LE(d.max_position / s, kShortPositionMax) << lanes << " lanes: " << describe(d, s);
+    EXPECT_LE(d.max_temperature, kShortTemperatureMax) << lanes << " lanes";
+    EXPECT_EQ(d.flag_mismatches, 0) << lanes << " lanes";
+  }
+}
+
+TEST(CudaLanes, ALanesPerParticleCountOtherThan0148Or16IsAnInputError) {
+  GS_REQUIRE_CUDA_DEVICE();
+  cuda::Options options;
+  options.lanes_per_particle = 3;
+  try {
+    run_scene(early_grip_pull_spike_scene(), BackendKind::kCuda, 0, options);
+    FAIL() << "3 lanes per particle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("must be 0 (automatic), 1, 4, 8 or 16, not 3"));
+  }
+}
+
 TEST(CudaDeterminism, TwoRunsAreBitIdentical) {
   GS_REQUIRE_CUDA_DEVICE();
   const Scene scene = early_grip_pull_spike_scene();
@@ -188,9 +220,9 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
     EXPECT_GT(seconds, 0.0) << name;
   }
   // The recipe's fused passes (core/step.h), in step order.
-  EXPECT_THAT(
-      names, ::testing::ElementsAre("grid.cell", "grid.sort", "grid.reorder", "neighbors+density",
-                                    "color+temperature", "viscosity+tools", "forces", "integrate"));
+  EXPECT_THAT(names,
+              ::testing::ElementsAre("grid.cell", "grid.sort", "grid.reorder", "neighbors+density",
+                                     "color+temperature+viscosity+tools", "forces", "integrate"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
   ASSERT_EQ(steps.size(), 1u);
