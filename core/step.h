@@ -1,11 +1,14 @@
 // The step recipe (SPEC.md "Per-step order" 2.8), written once for every backend. A backend
 // supplies an executor `exec` with
 //   exec.parallel_for(const char* label, int n, fn)  // fn(int i) for i in [0, n), GS_HD
-//   exec.sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
-//                     int* cell_start, int* order)
-// where sort_by_cell orders particles by (cell, id): cell_start (cells + 1 entries) is the
-// exclusive prefix sum of the cell counts with cell_start[cells] = n, and order[k] is the current
-// slot of the particle that goes to slot k. The executor times each call by its label.
+//   exec.sort_by_cell(const char* label, int n, int cells, cell_of, const std::int32_t* id,
+//                     int* cell, int* cell_start, int* order, move)
+// where sort_by_cell takes the cell of slot i from cell_of(i) (GS_HD; the executor keeps it in
+// cell[i]), orders the particles by (cell, id) and calls move(k, order[k]) (GS_HD) for every sorted
+// slot k: cell_start (cells + 1 entries) is the exclusive prefix sum of the cell counts with
+// cell_start[cells] = n, and order[k] is the current slot of the particle that goes to slot k. One
+// call, so that a GPU can compute cells while counting them and move particles as it ranks them.
+// The executor times each call by its label.
 // Lambdas capture views and params by value (`[=] GS_HD`), never host objects, so the CUDA backend
 // runs the same bodies as device lambdas.
 // A host executor may also offer SIMD lanes (the CPU; kHasLanes in core/neighbor_lanes.h):
@@ -54,26 +57,23 @@ struct StepBuffers {
 // grid's cell_start.
 template <typename Real, typename Exec>
 void sort_and_reorder(Exec& exec, StepBuffers<Real>& b) {
-  const int n = b.particles.n;
   const ParticleView<Real> src = b.particles, dst = b.spare;
   const GridView<Real> g = b.neighbors.grid;
-  int* const cell = b.cell;
-  const int* const order = b.order;
-  exec.parallel_for("grid.cell", n,
-                    [=] GS_HD(int i) { cell[i] = cell_index(g, src.x[i], src.y[i], src.z[i]); });
-  exec.sort_by_cell("grid.sort", n, g.cells(), b.cell, src.id, b.cell_start, b.order);
-  exec.parallel_for("grid.reorder", n, [=] GS_HD(int k) {
-    const int i = order[k];
-    dst.x[k] = src.x[i];
-    dst.y[k] = src.y[i];
-    dst.z[k] = src.z[i];
-    dst.vx[k] = src.vx[i];
-    dst.vy[k] = src.vy[i];
-    dst.vz[k] = src.vz[i];
-    if (src.temperature) dst.temperature[k] = src.temperature[i];
-    dst.flags[k] = src.flags[i];
-    dst.id[k] = src.id[i];
-  });
+  exec.sort_by_cell(
+      "grid", src.n, g.cells(),
+      [=] GS_HD(int i) { return cell_index(g, src.x[i], src.y[i], src.z[i]); }, src.id, b.cell,
+      b.cell_start, b.order,
+      [=] GS_HD(int k, int i) {
+        dst.x[k] = src.x[i];
+        dst.y[k] = src.y[i];
+        dst.z[k] = src.z[i];
+        dst.vx[k] = src.vx[i];
+        dst.vy[k] = src.vy[i];
+        dst.vz[k] = src.vz[i];
+        if (src.temperature) dst.temperature[k] = src.temperature[i];
+        dst.flags[k] = src.flags[i];
+        dst.id[k] = src.id[i];
+      });
   std::swap(b.particles, b.spare);
   b.neighbors.grid.cell_start = b.cell_start;
 }

@@ -4,9 +4,8 @@
 
 namespace gs::cpu {
 
-void OpenMpExecutor::sort_by_cell(const char* label, int n, int cells, const int* cell,
-                                  const std::int32_t* id, int* cell_start, int* order) {
-  const auto t0 = std::chrono::steady_clock::now();
+void OpenMpExecutor::counting_sort(int n, int cells, const int* cell, const std::int32_t* id,
+                                   int* cell_start, int* order) {
   // Prefix sum and scatter cursors over the occupied cells [lo, hi] only: the body fills a few
   // layers of the domain's grid (the bench domain has 150,000 cells). Below lo every start is 0,
   // above hi it is n.
@@ -32,7 +31,6 @@ void OpenMpExecutor::sort_by_cell(const char* label, int n, int cells, const int
     const int i = slot_of_id_[k];
     order[cursor_[cell[i] - lo]++] = i;
   }
-  record(label, t0);
 }
 
 void OpenMpExecutor::record(const char* label, std::chrono::steady_clock::time_point t0) {

@@ -69,7 +69,25 @@ class OpenMpExecutor {
 
   // Counting sort by (cell, id): count -> exclusive prefix sum with a guard -> scatter in id order.
   void sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
-                    int* cell_start, int* order);
+                    int* cell_start, int* order) {
+    const auto t0 = std::chrono::steady_clock::now();
+    counting_sort(n, cells, cell, id, cell_start, order);
+    record(label, t0);
+  }
+
+  // The recipe's grid call (core/step.h): the cells, the counting sort, then the moves.
+  template <typename CellOf, typename Move>
+  void sort_by_cell(const char* label, int n, int cells, const CellOf& cell_of,
+                    const std::int32_t* id, int* cell, int* cell_start, int* order,
+                    const Move& move) {
+    const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= kParallelMin)
+    for (int i = 0; i < n; ++i) cell[i] = cell_of(i);
+    counting_sort(n, cells, cell, id, cell_start, order);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (n >= kParallelMin)
+    for (int k = 0; k < n; ++k) move(k, order[k]);
+    record(label, t0);
+  }
 
   int threads() const {
     return threads_;
@@ -81,6 +99,8 @@ class OpenMpExecutor {
 
  private:
   void record(const char* label, std::chrono::steady_clock::time_point t0);
+  void counting_sort(int n, int cells, const int* cell, const std::int32_t* id, int* cell_start,
+                     int* order);
 
   int threads_;
   std::vector<std::pair<std::string, double>> times_;

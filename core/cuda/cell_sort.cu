@@ -31,44 +31,31 @@ CellSort::CellSort(int n, int cells)
   GS_CUDA_CHECK(cudaMemset(counts_.data(), 0, counts_.bytes()));
 }
 
-void CellSort::run(CudaExecutor& exec, int n, int cells, const int* cell, const std::int32_t* id,
-                   int* cell_start, int* order) {
+void CellSort::check(int n, int cells) const {
   if (n != n_ || cells != cells_)
     throw RunError("CUDA cell sort built for " + std::to_string(n_) + " particles in " +
                    std::to_string(cells_) + " cells was asked to sort " + std::to_string(n) +
                    " particles in " + std::to_string(cells) + " cells");
-  int* const counts = counts_.data();
-  int* const cursor = counts_.data() + cells + 1;
-  int* const unsorted = unsorted_.data();
+}
+
+void CellSort::scan(CudaExecutor& exec, int cells, int* cell_start) {
+  const int* const counts = counts_.data();
   void* const storage = scan_storage_.data();
   std::size_t storage_bytes = scan_storage_.size();
-
-  exec.launch(n, [=] __device__(int i) { atomicAdd(&counts[cell[i]], 1); });
   exec.fixed([=](cudaStream_t stream) mutable {
     GS_CUDA_CHECK(cub::DeviceScan::ExclusiveSum(storage, storage_bytes, counts, cell_start,
                                                 cells + 1, stream));
   });
-  exec.launch(n, [=] __device__(int i) {
-    const int c = cell[i];
-    unsorted[cell_start[c] + atomicAdd(&cursor[c], 1)] = i;
-  });
-  // Atomics leave each cell's range in arbitrary order; rank by id restores the stable order.
-  exec.launch(n, [=] __device__(int k) {
-    const int i = unsorted[k];
-    const int c = cell[i];
-    const int begin = cell_start[c], end = cell_start[c + 1];
-    const std::int32_t mine = id[i];
-    int rank = 0;
-    for (int s = begin; s < end; ++s) rank += id[unsorted[s]] < mine ? 1 : 0;
-    order[begin + rank] = i;
-    // Nothing reads them any more this run: clear them for the next (instead of a memset of
-    // every cell, most of them empty).
-    counts[c] = 0;
-    cursor[c] = 0;
-  });
 }
 
-void CudaExecutor::sort_by_cell(const char* label, int n, int cells, const int* cell,
+void CellSort::run(CudaExecutor& exec, int n, int cells, int* cell, const std::int32_t* id,
+                   int* cell_start, int* order) {
+  run(
+      exec, n, cells, [=] __device__(int i) { return cell[i]; }, id, cell, cell_start, order,
+      [] __device__(int, int) {});
+}
+
+void CudaExecutor::sort_by_cell(const char* label, int n, int cells, int* cell,
                                 const std::int32_t* id, int* cell_start, int* order) {
   if (cell_sort_ == nullptr)
     throw RunError("CUDA executor has no cell sort attached (internal error)");

@@ -99,8 +99,13 @@ class CudaExecutor {
     return 1;
   }
 
-  // exec.sort_by_cell of core/step.h: counting sort by (cell, id), see cell_sort.h.
-  void sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
+  // exec.sort_by_cell of core/step.h: counting sort by (cell, id), see cell_sort.h (which defines
+  // it).
+  template <typename CellOf, typename Move>
+  void sort_by_cell(const char* label, int n, int cells, CellOf cell_of, const std::int32_t* id,
+                    int* cell, int* cell_start, int* order, Move move);
+  // The same from given cells (read and rewritten with the same values), without moves.
+  void sort_by_cell(const char* label, int n, int cells, int* cell, const std::int32_t* id,
                     int* cell_start, int* order);
 
   // fn(i) for i in [0, n) as one kernel, untimed (parts of a timed pass use this).

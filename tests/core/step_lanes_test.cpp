@@ -25,9 +25,9 @@ struct ScalarExecutor {
   void parallel_for(const char* label, int n, const Fn& fn) {
     inner.parallel_for(label, n, fn);
   }
-  void sort_by_cell(const char* label, int n, int cells, const int* cell, const std::int32_t* id,
-                    int* cell_start, int* order) {
-    inner.sort_by_cell(label, n, cells, cell, id, cell_start, order);
+  template <typename... Args>
+  void sort_by_cell(const Args&... args) {
+    inner.sort_by_cell(args...);
   }
 };
 

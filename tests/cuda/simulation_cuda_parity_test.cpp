@@ -221,7 +221,7 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
   }
   // The recipe's fused passes (core/step.h), in step order.
   EXPECT_THAT(names,
-              ::testing::ElementsAre("grid.cell", "grid.sort", "grid.reorder", "neighbors+density",
+              ::testing::ElementsAre("grid", "neighbors+density",
                                      "color+temperature+viscosity+tools", "forces", "integrate"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
