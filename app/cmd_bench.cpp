@@ -1,9 +1,11 @@
 // `glasssim bench`: steps/s and particle-steps/s of the thesis scene with all physics on, the cost
 // of the optional modules, and (with --render) milliseconds per frame.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/commands.h"
@@ -101,14 +103,27 @@ void bench_render_cuda(const RenderSpec& spec) {
   egl.gl = GlChoice::kEgl;
   std::unique_ptr<render::DeviceVolume> volume =
       render::make_cuda_volume(*sim, h, setup.body.spacing, setup.body.temperature);
-  const auto draw = [&](render::FrameRenderer& renderer) {
-    return renderer.render(*volume, render::camera_at(lens, 0), lens, render::light_at(light, 0),
-                           light);
+  const auto draw = [&](render::FrameRenderer& renderer,
+                        bool pipelined) -> std::optional<render::Image> {
+    const CameraKeyframe camera = render::camera_at(lens, 0);
+    const LightKeyframe lamp = render::light_at(light, 0);
+    if (pipelined) return renderer.submit(*volume, camera, lens, lamp, light);
+    return renderer.render(*volume, camera, lens, lamp, light);
   };
-  std::printf("%s", render::format_bench(render::bench_render(egl, 10, draw,
-                                                              "pulled 16^3 bench scene, CUDA "
-                                                              "splat"))
-                        .c_str());
+  const std::string source = "pulled 16^3 bench scene, CUDA splat";
+  std::printf("%s", render::format_bench(render::bench_render(egl, 10, draw, source)).c_str());
+  // As `run` with a frame every step: the pull goes on between frames.
+  const render::BenchBetween step{
+      "one simulation step", [&] { sim->step(scene.commands_at(sim->time() + setup.solver.dt)); }};
+  std::printf("%s",
+              render::format_bench(render::bench_render(egl, 100, draw, source, step)).c_str());
+  const auto t = std::chrono::steady_clock::now();
+  for (int s = 0; s < 100; ++s) step.run();
+  sim->stats();  // reads the state back: the steps have finished
+  std::printf(
+      "  the same simulation step without frames: %.3f ms wall (100 steps)\n",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count() /
+          100);
 }
 #endif
 

@@ -21,7 +21,7 @@ FrameMaker::FrameMaker(const Scenario& scenario)
 
 FrameMaker::~FrameMaker() = default;
 
-render::Image FrameMaker::render(const Simulation& sim) {
+render::DeviceVolume* FrameMaker::device_volume([[maybe_unused]] const Simulation& sim) {
 #ifdef GLASSSIM_HAVE_CUDA
   if (!device_volume_tried_) {
     device_volume_tried_ = true;
@@ -30,29 +30,59 @@ render::Image FrameMaker::render(const Simulation& sim) {
       device_volume_ = render::make_cuda_volume(sim, support_radius(scenario_),
                                                 scenario_.body.spacing, scenario_.body.temperature);
   }
-  if (device_volume_) {
+#endif
+  return device_volume_.get();
+}
+
+void FrameMaker::device_frame_failed(const RunError& error) {
+  // A driver without interop fails on the first frame: say so once and splat on the host.
+  if (device_frames_ > 0) throw error;
+  std::fprintf(stderr, "glasssim: GPU volume unavailable (%s); splatting on the CPU\n",
+               error.what());
+  device_volume_.reset();
+}
+
+render::ParticlesView FrameMaker::host_view(const Snapshot& snapshot) {
+  return particles_.view(snapshot, support_radius(scenario_), scenario_.body.spacing,
+                         scenario_.body.temperature);
+}
+
+render::Image FrameMaker::render(const Simulation& sim) {
+  if (render::DeviceVolume* volume = device_volume(sim)) {
     try {
       render::Image image = renderer_.render(
-          *device_volume_, render::camera_at(scenario_.camera, sim.time()), scenario_.camera,
+          *volume, render::camera_at(scenario_.camera, sim.time()), scenario_.camera,
           render::light_at(scenario_.light, sim.time()), scenario_.light);
       ++device_frames_;
       return image;
     } catch (const RunError& e) {
-      // A driver without interop fails on the first frame: say so once and splat on the host.
-      if (device_frames_ > 0) throw;
-      std::fprintf(stderr, "glasssim: GPU volume unavailable (%s); splatting on the CPU\n",
-                   e.what());
-      device_volume_.reset();
+      device_frame_failed(e);
     }
   }
-#endif
   return render(sim.snapshot());
 }
 
 render::Image FrameMaker::render(const Snapshot& snapshot) {
-  const render::ParticlesView view = particles_.view(
-      snapshot, support_radius(scenario_), scenario_.body.spacing, scenario_.body.temperature);
-  return renderer_.render(view, render::camera_at(scenario_.camera, snapshot.time),
+  return renderer_.render(host_view(snapshot), render::camera_at(scenario_.camera, snapshot.time),
+                          scenario_.camera, render::light_at(scenario_.light, snapshot.time),
+                          scenario_.light);
+}
+
+std::optional<render::Image> FrameMaker::submit(const Simulation& sim) {
+  const double t = sim.time();
+  if (render::DeviceVolume* volume = device_volume(sim)) {
+    try {
+      std::optional<render::Image> image =
+          renderer_.submit(*volume, render::camera_at(scenario_.camera, t), scenario_.camera,
+                           render::light_at(scenario_.light, t), scenario_.light);
+      ++device_frames_;
+      return image;
+    } catch (const RunError& e) {
+      device_frame_failed(e);
+    }
+  }
+  const Snapshot snapshot = sim.snapshot();
+  return renderer_.submit(host_view(snapshot), render::camera_at(scenario_.camera, snapshot.time),
                           scenario_.camera, render::light_at(scenario_.light, snapshot.time),
                           scenario_.light);
 }

@@ -68,6 +68,12 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     frames = std::make_unique<FrameMaker>(scenario);
   }
   FrameWriter png_writer;
+  // Frames are pipelined (FrameMaker::submit): a frame's PNG is queued when the next frame is
+  // submitted, the last one after the loop. `pending_frame` is the path of the one in flight.
+  std::string pending_frame;
+  auto write_frame = [&](std::optional<render::Image> image) {
+    if (image) png_writer.write(pending_frame, image->width, image->height, std::move(image->rgba));
+  };
 
   RunReport report;
   report.scenario = scenario.name;
@@ -85,9 +91,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0)))
       dump->write_frame(sim->snapshot());
     if (frames && step % outs.frame_every == 0) {
-      render::Image image = frames->render(*sim);
-      png_writer.write((out_dir / "frames" / frame_filename(step / outs.frame_every)).string(),
-                       image.width, image.height, std::move(image.rgba));
+      write_frame(frames->submit(*sim));
+      pending_frame = (out_dir / "frames" / frame_filename(step / outs.frame_every)).string();
     }
   };
 
@@ -114,11 +119,19 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(final_state);
       if (progress_due) progress.update(step, sim->time(), stats);
     }
+    if (frames) write_frame(frames->finish());
     png_writer.finish();
   } catch (const std::exception& e) {
     report.status = std::string("failed: ") + e.what();
     report.warnings.push_back(e.what());
     exit_code = 1;
+    // The frames drawn before the failure are still written, as they were without pipelining;
+    // the first error is the one reported.
+    try {
+      if (frames) write_frame(frames->finish());
+      png_writer.finish();
+    } catch (const std::exception&) {
+    }
   }
   progress.done();
 

@@ -28,18 +28,22 @@ target_link_libraries(glasssim_glad PRIVATE glasssim_warnings ${CMAKE_DL_LIBS})
 
 # Shaders are embedded at configure time; editing one re-runs the configure step.
 set(shader_sources ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
-                   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/raymarch.frag)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/raymarch.frag
+                   ${CMAKE_CURRENT_SOURCE_DIR}/shaders/occupancy.frag)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${shader_sources})
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert GLASSSIM_FULLSCREEN_VERT)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/raymarch.frag GLASSSIM_RAYMARCH_FRAG)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/shaders/occupancy.frag GLASSSIM_OCCUPANCY_FRAG)
 configure_file(shaders/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h @ONLY)
 
 add_library(glasssim_render STATIC
+  brick_occupancy.cpp
   camera.cpp
   glow_cie1931.cpp
   gl/egl_context.cpp
   gl/gl_context.cpp
   gl/osmesa_context.cpp
+  march_uniforms.cpp
   render_bench.cpp
   renderer.cpp
   snapshot_particles.cpp

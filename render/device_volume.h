@@ -24,7 +24,8 @@ class DeviceVolume {
   // float summation order. Throws RunError for a non-finite position, naming the particle.
   virtual void build(unsigned texture, long long texture_id, int resolution, float active_threshold,
                      VolumeGrid& grid, VoxelBox& active) = 0;
-  // [ms] GPU time of the last build's phases, in order (CUDA events; read after build() waited).
+  // [ms] the last build's phases, in order: GPU time between CUDA events (read after build()
+  // waited), then the host's wall time for each of its steps.
   virtual std::vector<std::pair<std::string, double>> last_phases() const = 0;
   // The last build's texels of the grid, laid out as Volume::texels (waits for the GPU): for
   // checks.

@@ -2,32 +2,29 @@
 
 #include <glad/gl.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/error.h"
+#include "render/brick_occupancy.h"
 #include "render/device_volume.h"
 #include "render/glow_cie1931.h"
-#include "render/glow_planck.h"
+#include "render/march_uniforms.h"
 #include "render/shaders.h"
 #include "render/volume_builder.h"
 
 namespace gs::render {
 namespace {
 
-constexpr int kGlowTableEntries = 512;
-
 double elapsed_ms(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
       .count();
-}
-
-double srgb_decode(double v) {
-  return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
 }
 
 void check_spec(const RenderSpec& s) {
@@ -42,23 +39,6 @@ void check_spec(const RenderSpec& s) {
   need(s.step > 0, "step: must be > 0 voxels, got " + std::to_string(s.step));
 }
 
-struct Basis {
-  Vec3d forward, right, up;
-};
-
-Basis camera_basis(const CameraKeyframe& c, const Vec3d& up) {
-  const Vec3d f = c.target - c.position;
-  if (!(length(f) > 0)) throw InputError("camera: position and target coincide");
-  Basis b;
-  b.forward = f * (1.0 / length(f));
-  const Vec3d r = cross(b.forward, up);
-  if (!(length(r) > 1e-9 * length(up)))
-    throw InputError("camera: view direction is parallel to up");
-  b.right = r * (1.0 / length(r));
-  b.up = cross(b.right, b.forward);
-  return b;
-}
-
 }  // namespace
 
 struct FrameRenderer::Impl {
@@ -66,10 +46,17 @@ struct FrameRenderer::Impl {
   std::unique_ptr<GlContext> context;
   GladGLContext gl{};
   GLuint program = 0, vao = 0, fbo = 0, color = 0, glow_texture = 0, march_query = 0;
+  std::optional<BrickOccupancy> occupancy;  // which bricks of the volume the march skips
+  bool skip_bricks = true;                  // false only for the benchmark's comparison
+  // submit()'s two slots, used in turn: each a pixel buffer its frame is read back into and the
+  // timer query of its march.
+  GLuint pack_buffers[2] = {0, 0}, slot_queries[2] = {0, 0};
+  int pending = -1;  // slot of the frame submitted last and not yet returned, or -1
   // The host volume's texture, sized to each grid, and a DeviceVolume's: resolution^3, allocated
   // once, registered with CUDA (a registered texture must not be re-specified).
   GLuint volume_texture = 0, device_texture = 0;
   int texture_dims[3] = {0, 0, 0};
+  GLenum host_format = GL_RG32F, texture_format = 0;  // wanted and current of volume_texture
   int device_resolution = 0;
   long long device_texture_id = 0;  // process-unique id of device_texture's storage
   Volume volume;
@@ -102,27 +89,42 @@ struct FrameRenderer::Impl {
     return s;
   }
 
-  void build_program() {
+  // The full-viewport triangle with one fragment shader.
+  GLuint link(const char* fragment_source, const char* name) {
     const GLuint vs = compile(GL_VERTEX_SHADER, kFullscreenVert, "shaders/fullscreen.vert");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kRaymarchFrag, "shaders/raymarch.frag");
-    program = gl.CreateProgram();
-    gl.AttachShader(program, vs);
-    gl.AttachShader(program, fs);
-    gl.LinkProgram(program);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, name);
+    const GLuint linked = gl.CreateProgram();
+    gl.AttachShader(linked, vs);
+    gl.AttachShader(linked, fs);
+    gl.LinkProgram(linked);
     gl.DeleteShader(vs);
     gl.DeleteShader(fs);
     GLint ok = 0;
-    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    gl.GetProgramiv(linked, GL_LINK_STATUS, &ok);
     if (!ok) {
       char log[4096] = {};
-      gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
-      throw RunError(std::string("render: ray-march program does not link: ") + log);
+      gl.GetProgramInfoLog(linked, sizeof log, nullptr, log);
+      throw RunError(std::string("render: ") + name + " does not link: " + log);
     }
+    return linked;
+  }
+
+  void build_programs() {
+    program = link(kRaymarchFrag, "shaders/raymarch.frag");
+    occupancy.emplace(gl, link(kOccupancyFrag, "shaders/occupancy.frag"), spec.volume_resolution);
   }
 
   void build_targets() {
     gl.GenVertexArrays(1, &vao);  // core profile draws need a vertex array, even an empty one
     gl.GenQueries(1, &march_query);
+    gl.GenQueries(2, slot_queries);
+    gl.GenBuffers(2, pack_buffers);
+    for (GLuint buffer : pack_buffers) {
+      gl.BindBuffer(GL_PIXEL_PACK_BUFFER, buffer);
+      gl.BufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(spec.width) * spec.height * 4, nullptr,
+                    GL_STREAM_READ);
+    }
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     gl.GenRenderbuffers(1, &color);
     gl.BindRenderbuffer(GL_RENDERBUFFER, color);
     gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, spec.width, spec.height);
@@ -157,12 +159,14 @@ struct FrameRenderer::Impl {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_3D, volume_texture);
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    if (texture_dims[0] == g.nx && texture_dims[1] == g.ny && texture_dims[2] == g.nz) {
+    if (texture_dims[0] == g.nx && texture_dims[1] == g.ny && texture_dims[2] == g.nz &&
+        texture_format == host_format) {
       gl.TexSubImage3D(GL_TEXTURE_3D, 0, 0, 0, 0, g.nx, g.ny, g.nz, GL_RG, GL_FLOAT,
                        volume.texels.data());
     } else {
-      gl.TexImage3D(GL_TEXTURE_3D, 0, GL_RG32F, g.nx, g.ny, g.nz, 0, GL_RG, GL_FLOAT,
+      gl.TexImage3D(GL_TEXTURE_3D, 0, GLint(host_format), g.nx, g.ny, g.nz, 0, GL_RG, GL_FLOAT,
                     volume.texels.data());
+      texture_format = host_format;
       texture_dims[0] = g.nx;
       texture_dims[1] = g.ny;
       texture_dims[2] = g.nz;
@@ -181,108 +185,134 @@ struct FrameRenderer::Impl {
     device_texture_id = ++textures_made;
   }
 
-  // March and read back, from the volume texture as it stands.
-  Image draw(GLuint texture, const int* dims, const CameraKeyframe& camera, const CameraSpec& lens,
-             const LightKeyframe& light, const LightSpec& light_spec, bool glow) {
+  // The host volume: fit, splat, upload; `wait` times the upload to completion.
+  void splat_and_upload(const ParticlesView& particles, bool wait) {
     auto t = std::chrono::steady_clock::now();
+    build_volume(particles, spec.volume_resolution, volume);
+    timings.splat_phases_ms.clear();
+    active = active_box(volume, float(0.5 * spec.iso));
+    timings.splat_ms = elapsed_ms(t);
+    t = std::chrono::steady_clock::now();
+    upload_volume();
+    if (wait) gl.Finish();
+    timings.upload_ms = elapsed_ms(t);
+  }
+
+  // A DeviceVolume splats into the device texture; returns the texture's dims.
+  std::array<int, 3> build_device(DeviceVolume& device) {
+    auto t = std::chrono::steady_clock::now();
+    const int r = spec.volume_resolution;
+    size_device_texture(r);
+    check_gl("volume texture");
+    device.build(device_texture, device_texture_id, r, float(0.5 * spec.iso), volume.grid, active);
+    timings.splat_ms = elapsed_ms(t);
+    timings.splat_phases_ms = device.last_phases();
+    timings.upload_ms = 0;  // the splat writes the texture in place
+    return {r, r, r};
+  }
+
+  // Everything up to the draw call of the march, from the volume texture as it stands.
+  void issue_march(GLuint texture, const int* dims, const CameraKeyframe& camera,
+                   const CameraSpec& lens, const LightKeyframe& light, const LightSpec& light_spec,
+                   bool glow, GLuint query) {
     gl.ActiveTexture(GL_TEXTURE0);
     gl.BindTexture(GL_TEXTURE_3D, texture);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_1D, glow_texture);
-    set_uniforms(dims, camera, lens, light, light_spec, glow);
+    gl.BeginQuery(GL_TIME_ELAPSED, query);
+    if (skip_bricks) occupancy->mark(vao, dims, spec.iso);
+    set_march_uniforms(gl, program,
+                       {spec, volume.grid, active, dims, camera, lens, light, light_spec, glow,
+                        occupancy->shift(), skip_bricks});
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl.Viewport(0, 0, spec.width, spec.height);
     gl.BindVertexArray(vao);
-    gl.BeginQuery(GL_TIME_ELAPSED, march_query);
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
     gl.EndQuery(GL_TIME_ELAPSED);
+  }
+
+  // GL's rows (row 0 the bottom) as an image (row 0 the top).
+  Image flipped(const std::uint8_t* gl_rows) const {
+    Image image{spec.width, spec.height, std::vector<std::uint8_t>(pixels.size())};
+    const std::size_t row = static_cast<std::size_t>(spec.width) * 4;
+    for (int y = 0; y < spec.height; ++y)
+      std::memcpy(image.rgba.data() + y * row, gl_rows + (spec.height - 1 - y) * row, row);
+    return image;
+  }
+
+  double query_ms(GLuint query) {  // waits for the query's result
+    GLuint64 ns = 0;
+    gl.GetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    return 1e-6 * double(ns);
+  }
+
+  void refuse_while_pending() const {
+    if (pending >= 0)
+      throw RunError("render: render() while a submitted frame is pending (finish() it first)");
+  }
+
+  // March and read back, waiting for each.
+  Image draw(GLuint texture, const int* dims, const CameraKeyframe& camera, const CameraSpec& lens,
+             const LightKeyframe& light, const LightSpec& light_spec, bool glow) {
+    auto t = std::chrono::steady_clock::now();
+    issue_march(texture, dims, camera, lens, light, light_spec, glow, march_query);
     gl.Finish();
     timings.march_ms = elapsed_ms(t);
-    GLuint64 march_ns = 0;  // available: the draw has finished
-    gl.GetQueryObjectui64v(march_query, GL_QUERY_RESULT, &march_ns);
-    timings.march_gpu_ms = 1e-6 * double(march_ns);
+    timings.march_gpu_ms = query_ms(march_query);
 
     t = std::chrono::steady_clock::now();
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.ReadPixels(0, 0, spec.width, spec.height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
     check_gl("render");
-    Image image{spec.width, spec.height, std::vector<std::uint8_t>(pixels.size())};
-    const std::size_t row = static_cast<std::size_t>(spec.width) * 4;
-    for (int y = 0; y < spec.height; ++y)  // GL's row 0 is the bottom, the image's is the top
-      std::memcpy(image.rgba.data() + y * row, pixels.data() + (spec.height - 1 - y) * row, row);
+    Image image = flipped(pixels.data());
     timings.readback_ms = elapsed_ms(t);
     return image;
   }
 
-  void set(const char* name, double v) {
-    gl.Uniform1f(gl.GetUniformLocation(program, name), float(v));
+  // Issues the march and its read-back into the free slot's pixel buffer without waiting, then
+  // returns the frame pending before it.
+  std::optional<Image> pipeline(GLuint texture, const int* dims, const CameraKeyframe& camera,
+                                const CameraSpec& lens, const LightKeyframe& light,
+                                const LightSpec& light_spec, bool glow) {
+    const int slot = pending == 0 ? 1 : 0;
+    const auto t = std::chrono::steady_clock::now();
+    issue_march(texture, dims, camera, lens, light, light_spec, glow, slot_queries[slot]);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffers[slot]);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    gl.ReadPixels(0, 0, spec.width, spec.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    gl.Flush();  // the GPU starts now, not when the driver's command buffer fills
+    check_gl("render");
+    timings.march_ms = elapsed_ms(t);
+    timings.march_gpu_ms = timings.readback_ms = 0;
+    const int previous = std::exchange(pending, -1);
+    std::optional<Image> image;
+    if (previous >= 0) image = collect(previous);
+    pending = slot;
+    return image;
   }
-  void set(const char* name, int v) { gl.Uniform1i(gl.GetUniformLocation(program, name), v); }
-  void set(const char* name, double x, double y) {
-    gl.Uniform2f(gl.GetUniformLocation(program, name), float(x), float(y));
-  }
-  void set(const char* name, double x, double y, double z) {
-    gl.Uniform3f(gl.GetUniformLocation(program, name), float(x), float(y), float(z));
-  }
-  void set(const char* name, const Vec3d& v) { set(name, v.x, v.y, v.z); }
-  void set(const char* name, const std::array<double, 3>& v) { set(name, v[0], v[1], v[2]); }
 
-  // `dims`: texels of the sampled texture, which a GPU volume fills only from its corner.
-  void set_uniforms(const int* dims, const CameraKeyframe& camera, const CameraSpec& lens,
-                    const LightKeyframe& light, const LightSpec& light_spec, bool glow) {
-    const VolumeGrid& g = volume.grid;
-    const Basis b = camera_basis(camera, lens.up);
-    const double step = spec.step * g.voxel;  // [m]
-    const Vec3d size{dims[0] * double(g.voxel), dims[1] * double(g.voxel),
-                     dims[2] * double(g.voxel)};
-    gl.UseProgram(program);
-    set("u_volume", 0);
-    set("u_glow_table", 1);
-    set("u_box_min", g.origin[0], g.origin[1], g.origin[2]);
-    set("u_box_size", size);
-    // Empty active box: a zero-size box at the origin corner that no ray enters.
-    Vec3d lo{g.origin[0], g.origin[1], g.origin[2]}, hi = lo;
-    if (!active.empty()) {
-      lo = {g.origin[0] + active.lo[0] * double(g.voxel),
-            g.origin[1] + active.lo[1] * double(g.voxel),
-            g.origin[2] + active.lo[2] * double(g.voxel)};
-      hi = {g.origin[0] + (active.hi[0] + 1) * double(g.voxel),
-            g.origin[1] + (active.hi[1] + 1) * double(g.voxel),
-            g.origin[2] + (active.hi[2] + 1) * double(g.voxel)};
+  // The frame of `slot`, from its pixel buffer (waits for its read-back).
+  Image collect(int slot) {
+    const auto t = std::chrono::steady_clock::now();
+    const GLsizeiptr size = GLsizeiptr(pixels.size());
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, pack_buffers[slot]);
+    const void* mapped = gl.MapBufferRange(GL_PIXEL_PACK_BUFFER, 0, size, GL_MAP_READ_BIT);
+    if (mapped == nullptr) {
+      gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+      check_gl("read-back map");
+      throw RunError("render: cannot map the read-back buffer (" + context->provider() + ")");
     }
-    set("u_march_min", lo);
-    set("u_march_max", hi);
-    set("u_voxel", g.voxel, g.voxel, g.voxel);
-    set("u_viewport", spec.width, spec.height);
-    set("u_eye", camera.position);
-    set("u_right", b.right);
-    set("u_up", b.up);
-    set("u_forward", b.forward);
-    set("u_tan_half_fov", std::tan(0.5 * lens.fov_deg * kPi / 180.0));
-    set("u_light_pos", light.position);
-    set("u_light_color", light_spec.color);
-    set("u_ambient", light_spec.ambient);
-    set("u_glass_color", spec.glass_color);
-    set("u_specular", spec.specular);
-    set("u_shininess", spec.shininess);
-    set("u_background", srgb_decode(spec.background[0]), srgb_decode(spec.background[1]),
-        srgb_decode(spec.background[2]));
-    set("u_iso", spec.iso);
-    set("u_step", step);
-    set("u_max_steps", static_cast<int>(std::ceil(length(size) / step)) + 2);
-    const int mode = !glow || spec.glow == GlowMode::kOff ? 0
-                     : spec.glow == GlowMode::kThesis     ? 1
-                                                          : 2;
-    set("u_glow_mode", mode);
-    ThesisGlowChannel c[3];
-    for (int i = 0; i < 3; ++i)
-      c[i] = thesis_glow_channel(spec.wavelengths_nm[i] * 1e-9, spec.thesis_q);
-    set("u_thesis_a", c[0].a, c[1].a, c[2].a);
-    set("u_thesis_b", c[0].b, c[1].b, c[2].b);
-    // thesis: the thesis's per-voxel sum whatever the step; cie: emission per path length.
-    set("u_glow_weight", mode == 1 ? spec.step : spec.exposure * step / kGlowReferencePath);
-    set("u_glow_range", kGlowTableMinCelsius, kGlowTableMaxCelsius);
-    set("u_glow_texels", double(kGlowTableEntries));
+    Image image = flipped(static_cast<const std::uint8_t*>(mapped));
+    const bool intact = gl.UnmapBuffer(GL_PIXEL_PACK_BUFFER) == GL_TRUE;
+    gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    check_gl("read-back");
+    if (!intact)  // GL says the buffer's contents were lost while mapped
+      throw RunError("render: the read-back buffer was corrupted while mapped (" +
+                     context->provider() + ")");
+    timings.readback_ms = elapsed_ms(t);
+    timings.march_gpu_ms = query_ms(slot_queries[slot]);
+    return image;
   }
 };
 
@@ -308,7 +338,7 @@ FrameRenderer::FrameRenderer(const RenderSpec& spec, std::unique_ptr<GlContext> 
     throw RunError("render: OpenGL 3.3 core needed, " + m.context->provider() + " gives " +
                    (version_text ? version_text : "no version"));
   m.renderer = reinterpret_cast<const char*>(m.gl.GetString(GL_RENDERER));
-  m.build_program();
+  m.build_programs();
   m.build_targets();
   m.check_gl("set-up");
 }
@@ -323,10 +353,13 @@ FrameRenderer::~FrameRenderer() {
   m.gl.DeleteTextures(1, &m.volume_texture);
   m.gl.DeleteTextures(1, &m.device_texture);
   m.gl.DeleteTextures(1, &m.glow_texture);
+  m.occupancy->destroy();
   m.gl.DeleteFramebuffers(1, &m.fbo);
   m.gl.DeleteRenderbuffers(1, &m.color);
   m.gl.DeleteVertexArrays(1, &m.vao);
   m.gl.DeleteQueries(1, &m.march_query);
+  m.gl.DeleteQueries(2, m.slot_queries);
+  m.gl.DeleteBuffers(2, m.pack_buffers);
   m.gl.DeleteProgram(m.program);
 }
 
@@ -334,17 +367,9 @@ Image FrameRenderer::render(const ParticlesView& particles, const CameraKeyframe
                             const CameraSpec& lens, const LightKeyframe& light,
                             const LightSpec& light_spec) {
   Impl& m = *impl_;
+  m.refuse_while_pending();
   m.context->make_current();
-  auto t = std::chrono::steady_clock::now();
-  build_volume(particles, m.spec.volume_resolution, m.volume);
-  m.timings.splat_phases_ms.clear();
-  m.active = active_box(m.volume, float(0.5 * m.spec.iso));
-  m.timings.splat_ms = elapsed_ms(t);
-
-  t = std::chrono::steady_clock::now();
-  m.upload_volume();
-  m.gl.Finish();
-  m.timings.upload_ms = elapsed_ms(t);
+  m.splat_and_upload(particles, true);
   return m.draw(m.volume_texture, m.texture_dims, camera, lens, light, light_spec,
                 particles.temperature != nullptr);
 }
@@ -353,18 +378,46 @@ Image FrameRenderer::render(DeviceVolume& volume, const CameraKeyframe& camera,
                             const CameraSpec& lens, const LightKeyframe& light,
                             const LightSpec& light_spec) {
   Impl& m = *impl_;
+  m.refuse_while_pending();
   m.context->make_current();
-  auto t = std::chrono::steady_clock::now();
-  const int r = m.spec.volume_resolution;
-  m.size_device_texture(r);
-  m.check_gl("volume texture");
-  volume.build(m.device_texture, m.device_texture_id, r, float(0.5 * m.spec.iso), m.volume.grid,
-               m.active);
-  m.timings.splat_ms = elapsed_ms(t);
-  m.timings.splat_phases_ms = volume.last_phases();
-  m.timings.upload_ms = 0;  // the splat writes the texture in place
-  const int dims[3] = {r, r, r};
-  return m.draw(m.device_texture, dims, camera, lens, light, light_spec, true);
+  const std::array<int, 3> dims = m.build_device(volume);
+  return m.draw(m.device_texture, dims.data(), camera, lens, light, light_spec, true);
+}
+
+std::optional<Image> FrameRenderer::submit(const ParticlesView& particles,
+                                           const CameraKeyframe& camera, const CameraSpec& lens,
+                                           const LightKeyframe& light,
+                                           const LightSpec& light_spec) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  m.splat_and_upload(particles, false);
+  return m.pipeline(m.volume_texture, m.texture_dims, camera, lens, light, light_spec,
+                    particles.temperature != nullptr);
+}
+
+std::optional<Image> FrameRenderer::submit(DeviceVolume& volume, const CameraKeyframe& camera,
+                                           const CameraSpec& lens, const LightKeyframe& light,
+                                           const LightSpec& light_spec) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  const std::array<int, 3> dims = m.build_device(volume);
+  return m.pipeline(m.device_texture, dims.data(), camera, lens, light, light_spec, true);
+}
+
+std::optional<Image> FrameRenderer::finish() {
+  Impl& m = *impl_;
+  const int previous = std::exchange(m.pending, -1);
+  if (previous < 0) return std::nullopt;
+  m.context->make_current();
+  return m.collect(previous);
+}
+
+void FrameRenderer::set_half_float_host_volume(bool half) {
+  impl_->host_format = half ? GL_RG16F : GL_RG32F;
+}
+
+void FrameRenderer::set_brick_skipping(bool skip) {
+  impl_->skip_bricks = skip;
 }
 
 RenderTimings FrameRenderer::last_timings() const {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,14 +30,18 @@ struct ParticlesView {
   double spacing = 0;                  // [m] rest lattice spacing: density 1 = glass at rest
 };
 
+// Wall times are the host's. A render() waits for each phase; a submit() waits for nothing but the
+// splat, so its upload and march are the time to issue them, and its march_gpu_ms and readback_ms
+// belong to the frame it returns (0 when it returns none).
 struct RenderTimings {
   double splat_ms = 0;      // [ms] fit the grid, splat, normalise (CPU; on the GPU for a
                             // DeviceVolume, its copy into the texture included)
   double upload_ms = 0;     // [ms] volume -> 3D texture (host upload; 0 for a DeviceVolume)
   double march_ms = 0;      // [ms] the ray-march draw, to completion (glFinish)
   double march_gpu_ms = 0;  // [ms] of it, the GPU's own time for the draw (GL timer query)
-  double readback_ms = 0;   // [ms] glReadPixels and the row flip
-  // A DeviceVolume's phases of splat_ms, GPU time between CUDA events (its last_phases()).
+  double readback_ms = 0;   // [ms] glReadPixels (submit: mapping the pixel buffer) and the row flip
+  // A DeviceVolume's phases of splat_ms (its last_phases()): GPU time between CUDA events, and
+  // the host's wall time for issuing and waiting.
   std::vector<std::pair<std::string, double>> splat_phases_ms;
 };
 
@@ -60,6 +65,25 @@ class FrameRenderer {  // owns its GL context; not thread-safe; create once per 
   // The same from a volume the GPU builds from device-resident particles (device_volume.h).
   Image render(DeviceVolume& volume, const CameraKeyframe& camera, const CameraSpec& lens,
                const LightKeyframe& light, const LightSpec& light_spec);
+
+  // Pipelined frames, byte for byte those of render(): submit() issues a frame without waiting for
+  // the GL (its pixels go to a pixel-buffer object) and returns the frame submitted before it;
+  // finish() returns the last one. A frame whose submit() throws is never returned, nor is one
+  // pending when a later submit() fails to read its predecessor. render() between them throws.
+  std::optional<Image> submit(const ParticlesView& particles, const CameraKeyframe& camera,
+                              const CameraSpec& lens, const LightKeyframe& light,
+                              const LightSpec& light_spec);
+  std::optional<Image> submit(DeviceVolume& volume, const CameraKeyframe& camera,
+                              const CameraSpec& lens, const LightKeyframe& light,
+                              const LightSpec& light_spec);
+  std::optional<Image> finish();
+
+  // The host volume's texture format from the next frame on: RG32F (what frames use), or RG16F for
+  // the benchmark's measure of what half floats would save in the march.
+  void set_half_float_host_volume(bool half);
+  // Whether the march skips empty bricks (on by default; the frames are the same either way): off
+  // only for the benchmark's measure of what skipping saves.
+  void set_brick_skipping(bool skip);
 
   RenderTimings last_timings() const;
   std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"

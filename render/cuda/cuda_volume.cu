@@ -18,6 +18,7 @@
 #include <cuda_gl_interop.h>
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <string>
@@ -150,6 +151,11 @@ __global__ void gather_sorted(int n, const int* order, const Real* x, const Real
                           temperature != nullptr ? float(temperature[i]) : uniform_temperature);
 }
 
+// Distance from c to the slab [lo, lo + edge] of one bin along one axis; 0 inside it.
+__device__ float slab_gap(float c, float lo, float edge) {
+  return fmaxf(0.0f, fmaxf(lo - c, c - (lo + edge)));
+}
+
 // Texel v of the resolution^3 texture (i fastest).
 __global__ void splat_voxels(int resolution, Layout* layout, const int* bin_start,
                              const float4* sorted, float h, float density_scale, float threshold,
@@ -172,13 +178,26 @@ __global__ void splat_voxels(int resolution, Layout* layout, const int* bin_star
       hi[a] = min(nb[a] - 1, int(floorf((c[a] + h - b.origin[a]) / b.edge)));
     }
     const float inv_h2 = 1.0f / (h * h);
+    // Rows of bins beyond the support are skipped and the others trimmed along x, with margins
+    // (slack, reach2) that the rounding of bin_of and of q cannot bridge: every particle left out
+    // has q >= 1, so the sums are the same bit for bit.
+    const float slack = 0.01f * b.edge;
+    const float reach2 = 1.01f * h * h;
     float density = 0, temperature = 0, weight = 0;
-    for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int k = lo[2]; k <= hi[2]; ++k) {
+      const float gz = fmaxf(0.0f, slab_gap(c[2], b.origin[2] + k * b.edge, b.edge) - slack);
       for (int j = lo[1]; j <= hi[1]; ++j) {
-        // Bins lo[0]..hi[0] of a row are consecutive, so their particles are one range.
+        const float gy = fmaxf(0.0f, slab_gap(c[1], b.origin[1] + j * b.edge, b.edge) - slack);
+        const float rest = reach2 - gy * gy - gz * gz;
+        if (rest <= 0.0f) continue;
+        const float rx = sqrtf(rest) + slack;
+        const int first = max(lo[0], int(floorf((c[0] - rx - b.origin[0]) / b.edge)));
+        const int last = min(hi[0], int(floorf((c[0] + rx - b.origin[0]) / b.edge)));
+        if (first > last) continue;
+        // Bins first..last of a row are consecutive, so their particles are one range.
         const int row = (k * b.ny + j) * b.nx;
-        const int end = bin_start[row + hi[0] + 1];
-        for (int s = bin_start[row + lo[0]]; s < end; ++s) {
+        const int end = bin_start[row + last + 1];
+        for (int s = bin_start[row + first]; s < end; ++s) {
           const float4 p = sorted[s];
           const float dx = c[0] - p.x, dy = c[1] - p.y, dz = c[2] - p.z;
           const float q = (dx * dx + dy * dy + dz * dz) * inv_h2;
@@ -189,6 +208,7 @@ __global__ void splat_voxels(int resolution, Layout* layout, const int* bin_star
           weight += w;
         }
       }
+    }
     texel_from_sums(density, temperature, weight, density_scale, texel);
   }
   if (v < texel_count) texels[v] = make_float2(texel[0], texel[1]);
@@ -201,6 +221,11 @@ __global__ void splat_voxels(int resolution, Layout* layout, const int* bin_star
       atomicMax(&layout->active[3 + a], hi);
     }
   }
+}
+
+double ms_since(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+      .count();
 }
 
 int blocks_for(long long n) {
@@ -253,13 +278,18 @@ class CudaVolume final : public DeviceVolume {
                                            resolution);
     }
     if (texture != 0 && texture_id != texture_id_) register_texture(texture, texture_id);
+    auto t = std::chrono::steady_clock::now();
     if (s.double_precision)
       splat<double>(s, resolution, threshold);
     else
       splat<float>(s, resolution, threshold);
+    host_ms_[kLaunch] = ms_since(t);
+    host_ms_[kMap] = host_ms_[kUnmap] = 0;
     if (texture != 0) copy_into_texture();
     GS_CUDA_CHECK(cudaEventRecord(marks_[kPhases], stream_));
+    t = std::chrono::steady_clock::now();
     GS_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    host_ms_[kWait] = ms_since(t);
     const Layout& l = *layout_host_.get();
     if (l.first_bad < n_) {
       std::int32_t id = 0;
@@ -278,6 +308,8 @@ class CudaVolume final : public DeviceVolume {
   std::vector<std::pair<std::string, double>> last_phases() const override {
     static constexpr const char* kNames[kPhases] = {"bounds+bins", "sort", "gather+splat",
                                                     "into texture"};
+    static constexpr const char* kHostNames[kHostPhases] = {"host: launch", "map", "copy+unmap",
+                                                            "wait (stream synchronize)"};
     std::vector<std::pair<std::string, double>> phases;
     for (int p = 0; p < kPhases; ++p) {
       // Timing is for reports only: a phase that cannot be timed reads NaN, it never stops a run.
@@ -286,6 +318,7 @@ class CudaVolume final : public DeviceVolume {
       if (!timed) cudaGetLastError();  // clear it, or the next launch check would report it
       phases.emplace_back(kNames[p], timed ? double(ms) : std::nan(""));
     }
+    for (int p = 0; p < kHostPhases; ++p) phases.emplace_back(kHostNames[p], host_ms_[p]);
     return phases;
   }
 
@@ -349,7 +382,10 @@ class CudaVolume final : public DeviceVolume {
   }
 
   void copy_into_texture() {
+    auto t = std::chrono::steady_clock::now();
     GS_CUDA_CHECK(cudaGraphicsMapResources(1, &resource_, stream_));
+    host_ms_[kMap] = ms_since(t);
+    t = std::chrono::steady_clock::now();
     cudaArray_t array = nullptr;
     GS_CUDA_CHECK(cudaGraphicsSubResourceGetMappedArray(&array, resource_, 0, 0));
     cudaMemcpy3DParms copy{};
@@ -361,6 +397,7 @@ class CudaVolume final : public DeviceVolume {
     GS_CUDA_CHECK(cudaMemcpy3DAsync(&copy, stream_));
     // Unmapping orders the copy before any GL work issued after it.
     GS_CUDA_CHECK(cudaGraphicsUnmapResources(1, &resource_, stream_));
+    host_ms_[kUnmap] = ms_since(t);
   }
 
   const Simulation& sim_;
@@ -381,7 +418,9 @@ class CudaVolume final : public DeviceVolume {
   std::unique_ptr<cuda::CellSort> sort_;
   int resolution_ = 0;
   static constexpr int kPhases = 4;
-  cudaEvent_t marks_[kPhases + 1] = {};        // phase boundaries on the stream (last_phases)
+  cudaEvent_t marks_[kPhases + 1] = {};  // phase boundaries on the stream (last_phases)
+  enum HostPhase { kLaunch, kMap, kUnmap, kWait, kHostPhases };
+  double host_ms_[kHostPhases] = {};           // [ms] the host's wall time in each, last build
   cudaGraphicsResource_t resource_ = nullptr;  // the registered GL texture
   long long texture_id_ = -1;
 };

@@ -2,6 +2,7 @@
 // Volume ray-marcher of Kanamori's thesis (2010, sec. 2.4-2.5): one ray per pixel through the splatted
 // volume; the first iso crossing, refined by bisection, is shaded with Phong; incandescent glow is
 // emitted wherever the glass is and summed along the whole ray. Composed in linear RGB, written sRGB.
+// Bricks that occupancy.frag found empty are jumped over: their samples would add nothing.
 
 uniform sampler3D u_volume;      // r: density [-] (1 = glass at rest), g: temperature [degC]
 uniform sampler1D u_glow_table;  // cie: black-body XYZ, Y(1000 degC) = 1, over u_glow_range
@@ -30,6 +31,10 @@ uniform vec3 u_thesis_b;         // [K] thesis: h c / (k lambda) per channel
 uniform float u_glow_weight;     // [-] per sample: thesis step/voxel, cie exposure step/(4 cm)
 uniform vec2 u_glow_range;       // [degC] cie table: temperature of its first and last texel
 uniform float u_glow_texels;     // [-] cie table size
+uniform sampler2D u_occupancy;   // occupancy.frag: 1 where a brick may show or glow, 0 to skip it
+uniform int u_brick_shift;       // [-] log2 of the brick edge in texels
+uniform int u_bricks_y;          // [bricks] along y: rows of u_occupancy per brick layer
+uniform bool u_skip_bricks;      // false: every sample is taken (the benchmark's comparison)
 
 out vec4 frag_color;
 
@@ -111,7 +116,28 @@ void main() {
     int n = min(int((t1 - t0) / u_step), u_max_steps);
     bool hit = texture(u_volume, tc).r >= u_iso;
     if (hit) color += shade(u_eye + t0 * ray, ray);
+    // Samples in bricks that occupancy.frag found empty add nothing: they are skipped whole. The
+    // samples taken stay at t0 + i step, so the frame is the same bit for bit.
+    ivec3 texels = textureSize(u_volume, 0);
+    vec3 dp = dtc * vec3(texels);  // [texels] per sample
+    vec3 safe_dp = mix(dp, vec3(1e-20), vec3(lessThan(abs(dp), vec3(1e-20))));
+    int next_brick = u_skip_bricks ? 1 : n + 1;  // the first sample whose brick is looked up
     for (int i = 1; i <= n; ++i) {
+      if (i >= next_brick) {
+        vec3 p = (tc + float(i) * dtc) * vec3(texels);
+        // Clamped as CLAMP_TO_EDGE clamps the sample's texels.
+        ivec3 b = clamp(ivec3(floor(p)), ivec3(0), texels - 1) >> u_brick_shift;
+        // Samples after i before the ray leaves the brick, less a margin for rounding.
+        vec3 lo = vec3(b << u_brick_shift), hi = lo + float(1 << u_brick_shift);
+        vec3 exits = (mix(lo, hi, step(0.0, safe_dp)) - p) / safe_dp;
+        float leave = min(min(min(exits.x, exits.y), exits.z), float(n));  // finite for int()
+        int inside = max(int(floor(leave - 1e-3)), 0);
+        if (texelFetch(u_occupancy, ivec2(b.x, b.y + b.z * u_bricks_y), 0).r < 0.5) {
+          i += inside;
+          continue;
+        }
+        next_brick = i + inside + 1;
+      }
       vec2 s = texture(u_volume, tc + float(i) * dtc).rg;
       if (u_glow_mode != 0) glow += glow_at(s);
       if (!hit && s.r >= u_iso) {

@@ -1,10 +1,16 @@
 // Frames (render/renderer.cpp, render/shaders/raymarch.frag): a body in view covers part of the
 // frame, one out of view leaves the background, the glow's colour order on screen, the highlight
-// follows the light, and the refined crossing keeps silhouettes where they are when the step
-// changes.
+// follows the light, the refined crossing keeps silhouettes where they are when the step
+// changes, skipping empty bricks changes no pixel, and pipelined frames (submit/finish) are those
+// of render() in order.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
 
 #include "render/glow_cie1931.h"
 #include "render/glow_planck.h"
@@ -144,6 +150,88 @@ TEST(RenderFrame, RefinedCrossingKeepsTheSilhouetteAcrossSteps) {
   }
   EXPECT_GT(covered, 200u);
   EXPECT_LE(differ, covered / 100) << "silhouette pixels that flip between step 1.5 and 0.25";
+}
+
+// A necked column leaves most bricks of its box empty; skipping them must not change a byte, in
+// either glow mode (the march then sums every sample) or with glow off (it stops at the surface).
+TEST(RenderFrame, SkippingEmptyBricksChangesNoPixel) {
+  Scene s = small_lattice(1300);
+  s.body = necked_body(1e-3, {0, 0, 0.006}, 5e-3, 26e-3, 0.35, 1000, 1400);
+  s.spec.width = s.spec.height = 96;
+  for (const GlowMode mode : {GlowMode::kCie, GlowMode::kThesis, GlowMode::kOff}) {
+    s.spec.glow = mode;
+    FrameRenderer renderer(s.spec);
+    const Image skipped = render_scene(renderer, s);
+    renderer.set_brick_skipping(false);
+    const Image every_sample = render_scene(renderer, s);
+    const std::array<int, 3> corner = {every_sample.rgba[0], every_sample.rgba[1],
+                                       every_sample.rgba[2]};
+    EXPECT_GT(coverage(every_sample, corner), 0.02) << "the body is in view";
+    EXPECT_EQ(skipped.rgba, every_sample.rgba) << "glow mode " << int(mode);
+  }
+}
+
+// Three frames of one body under three lights, so each frame differs from the others.
+std::vector<LightKeyframe> three_lights() {
+  return {{0.0, {-0.05, -0.08, 0.02}}, {0.0, {0.0, -0.08, 0.05}}, {0.0, {0.05, -0.08, 0.0}}};
+}
+
+TEST(RenderFrame, PipelinedFramesAreTheRenderedOnesInOrder) {
+  const Scene s = small_lattice(1200);
+  const CameraKeyframe camera = camera_at(s.camera, 0);
+  FrameRenderer direct(s.spec);
+  std::vector<Image> expected;
+  for (const LightKeyframe& light : three_lights())
+    expected.push_back(direct.render(s.body.view(), camera, s.camera, light, s.light));
+  ASSERT_NE(expected[0].rgba, expected[1].rgba);
+  ASSERT_NE(expected[1].rgba, expected[2].rgba);
+
+  FrameRenderer pipelined(s.spec);
+  std::vector<Image> got;
+  int submitted = 0;
+  for (const LightKeyframe& light : three_lights()) {
+    std::optional<Image> previous =
+        pipelined.submit(s.body.view(), camera, s.camera, light, s.light);
+    EXPECT_EQ(previous.has_value(), submitted > 0) << "submit " << submitted;
+    ++submitted;
+    if (previous) got.push_back(std::move(*previous));
+  }
+  std::optional<Image> last = pipelined.finish();
+  ASSERT_TRUE(last.has_value());
+  got.push_back(std::move(*last));
+  EXPECT_FALSE(pipelined.finish().has_value()) << "nothing pending after finish()";
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t f = 0; f < got.size(); ++f) {
+    EXPECT_EQ(got[f].width, expected[f].width);
+    EXPECT_EQ(got[f].height, expected[f].height);
+    EXPECT_EQ(got[f].rgba, expected[f].rgba) << "frame " << f << " differs from render()'s";
+  }
+  EXPECT_GT(pipelined.last_timings().march_gpu_ms, 0.0);
+}
+
+// A submit() that throws returns no frame and loses none: the frame before it is still pending.
+TEST(RenderFrame, FailedSubmitKeepsThePendingFrame) {
+  const Scene s = small_lattice(1200);
+  const LightKeyframe light = three_lights()[0];
+  const CameraKeyframe camera = camera_at(s.camera, 0);
+  FrameRenderer direct(s.spec);
+  const Image expected = direct.render(s.body.view(), camera, s.camera, light, s.light);
+
+  FrameRenderer pipelined(s.spec);
+  EXPECT_FALSE(pipelined.submit(s.body.view(), camera, s.camera, light, s.light).has_value());
+  CameraKeyframe blind = camera;
+  blind.target = blind.position;
+  EXPECT_THROW(pipelined.submit(s.body.view(), blind, s.camera, light, s.light), InputError);
+  try {
+    pipelined.render(s.body.view(), camera, s.camera, light, s.light);
+    FAIL() << "render() with a frame pending";
+  } catch (const RunError& e) {
+    EXPECT_STREQ(e.what(),
+                 "render: render() while a submitted frame is pending (finish() it first)");
+  }
+  std::optional<Image> pending = pipelined.finish();
+  ASSERT_TRUE(pending.has_value());
+  EXPECT_EQ(pending->rgba, expected.rgba);
 }
 
 }  // namespace
