@@ -39,6 +39,27 @@ elseif(NOT GLASSSIM_CUDA STREQUAL "OFF")
 endif()
 message(STATUS "glasssim: CUDA backend ${GLASSSIM_HAVE_CUDA}")
 
+# x86-64-v3 (AVX2, FMA, BMI2): the CPU backend's SIMD lanes (core/cpu/openmp_executor.h) take 8
+# floats instead of 4. On by default when the build host runs such code: each machine builds its
+# own binary, and one built with it needs x86-64-v3 where it runs (docs/physics.md). All host code
+# gets it, nvcc's host side too (not the device code), so the copies of an inline function that
+# the linker merges across objects were compiled alike. No FMA contraction anywhere on the host:
+# lanes and scalar loops must round alike (bit identity); without -march there is no FMA to fuse.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS -march=x86-64-v3)
+check_cxx_source_runs([[
+int main() { __builtin_cpu_init(); return __builtin_cpu_supports("x86-64-v3") ? 0 : 1; }
+]] GLASSSIM_BUILD_HOST_RUNS_X86_64_V3)
+unset(CMAKE_REQUIRED_FLAGS)
+option(GLASSSIM_X86_64_V3 "Compile host code for x86-64-v3 (AVX2): 8-float SIMD lanes"
+       ${GLASSSIM_BUILD_HOST_RUNS_X86_64_V3})
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-ffp-contract=off>)
+if(GLASSSIM_X86_64_V3)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-march=x86-64-v3>
+                      $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-march=x86-64-v3,-ffp-contract=off>)
+endif()
+message(STATUS "glasssim: x86-64-v3 host code ${GLASSSIM_X86_64_V3}")
+
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -15,7 +15,8 @@ add_library(glasssim_core STATIC
 )
 target_include_directories(glasssim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glasssim_core PUBLIC OpenMP::OpenMP_CXX PRIVATE glasssim_warnings)
-# -O3 for the per-particle loops; no -march=native: CI and the GPU host are different machines.
+# -O3 for the per-particle loops. No -march=native (CI and the GPU host are other machines): the
+# top-level GLASSSIM_X86_64_V3 picks x86-64-v3 by what the build host runs.
 target_compile_options(glasssim_core PRIVATE $<$<AND:$<CONFIG:Release>,$<COMPILE_LANGUAGE:CXX>>:-O3>
   # sqrt without errno: same results, lets the kernel loops vectorise.
   $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "core/gravity.h"
@@ -140,11 +141,13 @@ GS_HD GS_INLINE void store_acceleration(const ParticleView<Real>& p, int i, cons
   p.az[i] = a.z;
 }
 
-// Host only: the particles of block b, one per lane of the vector type V (mask type M, W lanes);
-// a particle whose list overflowed is done alone by the grid scan.
-template <typename Real, typename V, typename M, int W>
-void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb,
+// Host only: the particles of block b, one per lane of L (the executor's Lanes<Real>), reading the
+// neighbours' records (write_record, by the step's density pass) for the fields they hold; a
+// particle whose list overflowed is done alone by the grid scan.
+template <typename Real, typename L, int W = L::width>
+void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, const Real* records,
                  const StepParams<Real>& sp, const LaneBlock<W>& b) {
+  using V = typename L::value;
   const bool visc = sp.viscosity != 0;
   bool surface = false;
   for (int l = 0; l < W; ++l)
@@ -159,23 +162,24 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb,
   }
   if (surface) a.color = gather<V, W>(p.color, b.slot);
   ForceSums<V> f;
-  for_each_neighbor_lanes<Real, V, M>(
-      nb, p,
-      b, [&](const int* j, auto keep, V dx, V dy, V dz, V r2) __attribute__((always_inline)) {
-        ForceOperand<V> o;
-        o.pressure = gather<V, W>(p.pressure, j);
-        o.density = gather<V, W>(p.density, j);
-        if (visc) {
-          o.viscosity = gather<V, W>(p.viscosity, j);
-          o.vx = gather<V, W>(p.vx, j);
-          o.vy = gather<V, W>(p.vy, j);
-          o.vz = gather<V, W>(p.vz, j);
-        }
-        if (surface) o.color = gather<V, W>(p.color, j);
-        V r;
-        for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
-        force_pair_add(f, sp, surface, keep, a, o, dx, dy, dz, r2, r);
-      });
+  for_each_neighbor_record_lanes<L>(
+      nb, p, records, b,
+      [&](const int* j, auto keep, const V* rec, V dx, V dy, V dz, V r2)
+          __attribute__((always_inline)) {
+            ForceOperand<V> o;
+            o.pressure = rec[record::kPressure];
+            o.density = rec[record::kDensity];
+            if (visc) {
+              o.viscosity = gather<V, W>(p.viscosity, j);
+              o.vx = rec[record::kVx];
+              o.vy = rec[record::kVy];
+              o.vz = rec[record::kVz];
+            }
+            if (surface) o.color = gather<V, W>(p.color, j);
+            V r;
+            for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
+            force_pair_add(f, sp, surface, keep, a, o, dx, dy, dz, r2, r);
+          });
   for (int l = 0; l < b.lanes; ++l) {
     const int i = b.slot[l];
     store_acceleration(p, i, particle_acceleration(p, sp, i, [&](bool surface_i) {
@@ -195,9 +199,9 @@ void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real
                 const StepParams<Real>& sp) {
   if constexpr (kHasLanes<Real, Exec>) {
     using L = typename Exec::template Lanes<Real>;
+    const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
     exec.parallel_for_blocks("forces", p.n, L::width, [=](int i0) {
-      force_lanes<Real, typename L::value, typename L::mask>(p, nb, sp,
-                                                             lane_block<L::width>(nb, p.n, i0));
+      force_lanes<Real, L>(p, nb, records, sp, lane_block<L::width>(nb, p.n, i0));
     });
   } else {
     parallel_for_groups(exec, "forces", p.n, [=] GS_HD(int i, LaneGroup g) {

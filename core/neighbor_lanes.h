@@ -15,7 +15,8 @@
 namespace gs {
 
 // Whether the executor offers SIMD lanes (Exec::Lanes<Real>: `value` and `mask` vector types,
-// `width`, and bits / store8): the neighbour passes then run their lane forms.
+// `width`, and bits / store8 / load_records; exec.lane_scratch): the neighbour passes then run
+// their lane forms.
 template <typename Real, typename Exec>
 inline constexpr bool kHasLanes = requires {
   typename Exec::template Lanes<Real>;
@@ -52,57 +53,94 @@ constexpr LeftPackTable make_left_pack_table() {
 }
 inline constexpr LeftPackTable kLeftPack = make_left_pack_table();
 
-// build_neighbor_list (same list, same order) testing 8 contiguous candidates at a time with the
-// lane vectors of L (L::bits: one bit per lane of a mask), then storing the kept ones by kLeftPack
-// (L::store8: 8 list entries from a base and 8 byte offsets; those past the count are overwritten
-// or never read): no loop of varying length per row, no store per rejected candidate. A group that
-// could pass the end of the arrays or of the list takes the scalar test; a column stride other
-// than 1 takes build_neighbor_list.
+// The lists of particles first .. end - 1 (at most L::width; build_neighbor_list: same lists, same
+// order). A run of them in one cell shares that cell's rows: the 3 x 3 rows of 3 cells around it,
+// without the corner culling of for_each_candidate_row (a culled cell holds no neighbour, so the
+// lists stay the same). Each group of 8 contiguous candidates is loaded once and tested against
+// every particle of the run with the lane vectors of L (L::bits: one bit per lane of a mask); the
+// kept ones are stored by kLeftPack (L::store8: 8 list entries from a base and 8 byte offsets;
+// those past the count are overwritten or never read): no loop of varying length per row, no store
+// per rejected candidate. A group that could pass the end of the arrays or of a list takes the
+// scalar test; a column stride other than 1 takes build_neighbor_list.
 template <typename Real, typename L>
-void build_neighbor_list_lanes(const NeighborView<Real>& nb, const ParticleView<Real>& p, int i) {
+void build_neighbor_lists_lanes(const NeighborView<Real>& nb, const ParticleView<Real>& p,
+                                int first, int end) {
   using V = typename L::value;
   using M = typename L::mask;
   constexpr int W = L::width, kGroup = 8;
   static_assert(kGroup % W == 0);
-  if (nb.col_stride != 1) return build_neighbor_list(nb, p, i);
-  int* const out = nb.list + static_cast<long long>(i) * nb.row_stride;
+  if (nb.col_stride != 1) {
+    for (int i = first; i < end; ++i) build_neighbor_list(nb, p, i);
+    return;
+  }
+  const GridView<Real> g = nb.grid;
   const int last = nb.capacity - 1, n = p.n;
   const Real* const px = p.x;
   const Real* const py = p.y;
   const Real* const pz = p.z;
-  const Real xi = px[i], yi = py[i], zi = pz[i], h2 = nb.grid.h2;
-  int count = 0;
-  for_each_candidate_row(nb.grid, xi, yi, zi, [&](int begin, int end) {
-    // Locals, not the captures: the list stores could alias those and force a reload per group.
-    int c = count;
-    int* const o = out;
-    const V x0 = V{} + xi, y0 = V{} + yi, z0 = V{} + zi, r2max = V{} + h2;
-    for (int j0 = begin; j0 < end; j0 += kGroup) {
-      const int m = end - j0 < kGroup ? end - j0 : kGroup;
-      if (j0 + kGroup <= n && c + kGroup <= last) {
-        unsigned bits = 0;
-        for (int v = 0; v < kGroup; v += W) {
-          V x, y, z;
-          std::memcpy(&x, px + j0 + v, sizeof(V));
-          std::memcpy(&y, py + j0 + v, sizeof(V));
-          std::memcpy(&z, pz + j0 + v, sizeof(V));
-          const V dx = x0 - x, dy = y0 - y, dz = z0 - z;
-          bits |= static_cast<unsigned>(L::bits(M(dx * dx + dy * dy + dz * dz < r2max))) << v;
-        }
-        bits &= (1u << m) - 1;
-        L::store8(o + c, j0, kLeftPack.offset[bits]);
-        c += kLeftPack.count[bits];
-      } else {
-        for (int k = j0; k < j0 + m; ++k) {
-          const Real dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
-          o[c < last ? c : last] = k;
-          c += dx * dx + dy * dy + dz * dz < h2 ? 1 : 0;
+  const V r2max = V{} + g.h2;
+  int cell[W];
+  for (int i = first; i < end; ++i) cell[i - first] = cell_index(g, px[i], py[i], pz[i]);
+  for (int a = first, e; a < end; a = e) {
+    for (e = a + 1; e < end && cell[e - first] == cell[a - first];) ++e;
+    const int run = e - a;
+    int count[W];
+    V x0[W], y0[W], z0[W];
+    for (int q = 0; q < run; ++q) {
+      count[q] = 0;
+      x0[q] = V{} + px[a + q];
+      y0[q] = V{} + py[a + q];
+      z0[q] = V{} + pz[a + q];
+    }
+    // Candidate k for run particle q, one at a time (writes clamped to the list's last entry).
+    auto scalar = [&](int q, int k) {
+      const Real dx = px[a + q] - px[k], dy = py[a + q] - py[k], dz = pz[a + q] - pz[k];
+      int* const out = nb.list + static_cast<long long>(a + q) * nb.row_stride;
+      out[count[q] < last ? count[q] : last] = k;
+      count[q] += dx * dx + dy * dy + dz * dz < g.h2 ? 1 : 0;
+    };
+    const int ix = grid_coord(px[a], g.ox, g.inv_cell, g.nx);
+    const int iy = grid_coord(py[a], g.oy, g.inv_cell, g.ny);
+    const int iz = grid_coord(pz[a], g.oz, g.inv_cell, g.nz);
+    const int x0c = ix > 0 ? ix - 1 : ix, x1c = ix < g.nx - 1 ? ix + 1 : ix;
+    for (int cz = (iz > 0 ? iz - 1 : 0); cz <= (iz < g.nz - 1 ? iz + 1 : g.nz - 1); ++cz)
+      for (int cy = (iy > 0 ? iy - 1 : 0); cy <= (iy < g.ny - 1 ? iy + 1 : g.ny - 1); ++cy) {
+        const int row = (cz * g.ny + cy) * g.nx;
+        const int begin = g.cell_start[row + x0c], stop = g.cell_start[row + x1c + 1];
+        for (int j0 = begin; j0 < stop; j0 += kGroup) {
+          const int m = stop - j0 < kGroup ? stop - j0 : kGroup;
+          if (j0 + kGroup > n) {
+            for (int q = 0; q < run; ++q)
+              for (int k = j0; k < j0 + m; ++k) scalar(q, k);
+            continue;
+          }
+          V x[kGroup / W], y[kGroup / W], z[kGroup / W];
+          for (int v = 0; v < kGroup / W; ++v) {
+            std::memcpy(&x[v], px + j0 + v * W, sizeof(V));
+            std::memcpy(&y[v], py + j0 + v * W, sizeof(V));
+            std::memcpy(&z[v], pz + j0 + v * W, sizeof(V));
+          }
+          for (int q = 0; q < run; ++q) {
+            const int c = count[q];
+            if (c + kGroup > last) {
+              for (int k = j0; k < j0 + m; ++k) scalar(q, k);
+              continue;
+            }
+            unsigned bits = 0;
+            for (int v = 0; v < kGroup / W; ++v) {
+              const V dx = x0[q] - x[v], dy = y0[q] - y[v], dz = z0[q] - z[v];
+              bits |= static_cast<unsigned>(L::bits(M(dx * dx + dy * dy + dz * dz < r2max)))
+                      << (v * W);
+            }
+            bits &= (1u << m) - 1;
+            L::store8(nb.list + static_cast<long long>(a + q) * nb.row_stride + c, j0,
+                      kLeftPack.offset[bits]);
+            count[q] = c + kLeftPack.count[bits];
+          }
         }
       }
-    }
-    count = c;
-  });
-  nb.count[i] = count;
+    for (int q = 0; q < run; ++q) nb.count[a + q] = count[q];
+  }
 }
 
 // Particles i0 .. i0 + W - 1, one per lane.
@@ -125,14 +163,13 @@ LaneBlock<W> lane_block(const NeighborView<Real>& nb, int n, int i0) {
   return b;
 }
 
-// Calls fn(j, keep, dx, dy, dz, r2) for k = 0, 1, ... up to the longest list of the block: j[l] is
-// neighbour k of lane l, (dx, dy, dz) = r_i - r_j and r2 = |.|^2 per lane, and `keep` is `true`
-// while every lane has a neighbour k, then the mask of the lanes that do (the others see
-// themselves, j = i, and must keep their sums by the mask).
-template <typename Real, typename V, typename M, int W, typename Fn>
-[[gnu::always_inline]] inline void for_each_neighbor_lanes(const NeighborView<Real>& nb,
-                                                           const ParticleView<Real>& p,
-                                                           const LaneBlock<W>& b, Fn&& fn) {
+// Calls visit(j, keep) for k = 0, 1, ... up to the longest list of the block: j[l] is neighbour k
+// of lane l, and `keep` is `true` while every lane has a neighbour k, then the mask (type M) of the
+// lanes that do (the others see themselves, j = i, and must keep their sums by the mask).
+template <typename M, int W, typename Real, typename Visit>
+[[gnu::always_inline]] inline void for_each_neighbor_slot_lanes(const NeighborView<Real>& nb,
+                                                                const LaneBlock<W>& b,
+                                                                Visit&& visit) {
   const int* row[W];
   int most = 0, least = nb.capacity;
   M count{};
@@ -142,23 +179,75 @@ template <typename Real, typename V, typename M, int W, typename Fn>
     least = b.count[l] < least ? b.count[l] : least;
     count[l] = b.count[l];
   }
-  const V xi = gather<V, W>(p.x, b.slot), yi = gather<V, W>(p.y, b.slot),
-          zi = gather<V, W>(p.z, b.slot);
   const long long cs = nb.col_stride;
   int j[W];
-  auto visit = [&](auto keep) __attribute__((always_inline)) {
-    const V dx = xi - gather<V, W>(p.x, j), dy = yi - gather<V, W>(p.y, j),
-            dz = zi - gather<V, W>(p.z, j);
-    fn(static_cast<const int*>(j), keep, dx, dy, dz, dx * dx + dy * dy + dz * dz);
-  };
   for (int k = 0; k < least; ++k) {
     for (int l = 0; l < W; ++l) j[l] = row[l][k * cs];
-    visit(true);
+    visit(static_cast<const int*>(j), true);
   }
   for (int k = least; k < most; ++k) {
     for (int l = 0; l < W; ++l) j[l] = k < b.count[l] ? row[l][k * cs] : b.slot[l];
-    visit(M(k < count));
+    visit(static_cast<const int*>(j), M(k < count));
   }
+}
+
+// for_each_neighbor_slot_lanes, calling fn(j, keep, dx, dy, dz, r2) with (dx, dy, dz) = r_i - r_j
+// and r2 = |.|^2 per lane.
+template <typename Real, typename V, typename M, int W, typename Fn>
+[[gnu::always_inline]] inline void for_each_neighbor_lanes(const NeighborView<Real>& nb,
+                                                           const ParticleView<Real>& p,
+                                                           const LaneBlock<W>& b, Fn&& fn) {
+  const V xi = gather<V, W>(p.x, b.slot), yi = gather<V, W>(p.y, b.slot),
+          zi = gather<V, W>(p.z, b.slot);
+  for_each_neighbor_slot_lanes<M>(
+      nb, b, [&](const int* j, auto keep) __attribute__((always_inline)) {
+        const V dx = xi - gather<V, W>(p.x, j), dy = yi - gather<V, W>(p.y, j),
+                dz = zi - gather<V, W>(p.z, j);
+        fn(j, keep, dx, dy, dz, dx * dx + dy * dy + dz * dz);
+      });
+}
+
+// What the colour and force passes read of every neighbour, copied by the density pass of the same
+// step into one record of kRecordFields per particle (records[kRecordFields * i + field], in the
+// executor's lane_scratch): the lane vectors of all of them are then one transposition of W
+// records (Lanes::load_records) instead of W scalar loads per field. Nothing in between changes
+// them (the colour pass writes colour, temperature, viscosity and flags).
+namespace record {
+enum : int { kX, kY, kZ, kDensity, kPressure, kVx, kVy, kVz };
+}
+inline constexpr int kRecordFields = 8;
+
+template <typename Real>
+[[gnu::always_inline]] inline void write_record(const ParticleView<Real>& p, Real* records, int i) {
+  Real* const r = records + static_cast<long long>(i) * kRecordFields;
+  r[record::kX] = p.x[i];
+  r[record::kY] = p.y[i];
+  r[record::kZ] = p.z[i];
+  r[record::kDensity] = p.density[i];
+  r[record::kPressure] = p.pressure[i];
+  r[record::kVx] = p.vx[i];
+  r[record::kVy] = p.vy[i];
+  r[record::kVz] = p.vz[i];
+}
+
+// for_each_neighbor_lanes with the neighbours' records (L: the executor's Lanes<Real>): calls
+// fn(j, keep, f, dx, dy, dz, r2) where f[field] is that field of neighbour j per lane.
+template <typename L, typename Real, int W, typename Fn>
+[[gnu::always_inline]] inline void for_each_neighbor_record_lanes(const NeighborView<Real>& nb,
+                                                                  const ParticleView<Real>& p,
+                                                                  const Real* records,
+                                                                  const LaneBlock<W>& b, Fn&& fn) {
+  using V = typename L::value;
+  static_assert(kRecordFields == 8, "Lanes::load_records transposes records of 8 fields");
+  const V xi = gather<V, W>(p.x, b.slot), yi = gather<V, W>(p.y, b.slot),
+          zi = gather<V, W>(p.z, b.slot);
+  for_each_neighbor_slot_lanes<typename L::mask>(
+      nb, b, [&](const int* j, auto keep) __attribute__((always_inline)) {
+        V f[kRecordFields];
+        L::load_records(records, j, f);
+        const V dx = xi - f[record::kX], dy = yi - f[record::kY], dz = zi - f[record::kZ];
+        fn(j, keep, static_cast<const V*>(f), dx, dy, dz, dx * dx + dy * dy + dz * dz);
+      });
 }
 
 }  // namespace gs

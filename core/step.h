@@ -12,12 +12,15 @@
 // Lambdas capture views and params by value (`[=] GS_HD`), never host objects, so the CUDA backend
 // runs the same bodies as device lambdas.
 // A host executor may also offer SIMD lanes (the CPU; kHasLanes in core/neighbor_lanes.h):
-//   Exec::Lanes<Real>  // value / mask vector types of `width` lanes, bits(mask), store8
+//   Exec::Lanes<Real>  // value / mask vector types of `width` lanes, bits(mask), store8,
+//                      // load_records
 //   exec.parallel_for_blocks(const char* label, int n, int width, block)  // block(i0), host only
+//   exec.lane_scratch<Real>(count)  // the same aligned buffer for the same count, host only
 // and the neighbour passes then run their lane forms (one particle per lane, each lane summing its
 // own neighbours in list order): the same pair functions, the same results bit for bit.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 
@@ -107,16 +110,17 @@ GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<R
 
 // Neighbour lists, then (2.13, 2.15) density, pressure and the surface flag in the same loop: the
 // density reads positions only, and the list it walks was just written. With lanes (the CPU): the
-// lists of a block, then its densities one particle per lane.
+// lists of a block, then its densities one particle per lane, then the records of its particles
+// (write_record) for the colour and force passes.
 template <typename Real, typename Exec>
 void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
   if constexpr (kHasLanes<Real, Exec>) {
     using L = typename Exec::template Lanes<Real>;
     using V = typename L::value;
+    Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
     exec.parallel_for_blocks("neighbors+density", p.n, L::width, [=](int i0) {
-      for (int i = i0; i < i0 + L::width && i < p.n; ++i)
-        build_neighbor_list_lanes<Real, L>(nb, p, i);
+      build_neighbor_lists_lanes<Real, L>(nb, p, i0, i0 + L::width < p.n ? i0 + L::width : p.n);
       const LaneBlock<L::width> b = lane_block<L::width>(nb, p.n, i0);
       V sum{};
       for_each_neighbor_lanes<Real, V, typename L::mask>(
@@ -126,6 +130,7 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
       for (int l = 0; l < b.lanes; ++l) {
         const int i = b.slot[l];
         set_density(p, sp, i, b.count[l] ? sp.mass * sum[l] : density_sph(nb, p, sp, i));
+        write_record(p, records, i);
       }
     });
   } else {
@@ -189,20 +194,23 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
     using L = typename Exec::template Lanes<Real>;
     using V = typename L::value;
     constexpr int W = L::width;
+    const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
     exec.parallel_for_blocks(
         tools ? "color+temperature+viscosity+tools" : label, p.n, W, [=](int i0) {
           const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
           const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
           V csum{}, tsum{};
-          for_each_neighbor_lanes<Real, V, typename L::mask>(
-              nb, p, b, [&](const int* j, auto keep, V, V, V, V r2) __attribute__((always_inline)) {
-                const V w = poly6(sp.kernel, r2);
-                if (color)
-                  csum = keep ? csum + color_field_pair(w, gather<V, W>(p.density, j)) : csum;
-                if (heat)
-                  tsum = keep ? tsum + heat_conduction_pair(t, gather<V, W>(p.temperature, j), w)
-                              : tsum;
-              });
+          for_each_neighbor_record_lanes<L>(
+              nb, p, records, b,
+              [&](const int* j, auto keep, const V* f, V, V, V, V r2)
+                  __attribute__((always_inline)) {
+                    const V w = poly6(sp.kernel, r2);
+                    if (color) csum = keep ? csum + color_field_pair(w, f[record::kDensity]) : csum;
+                    if (heat)
+                      tsum = keep
+                                 ? tsum + heat_conduction_pair(t, gather<V, W>(p.temperature, j), w)
+                                 : tsum;
+                  });
           for (int l = 0; l < b.lanes; ++l) {
             const int i = b.slot[l];
             if (b.count[l])

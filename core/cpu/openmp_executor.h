@@ -3,7 +3,7 @@
 // neighbour passes then run on blocks of Lanes<Real>::width consecutive particles, one per lane.
 #pragma once
 
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include <chrono>
 #include <cstdint>
@@ -22,6 +22,64 @@ class OpenMpExecutor {
 
   explicit OpenMpExecutor(int threads) : threads_(threads) {}
 
+#if defined(__AVX2__)
+  // One 32-byte AVX2 vector (a build for x86-64-v3, GLASSSIM_X86_64_V3): 8 floats or 4 doubles,
+  // and a lane mask of the same width (GCC vector extensions; their operations round per lane
+  // like scalar code, and the build turns off FMA contraction so both round alike).
+  template <typename Real>
+  struct Lanes {
+    using Int = std::conditional_t<sizeof(Real) == 4, std::int32_t, std::int64_t>;
+    typedef Real value __attribute__((vector_size(32)));
+    typedef Int mask __attribute__((vector_size(32)));
+    static constexpr int width = 32 / sizeof(Real);
+    // Bit l set where lane l of the mask is (vmovmskps / vmovmskpd).
+    static int bits(mask m) {
+      if constexpr (sizeof(Real) == 4)
+        return _mm256_movemask_ps(_mm256_castsi256_ps(reinterpret_cast<__m256i>(m)));
+      else
+        return _mm256_movemask_pd(_mm256_castsi256_pd(reinterpret_cast<__m256i>(m)));
+    }
+    // out[q] = base + offset[q] for q < 8, widened from bytes in registers.
+    static void store8(int* out, int base, const std::uint8_t* offset) {
+      const __m256i w =
+          _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(offset)));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(out),
+                          _mm256_add_epi32(w, _mm256_set1_epi32(base)));
+    }
+    // out[f][l] = records[8 j[l] + f] for the 8 fields f of each lane's record (32 or 64 bytes,
+    // aligned): whole-record loads transposed in registers.
+    static void load_records(const Real* records, const int* j, value* out) {
+      if constexpr (sizeof(Real) == 4) {
+        __m256 r[8], t[8], s[8];
+        for (int l = 0; l < 8; ++l) r[l] = _mm256_load_ps(records + 8 * j[l]);
+        for (int q = 0; q < 8; q += 2) {
+          t[q] = _mm256_unpacklo_ps(r[q], r[q + 1]);
+          t[q + 1] = _mm256_unpackhi_ps(r[q], r[q + 1]);
+        }
+        for (int h = 0; h < 8; h += 4)
+          for (int m = 0; m < 2; ++m) {
+            s[h + 2 * m] = _mm256_shuffle_ps(t[h + m], t[h + m + 2], 0x44);
+            s[h + 2 * m + 1] = _mm256_shuffle_ps(t[h + m], t[h + m + 2], 0xEE);
+          }
+        for (int f = 0; f < 4; ++f) {
+          out[f] = reinterpret_cast<value>(_mm256_permute2f128_ps(s[f], s[f + 4], 0x20));
+          out[f + 4] = reinterpret_cast<value>(_mm256_permute2f128_ps(s[f], s[f + 4], 0x31));
+        }
+      } else {
+        for (int h = 0; h < 8; h += 4) {
+          __m256d r[4];
+          for (int l = 0; l < 4; ++l) r[l] = _mm256_load_pd(records + 8 * j[l] + h);
+          const __m256d t0 = _mm256_unpacklo_pd(r[0], r[1]), t1 = _mm256_unpackhi_pd(r[0], r[1]),
+                        t2 = _mm256_unpacklo_pd(r[2], r[3]), t3 = _mm256_unpackhi_pd(r[2], r[3]);
+          out[h] = reinterpret_cast<value>(_mm256_permute2f128_pd(t0, t2, 0x20));
+          out[h + 1] = reinterpret_cast<value>(_mm256_permute2f128_pd(t1, t3, 0x20));
+          out[h + 2] = reinterpret_cast<value>(_mm256_permute2f128_pd(t0, t2, 0x31));
+          out[h + 3] = reinterpret_cast<value>(_mm256_permute2f128_pd(t1, t3, 0x31));
+        }
+      }
+    }
+  };
+#else
   // One 16-byte SSE2 vector (the x86-64 baseline): 4 floats or 2 doubles, and a lane mask of the
   // same width (GCC vector extensions; their operations round per lane like scalar code).
   template <typename Real>
@@ -47,7 +105,30 @@ class OpenMpExecutor {
       _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 4),
                        _mm_add_epi32(_mm_unpackhi_epi16(w, zero), b));
     }
+    // out[f][l] = records[8 j[l] + f] for the 8 fields f of each lane's record (32 or 64 bytes,
+    // aligned): whole-record loads transposed in registers.
+    static void load_records(const Real* records, const int* j, value* out) {
+      if constexpr (sizeof(Real) == 4) {
+        for (int h = 0; h < 8; h += 4) {
+          __m128 r0 = _mm_load_ps(records + 8 * j[0] + h), r1 = _mm_load_ps(records + 8 * j[1] + h),
+                 r2 = _mm_load_ps(records + 8 * j[2] + h), r3 = _mm_load_ps(records + 8 * j[3] + h);
+          _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+          out[h] = reinterpret_cast<value>(r0);
+          out[h + 1] = reinterpret_cast<value>(r1);
+          out[h + 2] = reinterpret_cast<value>(r2);
+          out[h + 3] = reinterpret_cast<value>(r3);
+        }
+      } else {
+        for (int f = 0; f < 8; f += 2) {
+          const __m128d a = _mm_load_pd(records + 8 * j[0] + f),
+                        b = _mm_load_pd(records + 8 * j[1] + f);
+          out[f] = reinterpret_cast<value>(_mm_unpacklo_pd(a, b));
+          out[f + 1] = reinterpret_cast<value>(_mm_unpackhi_pd(a, b));
+        }
+      }
+    }
   };
+#endif
 
   template <typename Fn>
   void parallel_for(const char* label, int n, const Fn& fn) {
@@ -65,6 +146,16 @@ class OpenMpExecutor {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n >= kParallelMin)
     for (int b = 0; b < blocks; ++b) block(b * width);
     record(label, t0);
+  }
+
+  // Scratch of the lane passes: `count` Reals, 64-byte aligned, kept (and reused) between calls.
+  template <typename Real>
+  Real* lane_scratch(std::size_t count) {
+    std::vector<Real>& v = scratch<Real>();
+    constexpr std::size_t kAlign = 64 / sizeof(Real);
+    if (v.size() < count + kAlign) v.resize(count + kAlign);
+    const std::size_t misalign = reinterpret_cast<std::uintptr_t>(v.data()) / sizeof(Real) % kAlign;
+    return v.data() + (kAlign - misalign) % kAlign;
   }
 
   // Counting sort by (cell, id): count -> exclusive prefix sum with a guard -> scatter in id order.
@@ -101,12 +192,21 @@ class OpenMpExecutor {
   void record(const char* label, std::chrono::steady_clock::time_point t0);
   void counting_sort(int n, int cells, const int* cell, const std::int32_t* id, int* cell_start,
                      int* order);
+  template <typename Real>
+  std::vector<Real>& scratch() {
+    if constexpr (std::is_same_v<Real, float>)
+      return scratch_float_;
+    else
+      return scratch_double_;
+  }
 
   int threads_;
   std::vector<std::pair<std::string, double>> times_;
   std::vector<const char*> labels_;  // label pointers seen, parallel to times_, for a fast lookup
   std::vector<int> slot_of_id_;      // scratch of sort_by_cell, sized once
   std::vector<int> cursor_;  // scratch of sort_by_cell: per occupied cell, count then cursor
+  std::vector<float> scratch_float_;    // lane_scratch<float>
+  std::vector<double> scratch_double_;  // lane_scratch<double>
 };
 
 }  // namespace gs::cpu

@@ -34,13 +34,17 @@ struct ScalarExecutor {
 constexpr int kCount = 1001;   // not a multiple of any lane width
 constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
 
-// A random cloud of the bench body's density, hot and moving, with some particles held fixed.
+// A random cloud of the bench body's density, hot and moving, with some particles held fixed. With
+// `border` the grid covers only the middle half of the cloud: the particles outside are clamped
+// into its border cells, whose rows the grid's edge cuts.
 template <typename Real>
-test::TestCloud<Real> hot_cloud(const SimulationSetup& s) {
+test::TestCloud<Real> hot_cloud(const SimulationSetup& s, bool border) {
   const double a = s.body.spacing * std::cbrt(static_cast<double>(kCount));
-  const Vec3d lo = s.body.center - Vec3d{a / 2, a / 2, a / 2};
-  test::TestCloud<Real> cloud(test::random_cloud(kCount, lo, lo + Vec3d{a, a, a}, 9),
-                              s.physics.domain_min, s.physics.domain_max,
+  const Vec3d lo = s.body.center - Vec3d{a / 2, a / 2, a / 2}, hi = lo + Vec3d{a, a, a};
+  const Vec3d quarter{a / 4, a / 4, a / 4};
+  test::TestCloud<Real> cloud(test::random_cloud(kCount, lo, hi, 9),
+                              border ? lo + quarter : s.physics.domain_min,
+                              border ? hi - quarter : s.physics.domain_max,
                               s.physics.smoothing_length_ratio * s.body.spacing, kCapacity);
   const ParticleView<Real> p = cloud.view();
   std::mt19937 rng(4);
@@ -56,12 +60,12 @@ test::TestCloud<Real> hot_cloud(const SimulationSetup& s) {
 }
 
 template <typename Real>
-void expect_lanes_equal_scalar() {
+void expect_lanes_equal_scalar(bool border) {
   Scene sc = bench_scene(10);
   const SimulationSetup& s = sc.setup;
   StepParams<Real> sp = make_step_params<Real>(s, rest_density(s));
   ToolState tools;
-  test::TestCloud<Real> lanes = hot_cloud<Real>(s), scalar = hot_cloud<Real>(s);
+  test::TestCloud<Real> lanes = hot_cloud<Real>(s, border), scalar = hot_cloud<Real>(s, border);
   ScalarExecutor plain;
   int overflowed = 0;
   for (int k = 0; k < 4; ++k) {
@@ -91,10 +95,16 @@ void expect_lanes_equal_scalar() {
 }
 
 TEST(StepLanes, FloatLanesEqualScalarLoops) {
-  expect_lanes_equal_scalar<float>();
+  expect_lanes_equal_scalar<float>(false);
 }
 TEST(StepLanes, DoubleLanesEqualScalarLoops) {
-  expect_lanes_equal_scalar<double>();
+  expect_lanes_equal_scalar<double>(false);
+}
+TEST(StepLanes, FloatLanesEqualScalarLoopsAtTheGridBorder) {
+  expect_lanes_equal_scalar<float>(true);
+}
+TEST(StepLanes, DoubleLanesEqualScalarLoopsAtTheGridBorder) {
+  expect_lanes_equal_scalar<double>(true);
 }
 
 }  // namespace
