@@ -6,17 +6,20 @@
 
 #include "core/kernels_muller2003.h"
 #include "core/neighbor_grid.h"
+#include "core/neighbor_groups.h"
 #include "core/step_params.h"
 
 namespace gs {
 
 // (2.13) rho_i = sum_j m W_poly6(r_i - r_j, h), the particle itself included.
+// A group's lanes (core/neighbor_groups.h) each sum their share; every lane gets rho_i.
 template <typename Real>
 GS_HD GS_INLINE Real density_sph(const NeighborView<Real>& nb, const ParticleView<Real>& p,
-                                 const StepParams<Real>& sp, int i) {
+                                 const StepParams<Real>& sp, int i, LaneGroup g = {}) {
   Real sum = 0;
-  for_each_neighbor(nb, p, i, [&](int, Real, Real, Real, Real r2) { sum += poly6(sp.kernel, r2); });
-  return sp.mass * sum;
+  for_each_neighbor_group(nb, p, i, g,
+                          [&](int, Real, Real, Real, Real r2) { sum += poly6(sp.kernel, r2); });
+  return sp.mass * g.sum(sum);
 }
 
 // The density (2.13) an interior particle of an infinite cubic lattice has: the rest density of the

@@ -73,26 +73,12 @@ GS_HD GS_INLINE void force_pair_add(ForceSums<V>& f, const StepParams<Real>& sp,
   if (surface) color_sums_add(f.cs, sp, keep, a.color, b.color, b.density, dx, dy, dz, r2);
 }
 
-// Pair sums of particle i over its neighbours, one at a time.
+// Pair sums of particle i over its neighbours: all of them, or the share of lane g.rank of a group
+// (core/neighbor_groups.h; group_sum then adds up the lanes).
 template <typename Real>
 GS_HD GS_INLINE ForceSums<Real> force_sums(const ParticleView<Real>& p,
                                            const NeighborView<Real>& nb, const StepParams<Real>& sp,
-                                           bool surface, int i) {
-  const ForceOperand<Real> a = force_operand(p, sp.viscosity != 0, surface, i);
-  ForceSums<Real> f;
-  for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    force_pair_add(f, sp, surface, true, a, force_operand(p, sp.viscosity != 0, surface, j), dx, dy,
-                   dz, r2, std::sqrt(r2));
-  });
-  return f;
-}
-
-// This lane's share of force_sums (core/neighbor_groups.h).
-template <typename Real>
-GS_HD GS_INLINE ForceSums<Real> force_sums_group(const ParticleView<Real>& p,
-                                                 const NeighborView<Real>& nb,
-                                                 const StepParams<Real>& sp, bool surface, int i,
-                                                 LaneGroup g) {
+                                           bool surface, int i, LaneGroup g = {}) {
   const ForceOperand<Real> a = force_operand(p, sp.viscosity != 0, surface, i);
   ForceSums<Real> f;
   for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
@@ -207,7 +193,7 @@ void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real
     parallel_for_groups(exec, "forces", p.n, [=] GS_HD(int i, LaneGroup g) {
       // Whether and which sums a particle needs depends on it alone: a group takes one branch.
       const Vec3<Real> a = particle_acceleration(p, sp, i, [&](bool surface) {
-        return group_sum(g, force_sums_group(p, nb, sp, surface, i, g), sp.viscosity != 0, surface);
+        return group_sum(g, force_sums(p, nb, sp, surface, i, g), sp.viscosity != 0, surface);
       });
       if (g.rank == 0) store_acceleration(p, i, a);
     });

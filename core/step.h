@@ -18,6 +18,10 @@
 //   exec.lane_scratch<Real>(count)  // the same aligned buffer for the same count, host only
 // and the neighbour passes then run their lane forms (one particle per lane, each lane summing its
 // own neighbours in list order): the same pair functions, the same results bit for bit.
+// An executor may instead offer lane groups (the GPU; kHasGroups in core/neighbor_groups.h):
+//   exec.parallel_for_groups(const char* label, int n, fn)  // fn(int i, LaneGroup g), GS_HD
+// and the neighbour passes then split each particle's neighbour loop over the group's lanes and add
+// up their sums; without either, they run the scalar loops (a group of one lane).
 #pragma once
 
 #include <cstddef>
@@ -137,11 +141,8 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
     parallel_for_groups(exec, "neighbors+density", p.n, [=] GS_HD(int i, LaneGroup g) {
       build_neighbor_list_group(nb, p, i, g);
       g.sync();
-      Real sum = 0;
-      for_each_neighbor_group(nb, p, i, g,
-                              [&](int, Real, Real, Real, Real r2) { sum += poly6(sp.kernel, r2); });
-      sum = g.sum(sum);
-      if (g.rank == 0) set_density(p, sp, i, sp.mass * sum);
+      const Real rho = density_sph(nb, p, sp, i, g);
+      if (g.rank == 0) set_density(p, sp, i, rho);
     });
   }
 }
@@ -158,20 +159,23 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
   p.temperature_next[i] = t + dt;
 }
 
-// Colour field and next temperature of particle i, one neighbour at a time.
+// Colour field and next temperature of particle i from all its neighbours, or from a group's lanes
+// (core/neighbor_groups.h; lane 0 stores).
 template <typename Real>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
                                              const ParticleView<Real>& p,
-                                             const StepParams<Real>& sp, int i) {
+                                             const StepParams<Real>& sp, int i, LaneGroup g = {}) {
   const bool color = sp.surface_tension, heat = sp.heat;
   const Real t = heat ? p.temperature[i] : Real(0);
   Real csum = 0, tsum = 0;
-  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
+  for_each_neighbor_group(nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
     const Real w = poly6(sp.kernel, r2);
     if (color) csum += color_field_pair(w, p.density[j]);
     if (heat) tsum += heat_conduction_pair(t, p.temperature[j], w);
   });
-  set_color_temperature(p, sp, i, t, csum, tsum);
+  csum = g.sum(csum);
+  tsum = g.sum(tsum);
+  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum);
 }
 
 // (2.21) colour field and (2.18-2.20) next temperature from conduction, air cooling and the burner,
@@ -225,19 +229,8 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
   } else {
     parallel_for_groups(exec, tools ? "color+temperature+viscosity+tools" : label, p.n,
                         [=] GS_HD(int i, LaneGroup g) {
-                          const Real t = heat ? p.temperature[i] : Real(0);
-                          Real csum = 0, tsum = 0;
-                          for_each_neighbor_group(
-                              nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
-                                const Real w = poly6(sp.kernel, r2);
-                                if (color) csum += color_field_pair(w, p.density[j]);
-                                if (heat) tsum += heat_conduction_pair(t, p.temperature[j], w);
-                              });
-                          csum = g.sum(csum);
-                          tsum = g.sum(tsum);
-                          if (g.rank != 0) return;
-                          set_color_temperature(p, sp, i, t, csum, tsum);
-                          if (tools) viscosity_tools(after, sp, i);
+                          color_temperature_alone(nb, p, sp, i, g);
+                          if (tools && g.rank == 0) viscosity_tools(after, sp, i);
                         });
     if (heat) std::swap(state.temperature, state.temperature_next);
     return tools;
