@@ -141,67 +141,6 @@ struct NeighborView {
   int row_stride = 0, col_stride = 1;
 };
 
-// Stores the neighbours of slot i (itself included) and their count. On the host writes are
-// branch-free: a candidate is written at the current end and kept only when it is a neighbour, each
-// row in chunks: first the distance test over the chunk (a loop the compiler vectorises,
-// the candidates being contiguous slots), then the compaction, unclamped while the chunk cannot
-// reach the end of the list.
-template <typename Real>
-GS_HD GS_INLINE void build_neighbor_list(const NeighborView<Real>& nb, const ParticleView<Real>& p,
-                                         int i) {
-  // Locals, not struct fields: the int stores below could alias them and force reloads.
-  int* const out = nb.list + static_cast<long long>(i) * nb.row_stride;
-  const int last = nb.capacity - 1, stride = nb.col_stride;
-  const Real* const px = p.x;
-  const Real* const py = p.y;
-  const Real* const pz = p.z;
-  const Real xi = px[i], yi = py[i], zi = pz[i], h2 = nb.grid.h2;
-  int count = 0;
-#if defined(__CUDA_ARCH__)
-  // One thread per particle on the device (a per-thread chunk buffer would live in local memory),
-  // storing only the neighbours: a store per candidate costs ~6x the list's memory traffic.
-  for_each_candidate_row(nb.grid, xi, yi, zi, [&](int begin, int end) {
-    for (int j = begin; j < end; ++j) {
-      const Real dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-      if (dx * dx + dy * dy + dz * dz < h2) {
-        out[static_cast<long long>(count < last ? count : last) * stride] = j;
-        ++count;
-      }
-    }
-  });
-#else
-  constexpr int kChunk = 32;
-  for_each_candidate_row(nb.grid, xi, yi, zi, [&](int begin, int end) {
-    // A local count: the list stores could alias the captured one and force a reload per store.
-    int c = count;
-    for (int j0 = begin; j0 < end; j0 += kChunk) {
-      const int m = end - j0 < kChunk ? end - j0 : kChunk;
-      const Real* const cx = px + j0;
-      const Real* const cy = py + j0;
-      const Real* const cz = pz + j0;
-      int keep[kChunk];
-      for (int k = 0; k < m; ++k) {
-        const Real dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
-        keep[k] = dx * dx + dy * dy + dz * dz < h2 ? 1 : 0;
-      }
-      if (c + m <= last) {
-        for (int k = 0; k < m; ++k) {
-          out[static_cast<long long>(c) * stride] = j0 + k;
-          c += keep[k];
-        }
-      } else {
-        for (int k = 0; k < m; ++k) {
-          out[static_cast<long long>(c < last ? c : last) * stride] = j0 + k;
-          c += keep[k];
-        }
-      }
-    }
-    count = c;
-  });
-#endif
-  nb.count[i] = count;
-}
-
 // Same contract as the grid version, from the stored list (or the grid past capacity).
 template <typename Real, typename Fn>
 GS_HD GS_INLINE void for_each_neighbor(const NeighborView<Real>& nb, const ParticleView<Real>& p,

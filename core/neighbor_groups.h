@@ -67,8 +67,9 @@ void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
     exec.parallel_for(label, n, [=](int i) { fn(i, LaneGroup{}); });
 }
 
-// build_neighbor_list by a group: each round tests `size` consecutive candidates, one per lane, and
-// the kept ones are stored in candidate order, so the list is the one-lane list entry for entry.
+// Stores the neighbours of slot i (itself included) in for_each_neighbor order, and their count.
+// A group tests `size` consecutive candidates per round, one per lane, and stores the kept ones in
+// candidate order, so its list is the one-lane list entry for entry.
 template <typename Real>
 GS_HD GS_INLINE void build_neighbor_list_group(const NeighborView<Real>& nb,
                                                const ParticleView<Real>& p, int i, LaneGroup g) {

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/neighbor_grid.h"
+#include "core/neighbor_groups.h"
 #include "core/particle_state.h"
 
 namespace gs {
@@ -53,15 +54,15 @@ constexpr LeftPackTable make_left_pack_table() {
 }
 inline constexpr LeftPackTable kLeftPack = make_left_pack_table();
 
-// The lists of particles first .. end - 1 (at most L::width; build_neighbor_list: same lists, same
-// order). A run of them in one cell shares that cell's rows: the 3 x 3 rows of 3 cells around it,
-// without the corner culling of for_each_candidate_row (a culled cell holds no neighbour, so the
-// lists stay the same). Each group of 8 contiguous candidates is loaded once and tested against
+// The lists of particles first .. end - 1 (at most L::width; build_neighbor_list_group: same lists,
+// same order). A run of them in one cell shares that cell's rows: the 3 x 3 rows of 3 cells around
+// it, without the corner culling of for_each_candidate_row (a culled cell holds no neighbour, so
+// the lists stay the same). Each group of 8 contiguous candidates is loaded once and tested against
 // every particle of the run with the lane vectors of L (L::bits: one bit per lane of a mask); the
 // kept ones are stored by kLeftPack (L::store8: 8 list entries from a base and 8 byte offsets;
 // those past the count are overwritten or never read): no loop of varying length per row, no store
 // per rejected candidate. A group that could pass the end of the arrays or of a list takes the
-// scalar test; a column stride other than 1 takes build_neighbor_list.
+// scalar test; a column stride other than 1 takes build_neighbor_list_group.
 template <typename Real, typename L>
 void build_neighbor_lists_lanes(const NeighborView<Real>& nb, const ParticleView<Real>& p,
                                 int first, int end) {
@@ -70,7 +71,7 @@ void build_neighbor_lists_lanes(const NeighborView<Real>& nb, const ParticleView
   constexpr int W = L::width, kGroup = 8;
   static_assert(kGroup % W == 0);
   if (nb.col_stride != 1) {
-    for (int i = first; i < end; ++i) build_neighbor_list(nb, p, i);
+    for (int i = first; i < end; ++i) build_neighbor_list_group(nb, p, i, LaneGroup{});
     return;
   }
   const GridView<Real> g = nb.grid;

@@ -91,7 +91,8 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
   sort_and_reorder(exec, b);
   const ParticleView<Real> p = b.particles;
   const NeighborView<Real> nb = b.neighbors;
-  exec.parallel_for("neighbors", p.n, [=] GS_HD(int i) { build_neighbor_list(nb, p, i); });
+  parallel_for_groups(exec, "neighbors", p.n,
+                      [=] GS_HD(int i, LaneGroup g) { build_neighbor_list_group(nb, p, i, g); });
 }
 
 // Per particle, with no neighbour reads: VFT viscosity from the temperature and the tweezers' grip.

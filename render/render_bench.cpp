@@ -89,23 +89,22 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
     r.pipelined.readback_ms += last.readback_ms / frames;
     r.pipelined.march_gpu_ms += last.march_gpu_ms / frames;
 
-    renderer.set_brick_skipping(false);
-    draw(renderer, false);
-    for (int f = 0; f < frames; ++f) {
+    // Mean march wall and GPU time over `frames` frames after a warm-up one.
+    auto mean_march = [&](double& wall_ms, double& gpu_ms) {
       draw(renderer, false);
-      r.unskipped_march_ms += renderer.last_timings().march_ms / frames;
-      r.unskipped_march_gpu_ms += renderer.last_timings().march_gpu_ms / frames;
-    }
+      for (int f = 0; f < frames; ++f) {
+        draw(renderer, false);
+        wall_ms += renderer.last_timings().march_ms / frames;
+        gpu_ms += renderer.last_timings().march_gpu_ms / frames;
+      }
+    };
+    renderer.set_brick_skipping(false);
+    mean_march(r.unskipped_march_ms, r.unskipped_march_gpu_ms);
     renderer.set_brick_skipping(true);
 
     if (compare_half_float) {
       renderer.set_half_float_host_volume(true);
-      draw(renderer, false);
-      for (int f = 0; f < frames; ++f) {
-        draw(renderer, false);
-        r.half_march_ms += renderer.last_timings().march_ms / frames;
-        r.half_march_gpu_ms += renderer.last_timings().march_gpu_ms / frames;
-      }
+      mean_march(r.half_march_ms, r.half_march_gpu_ms);
       renderer.set_half_float_host_volume(false);
       r.half_float_compared = true;
     }
