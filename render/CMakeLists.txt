@@ -42,6 +42,7 @@ add_library(glasssim_render STATIC
   glow_cie1931.cpp
   gl/egl_context.cpp
   gl/gl_context.cpp
+  gl/gl_program.cpp
   gl/osmesa_context.cpp
   march_uniforms.cpp
   render_bench.cpp

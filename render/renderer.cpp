@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "render/brick_occupancy.h"
 #include "render/device_volume.h"
+#include "render/gl/gl_program.h"
 #include "render/glow_cie1931.h"
 #include "render/march_uniforms.h"
 #include "render/shaders.h"
@@ -75,43 +76,10 @@ struct FrameRenderer::Impl {
     }
   }
 
-  GLuint compile(GLenum type, const char* source, const char* name) {
-    const GLuint s = gl.CreateShader(type);
-    gl.ShaderSource(s, 1, &source, nullptr);
-    gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[4096] = {};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      throw RunError(std::string("render: ") + name + " does not compile: " + log);
-    }
-    return s;
-  }
-
-  // The full-viewport triangle with one fragment shader.
-  GLuint link(const char* fragment_source, const char* name) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kFullscreenVert, "shaders/fullscreen.vert");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, fragment_source, name);
-    const GLuint linked = gl.CreateProgram();
-    gl.AttachShader(linked, vs);
-    gl.AttachShader(linked, fs);
-    gl.LinkProgram(linked);
-    gl.DeleteShader(vs);
-    gl.DeleteShader(fs);
-    GLint ok = 0;
-    gl.GetProgramiv(linked, GL_LINK_STATUS, &ok);
-    if (!ok) {
-      char log[4096] = {};
-      gl.GetProgramInfoLog(linked, sizeof log, nullptr, log);
-      throw RunError(std::string("render: ") + name + " does not link: " + log);
-    }
-    return linked;
-  }
-
   void build_programs() {
-    program = link(kRaymarchFrag, "shaders/raymarch.frag");
-    occupancy.emplace(gl, link(kOccupancyFrag, "shaders/occupancy.frag"), spec.volume_resolution);
+    program = link_fullscreen_program(gl, kRaymarchFrag, "shaders/raymarch.frag");
+    occupancy.emplace(gl, link_fullscreen_program(gl, kOccupancyFrag, "shaders/occupancy.frag"),
+                      spec.volume_resolution);
   }
 
   void build_targets() {
