@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "render/brick_occupancy.h"
 #include "render/glow_cie1931.h"
 #include "render/glow_planck.h"
 
@@ -114,10 +113,7 @@ void set_march_uniforms(const GladGLContext& gl, GLuint program, const MarchFram
   u.set("u_glow_weight", mode == 1 ? spec.step : spec.exposure * step / kGlowReferencePath);
   u.set("u_glow_range", kGlowTableMinCelsius, kGlowTableMaxCelsius);
   u.set("u_glow_texels", double(kGlowTableEntries));
-  u.set("u_occupancy", 2);
-  u.set("u_brick_shift", f.brick_shift);
-  u.set("u_bricks_y", brick_counts(dims, f.brick_shift)[1]);
-  u.set("u_skip_bricks", f.skip_bricks ? 1 : 0);
+  u.set("u_target", 0);  // the compute march's image unit (no such uniform in the fragment march)
 }
 
 }  // namespace gs::render

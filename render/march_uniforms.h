@@ -1,4 +1,4 @@
-// The ray-march shader's uniforms (render/shaders/raymarch.frag) for one frame: the volume's box,
+// The ray-march shader's uniforms (render/shaders/raymarch.glsl) for one frame: the volume's box,
 // the march box, the camera, the light, the surface and glow settings.
 #pragma once
 
@@ -20,9 +20,7 @@ struct MarchFrame {
   const CameraSpec& lens;
   const LightKeyframe& light;  // interpolated to the frame's time
   const LightSpec& light_spec;
-  bool glow;         // false: the particles carry no temperature
-  int brick_shift;   // [-] log2 of the occupancy bricks' edge in texels (occupancy.frag)
-  bool skip_bricks;  // skip the bricks occupancy.frag found empty (false: the bench's comparison)
+  bool glow;  // false: the particles carry no temperature
 };
 
 // Uses `program` and sets its uniforms; throws InputError for a degenerate camera.

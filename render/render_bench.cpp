@@ -98,9 +98,12 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
         gpu_ms += renderer.last_timings().march_gpu_ms / frames;
       }
     };
-    renderer.set_brick_skipping(false);
-    mean_march(r.unskipped_march_ms, r.unskipped_march_gpu_ms);
-    renderer.set_brick_skipping(true);
+    r.march_shader = renderer.march_shader();
+    if (r.march_shader == MarchShader::kCompute) {
+      renderer.set_march_shader(MarchShader::kFragment);
+      mean_march(r.fragment_march_ms, r.fragment_march_gpu_ms);
+      renderer.set_march_shader(MarchShader::kCompute);
+    }
 
     if (compare_half_float) {
       renderer.set_half_float_host_volume(true);
@@ -125,10 +128,11 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
   for (const RenderBenchResult& r : results) {
     std::snprintf(line, sizeof line,
                   "render %dx%d from %d^3: %.3f ms/frame (splat %.3f, upload %.3f, march %.3f, "
-                  "readback %.3f; %d frames of %s) on %s, %s\n",
+                  "readback %.3f; %d frames of %s, %s march) on %s, %s\n",
                   r.width, r.height, r.volume_resolution, r.total_ms(), r.splat_ms, r.upload_ms,
-                  r.march_ms, r.readback_ms, r.frames, r.source.c_str(), r.provider.c_str(),
-                  r.gl_renderer.c_str());
+                  r.march_ms, r.readback_ms, r.frames, r.source.c_str(),
+                  r.march_shader == MarchShader::kCompute ? "compute" : "fragment",
+                  r.provider.c_str(), r.gl_renderer.c_str());
     out += line;
     std::snprintf(line, sizeof line, "  march by GL timer query %.3f ms", r.march_gpu_ms);
     out += line;
@@ -145,11 +149,13 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
     if (!p.splat_phases_ms.empty()) out += "; splat phases [ms]:";
     phases(p.splat_phases_ms);
     out += "\n";
-    std::snprintf(line, sizeof line,
-                  "  without skipping empty bricks (same frames): march %.3f, by GL timer query "
-                  "%.3f\n",
-                  r.unskipped_march_ms, r.unskipped_march_gpu_ms);
-    out += line;
+    if (r.march_shader == MarchShader::kCompute) {
+      std::snprintf(line, sizeof line,
+                    "  march by the fragment shader instead (same frames): %.3f, by GL timer query "
+                    "%.3f\n",
+                    r.fragment_march_ms, r.fragment_march_gpu_ms);
+      out += line;
+    }
     if (r.half_float_compared) {
       std::snprintf(line, sizeof line,
                     "  from an RG16F volume instead (frames use RG32F): march %.3f, by GL timer "

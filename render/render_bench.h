@@ -28,9 +28,10 @@ struct RenderBenchResult {
   RenderTimings pipelined;  // [ms] their mean timings (phases: splat_phases above are render()'s)
   // render() again from an RG16F host volume: what half floats would save in the march.
   bool half_float_compared = false;
-  double half_march_ms = 0, half_march_gpu_ms = 0;  // [ms] mean per frame
-  // render() again with every sample taken (no brick skipping): what skipping saves.
-  double unskipped_march_ms = 0, unskipped_march_gpu_ms = 0;  // [ms] mean per frame
+  double half_march_ms = 0, half_march_gpu_ms = 0;    // [ms] mean per frame
+  MarchShader march_shader = MarchShader::kFragment;  // the renderer's, which frames above use
+  // render() again with the fragment march, where frames use the compute one: what compute saves.
+  double fragment_march_ms = 0, fragment_march_gpu_ms = 0;  // [ms] mean per frame
 };
 
 // Draws one frame with the renderer it is given (which holds the size and settings): render()
@@ -45,8 +46,9 @@ struct BenchBetween {
 
 // Renders 256^2 and 512^2 frames from a 128^3 volume with `base`'s settings otherwise (its gl
 // choice included), `frames` times each after one warm-up frame, each frame drawn by `draw`; then
-// `frames` pipelined frames, each after `between` when it is set; then `frames` without brick
-// skipping and, with `compare_half_float` (host volumes only), `frames` from an RG16F texture.
+// `frames` pipelined frames, each after `between` when it is set; then, where the frames use the
+// compute march, `frames` with the fragment one and, with `compare_half_float` (host volumes only),
+// `frames` from an RG16F texture.
 std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
                                             const BenchFrame& draw, const std::string& source,
                                             const BenchBetween& between = {},

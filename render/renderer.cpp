@@ -12,7 +12,6 @@
 #include <utility>
 
 #include "core/error.h"
-#include "render/brick_occupancy.h"
 #include "render/device_volume.h"
 #include "render/gl/gl_program.h"
 #include "render/glow_cie1931.h"
@@ -46,9 +45,11 @@ struct FrameRenderer::Impl {
   RenderSpec spec;
   std::unique_ptr<GlContext> context;
   GladGLContext gl{};
-  GLuint program = 0, vao = 0, fbo = 0, color = 0, glow_texture = 0, march_query = 0;
-  std::optional<BrickOccupancy> occupancy;  // which bricks of the volume the march skips
-  bool skip_bricks = true;                  // false only for the benchmark's comparison
+  // The march as a fragment shader and, where the context has GL 4.3, as a compute shader, which
+  // frames use then (march_shader).
+  GLuint fragment_program = 0, compute_program = 0;
+  MarchShader march_shader = MarchShader::kFragment;
+  GLuint vao = 0, fbo = 0, color = 0, glow_texture = 0, march_query = 0;
   // submit()'s two slots, used in turn: each a pixel buffer its frame is read back into and the
   // timer query of its march.
   GLuint pack_buffers[2] = {0, 0}, slot_queries[2] = {0, 0};
@@ -64,7 +65,8 @@ struct FrameRenderer::Impl {
   VoxelBox active;  // where the density reaches iso/2: the only voxels that show or glow
   std::vector<std::uint8_t> pixels;  // [-] RGBA8 (height * width * 4), GL order: row 0 = bottom
   RenderTimings timings;
-  std::string renderer;
+  std::string renderer;  // GL_RENDERER
+  std::string version;   // GL_VERSION
 
   void check_gl(const char* where) {
     const GLenum e = gl.GetError();
@@ -77,9 +79,17 @@ struct FrameRenderer::Impl {
   }
 
   void build_programs() {
-    program = link_fullscreen_program(gl, kRaymarchFrag, "shaders/raymarch.frag");
-    occupancy.emplace(gl, link_fullscreen_program(gl, kOccupancyFrag, "shaders/occupancy.frag"),
-                      spec.volume_resolution);
+    fragment_program =
+        link_program(gl, {{GL_VERTEX_SHADER, {kFullscreenVert}, "shaders/fullscreen.vert"},
+                          {GL_FRAGMENT_SHADER,
+                           {"#version 330 core\n", kRaymarchGlsl, kRaymarchFrag},
+                           "shaders/raymarch.glsl + raymarch.frag"}});
+    if (gl.VERSION_4_3) {
+      compute_program = link_program(gl, {{GL_COMPUTE_SHADER,
+                                           {"#version 430 core\n", kRaymarchGlsl, kRaymarchComp},
+                                           "shaders/raymarch.glsl + raymarch.comp"}});
+      march_shader = MarchShader::kCompute;
+    }
   }
 
   void build_targets() {
@@ -93,12 +103,17 @@ struct FrameRenderer::Impl {
                     GL_STREAM_READ);
     }
     gl.BindBuffer(GL_PIXEL_PACK_BUFFER, 0);
-    gl.GenRenderbuffers(1, &color);
-    gl.BindRenderbuffer(GL_RENDERBUFFER, color);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, spec.width, spec.height);
+    // The frame: a texture, so that the fragment march draws into it as the framebuffer's colour
+    // and the compute march stores into it as an image; read back from the framebuffer either way.
+    gl.GenTextures(1, &color);
+    gl.BindTexture(GL_TEXTURE_2D, color);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, spec.width, spec.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  nullptr);
     gl.GenFramebuffers(1, &fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
     if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw RunError("render: RGBA8 framebuffer of " + std::to_string(spec.width) + " x " +
                      std::to_string(spec.height) + " is incomplete");
@@ -179,7 +194,8 @@ struct FrameRenderer::Impl {
     return {r, r, r};
   }
 
-  // Everything up to the draw call of the march, from the volume texture as it stands.
+  // Everything up to the march's draw or dispatch, from the volume texture as it stands; leaves
+  // the frame's framebuffer bound for the read-back.
   void issue_march(GLuint texture, const int* dims, const CameraKeyframe& camera,
                    const CameraSpec& lens, const LightKeyframe& light, const LightSpec& light_spec,
                    bool glow, GLuint query) {
@@ -187,15 +203,21 @@ struct FrameRenderer::Impl {
     gl.BindTexture(GL_TEXTURE_3D, texture);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.BindTexture(GL_TEXTURE_1D, glow_texture);
-    gl.BeginQuery(GL_TIME_ELAPSED, query);
-    if (skip_bricks) occupancy->mark(vao, dims, spec.iso);
-    set_march_uniforms(gl, program,
-                       {spec, volume.grid, active, dims, camera, lens, light, light_spec, glow,
-                        occupancy->shift(), skip_bricks});
+    const bool compute = march_shader == MarchShader::kCompute;
+    set_march_uniforms(gl, compute ? compute_program : fragment_program,
+                       {spec, volume.grid, active, dims, camera, lens, light, light_spec, glow});
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.Viewport(0, 0, spec.width, spec.height);
-    gl.BindVertexArray(vao);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.BeginQuery(GL_TIME_ELAPSED, query);
+    if (compute) {
+      gl.BindImageTexture(0, color, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+      gl.DispatchCompute(GLuint(spec.width + 7) / 8, GLuint(spec.height + 7) / 8, 1);
+      // The image's stores become visible to the read-back through the framebuffer.
+      gl.MemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    } else {
+      gl.Viewport(0, 0, spec.width, spec.height);
+      gl.BindVertexArray(vao);
+      gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
     gl.EndQuery(GL_TIME_ELAPSED);
   }
 
@@ -302,9 +324,10 @@ FrameRenderer::FrameRenderer(const RenderSpec& spec, std::unique_ptr<GlContext> 
   if (version == 0)
     throw RunError("render: cannot load GL entry points (" + m.context->provider() + ")");
   const char* version_text = reinterpret_cast<const char*>(m.gl.GetString(GL_VERSION));
+  m.version = version_text ? version_text : "no version";
   if (GLAD_VERSION_MAJOR(version) * 10 + GLAD_VERSION_MINOR(version) < 33)
     throw RunError("render: OpenGL 3.3 core needed, " + m.context->provider() + " gives " +
-                   (version_text ? version_text : "no version"));
+                   m.version);
   m.renderer = reinterpret_cast<const char*>(m.gl.GetString(GL_RENDERER));
   m.build_programs();
   m.build_targets();
@@ -321,14 +344,14 @@ FrameRenderer::~FrameRenderer() {
   m.gl.DeleteTextures(1, &m.volume_texture);
   m.gl.DeleteTextures(1, &m.device_texture);
   m.gl.DeleteTextures(1, &m.glow_texture);
-  m.occupancy->destroy();
   m.gl.DeleteFramebuffers(1, &m.fbo);
-  m.gl.DeleteRenderbuffers(1, &m.color);
+  m.gl.DeleteTextures(1, &m.color);
   m.gl.DeleteVertexArrays(1, &m.vao);
   m.gl.DeleteQueries(1, &m.march_query);
   m.gl.DeleteQueries(2, m.slot_queries);
   m.gl.DeleteBuffers(2, m.pack_buffers);
-  m.gl.DeleteProgram(m.program);
+  m.gl.DeleteProgram(m.fragment_program);
+  m.gl.DeleteProgram(m.compute_program);
 }
 
 Image FrameRenderer::render(const ParticlesView& particles, const CameraKeyframe& camera,
@@ -384,8 +407,15 @@ void FrameRenderer::set_half_float_host_volume(bool half) {
   impl_->host_format = half ? GL_RG16F : GL_RG32F;
 }
 
-void FrameRenderer::set_brick_skipping(bool skip) {
-  impl_->skip_bricks = skip;
+MarchShader FrameRenderer::march_shader() const {
+  return impl_->march_shader;
+}
+
+void FrameRenderer::set_march_shader(MarchShader shader) {
+  if (shader == MarchShader::kCompute && impl_->compute_program == 0)
+    throw RunError("render: a compute march needs OpenGL 4.3, " + impl_->context->provider() +
+                   " gives " + impl_->version);
+  impl_->march_shader = shader;
 }
 
 RenderTimings FrameRenderer::last_timings() const {

@@ -1,5 +1,6 @@
 // Offscreen frames of the glass: particles -> density and temperature volumes (splat_volume.h) ->
-// one ray-marching fragment shader in a headless GL 3.3 core context -> 8-bit RGBA in memory.
+// one ray-marching shader (compute where the context has GL 4.3, else fragment) in a headless GL
+// >= 3.3 core context -> 8-bit RGBA in memory.
 // docs/rendering.md describes the look, the glow modes, the GL providers and the golden tests.
 #pragma once
 
@@ -37,8 +38,8 @@ struct RenderTimings {
   double splat_ms = 0;      // [ms] fit the grid, splat, normalise (CPU; on the GPU for a
                             // DeviceVolume, its copy into the texture included)
   double upload_ms = 0;     // [ms] volume -> 3D texture (host upload; 0 for a DeviceVolume)
-  double march_ms = 0;      // [ms] the ray-march draw, to completion (glFinish)
-  double march_gpu_ms = 0;  // [ms] of it, the GPU's own time for the draw (GL timer query)
+  double march_ms = 0;      // [ms] the ray-march draw or dispatch, to completion (glFinish)
+  double march_gpu_ms = 0;  // [ms] of it, the GPU's own time (GL timer query)
   double readback_ms = 0;   // [ms] glReadPixels (submit: mapping the pixel buffer) and the row flip
   // A DeviceVolume's phases of splat_ms (its last_phases()): GPU time between CUDA events, and
   // the host's wall time for issuing and waiting.
@@ -46,6 +47,9 @@ struct RenderTimings {
 };
 
 class DeviceVolume;
+
+// Which shader of the march draws the frames; both give the same pixels.
+enum class MarchShader { kFragment, kCompute };
 
 class FrameRenderer {  // owns its GL context; not thread-safe; create once per run
  public:
@@ -81,9 +85,11 @@ class FrameRenderer {  // owns its GL context; not thread-safe; create once per 
   // The host volume's texture format from the next frame on: RG32F (what frames use), or RG16F for
   // the benchmark's measure of what half floats would save in the march.
   void set_half_float_host_volume(bool half);
-  // Whether the march skips empty bricks (on by default; the frames are the same either way): off
-  // only for the benchmark's measure of what skipping saves.
-  void set_brick_skipping(bool skip);
+  // The march's shader: compute when the context has GL 4.3 (GPUs run compute on all their
+  // multiprocessors, fragments only on those with graphics units), else fragment. Setting it is
+  // for the benchmark's and the tests' comparison; kCompute without GL 4.3 throws RunError.
+  MarchShader march_shader() const;
+  void set_march_shader(MarchShader shader);
 
   RenderTimings last_timings() const;
   std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"

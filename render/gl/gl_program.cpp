@@ -1,55 +1,45 @@
 #include "render/gl/gl_program.h"
 
 #include <string>
+#include <vector>
 
 #include "core/error.h"
-#include "render/shaders.h"
 
 namespace gs::render {
-namespace {
 
-GLuint compile(const GladGLContext& gl, GLenum type, const char* source, const char* name) {
-  const GLuint s = gl.CreateShader(type);
-  gl.ShaderSource(s, 1, &source, nullptr);
-  gl.CompileShader(s);
+GLuint link_program(const GladGLContext& gl, std::initializer_list<ShaderStage> stages) {
+  const GLuint program = gl.CreateProgram();
+  std::vector<GLuint> shaders;
+  auto fail = [&](const std::string& message) {
+    for (GLuint s : shaders) gl.DeleteShader(s);
+    gl.DeleteProgram(program);
+    throw RunError("render: " + message);
+  };
+  for (const ShaderStage& stage : stages) {
+    const GLuint s = gl.CreateShader(stage.type);
+    shaders.push_back(s);
+    const std::vector<const char*> parts(stage.parts);
+    gl.ShaderSource(s, GLsizei(parts.size()), parts.data(), nullptr);
+    gl.CompileShader(s);
+    GLint ok = 0;
+    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[4096] = {};
+      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
+      fail(std::string(stage.name) + " does not compile: " + log);
+    }
+    gl.AttachShader(program, s);
+  }
+  gl.LinkProgram(program);
   GLint ok = 0;
-  gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[4096] = {};
-    gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-    gl.DeleteShader(s);
-    throw RunError(std::string("render: ") + name + " does not compile: " + log);
+    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+    fail(std::string("the program of ") + stages.begin()->name + " does not link: " + log);
   }
-  return s;
-}
-
-}  // namespace
-
-GLuint link_fullscreen_program(const GladGLContext& gl, const char* fragment_source,
-                               const char* name) {
-  const GLuint vs = compile(gl, GL_VERTEX_SHADER, kFullscreenVert, "shaders/fullscreen.vert");
-  GLuint fs = 0;
-  try {
-    fs = compile(gl, GL_FRAGMENT_SHADER, fragment_source, name);
-  } catch (...) {
-    gl.DeleteShader(vs);
-    throw;
-  }
-  const GLuint linked = gl.CreateProgram();
-  gl.AttachShader(linked, vs);
-  gl.AttachShader(linked, fs);
-  gl.LinkProgram(linked);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
-  GLint ok = 0;
-  gl.GetProgramiv(linked, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    gl.GetProgramInfoLog(linked, sizeof log, nullptr, log);
-    gl.DeleteProgram(linked);
-    throw RunError(std::string("render: ") + name + " does not link: " + log);
-  }
-  return linked;
+  for (GLuint s : shaders) gl.DeleteShader(s);  // the program keeps them while it lives
+  return program;
 }
 
 }  // namespace gs::render

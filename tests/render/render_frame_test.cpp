@@ -1,8 +1,8 @@
-// Frames (render/renderer.cpp, render/shaders/raymarch.frag): a body in view covers part of the
+// Frames (render/renderer.cpp, render/shaders/raymarch.glsl): a body in view covers part of the
 // frame, one out of view leaves the background, the glow's colour order on screen, the highlight
 // follows the light, the refined crossing keeps silhouettes where they are when the step
-// changes, skipping empty bricks changes no pixel, and pipelined frames (submit/finish) are those
-// of render() in order.
+// changes, the compute and fragment marches give the same pixels, and pipelined frames
+// (submit/finish) are those of render() in order.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -152,22 +152,26 @@ TEST(RenderFrame, RefinedCrossingKeepsTheSilhouetteAcrossSteps) {
   EXPECT_LE(differ, covered / 100) << "silhouette pixels that flip between step 1.5 and 0.25";
 }
 
-// A necked column leaves most bricks of its box empty; skipping them must not change a byte, in
-// either glow mode (the march then sums every sample) or with glow off (it stops at the surface).
-TEST(RenderFrame, SkippingEmptyBricksChangesNoPixel) {
+// The compute march (what frames use where GL 4.3 is, as on Mesa and NVIDIA) and the fragment
+// march run the same shader code per pixel: the frames must be the same byte for byte, in either
+// glow mode (the march sums every sample) and with glow off (it stops at the surface). A frame
+// whose width and height are not multiples of the 8 x 8 work groups checks the edge pixels.
+TEST(RenderFrame, ComputeAndFragmentMarchesGiveTheSameFrame) {
   Scene s = small_lattice(1300);
   s.body = necked_body(1e-3, {0, 0, 0.006}, 5e-3, 26e-3, 0.35, 1000, 1400);
-  s.spec.width = s.spec.height = 96;
+  s.spec.width = 101;
+  s.spec.height = 83;
   for (const GlowMode mode : {GlowMode::kCie, GlowMode::kThesis, GlowMode::kOff}) {
     s.spec.glow = mode;
     FrameRenderer renderer(s.spec);
-    const Image skipped = render_scene(renderer, s);
-    renderer.set_brick_skipping(false);
-    const Image every_sample = render_scene(renderer, s);
-    const std::array<int, 3> corner = {every_sample.rgba[0], every_sample.rgba[1],
-                                       every_sample.rgba[2]};
-    EXPECT_GT(coverage(every_sample, corner), 0.02) << "the body is in view";
-    EXPECT_EQ(skipped.rgba, every_sample.rgba) << "glow mode " << int(mode);
+    ASSERT_EQ(renderer.march_shader(), MarchShader::kCompute)
+        << renderer.gl_renderer() << " offers no GL 4.3 compute shaders";
+    const Image compute = render_scene(renderer, s);
+    renderer.set_march_shader(MarchShader::kFragment);
+    const Image fragment = render_scene(renderer, s);
+    const std::array<int, 3> corner = {fragment.rgba[0], fragment.rgba[1], fragment.rgba[2]};
+    EXPECT_GT(coverage(fragment, corner), 0.02) << "the body is in view";
+    EXPECT_EQ(compute.rgba, fragment.rgba) << "glow mode " << int(mode);
   }
 }
 
