@@ -10,10 +10,17 @@ namespace gs::render {
 GLuint link_program(const GladGLContext& gl, std::initializer_list<ShaderStage> stages) {
   const GLuint program = gl.CreateProgram();
   std::vector<GLuint> shaders;
-  auto fail = [&](const std::string& message) {
+  // Throws with the info log of `object` (a shader, or the program) when `status` is not set.
+  auto check = [&](GLuint object, GLenum status, const std::string& what) {
+    const bool shader = object != program;
+    GLint ok = 0;
+    (shader ? gl.GetShaderiv : gl.GetProgramiv)(object, status, &ok);
+    if (ok) return;
+    char log[4096] = {};
+    (shader ? gl.GetShaderInfoLog : gl.GetProgramInfoLog)(object, sizeof log, nullptr, log);
     for (GLuint s : shaders) gl.DeleteShader(s);
     gl.DeleteProgram(program);
-    throw RunError("render: " + message);
+    throw RunError("render: " + what + ": " + log);
   };
   for (const ShaderStage& stage : stages) {
     const GLuint s = gl.CreateShader(stage.type);
@@ -21,23 +28,12 @@ GLuint link_program(const GladGLContext& gl, std::initializer_list<ShaderStage> 
     const std::vector<const char*> parts(stage.parts);
     gl.ShaderSource(s, GLsizei(parts.size()), parts.data(), nullptr);
     gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-      char log[4096] = {};
-      gl.GetShaderInfoLog(s, sizeof log, nullptr, log);
-      fail(std::string(stage.name) + " does not compile: " + log);
-    }
+    check(s, GL_COMPILE_STATUS, std::string(stage.name) + " does not compile");
     gl.AttachShader(program, s);
   }
   gl.LinkProgram(program);
-  GLint ok = 0;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
-    fail(std::string("the program of ") + stages.begin()->name + " does not link: " + log);
-  }
+  check(program, GL_LINK_STATUS,
+        std::string("the program of ") + stages.begin()->name + " does not link");
   for (GLuint s : shaders) gl.DeleteShader(s);  // the program keeps them while it lives
   return program;
 }
