@@ -67,6 +67,9 @@ bool encode_rgba(png_structp png, png_infop info, std::FILE* stream, int width, 
                  const std::uint8_t* rgba) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_init_io(png, stream);
+  // zlib level 1: half the encoding time of the default 6 for ~20 % larger files (measured on the
+  // golden frames); a run writing a frame every step is otherwise bound by its PNG encoders.
+  png_set_compression_level(png, 1);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);

@@ -129,16 +129,21 @@ class EglContext final : public GlContext {
     EGLint configs = 0;
     if (!eglChooseConfig(display_, config_attribs, &config, 1, &configs) || configs < 1)
       fail(name_ + ": no config with EGL_OPENGL_BIT: " + egl_error_text());
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
-                                      3,
-                                      EGL_CONTEXT_MINOR_VERSION,
-                                      3,
-                                      EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                      EGL_NONE};
-    context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
+    // 4.3 core for the compute march, else 3.3 core: NVIDIA gives the version asked for, not its
+    // highest.
+    for (const EGLint major : {4, 3}) {
+      const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                        major,
+                                        EGL_CONTEXT_MINOR_VERSION,
+                                        3,
+                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                        EGL_NONE};
+      context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, context_attribs);
+      if (context_ != EGL_NO_CONTEXT) break;
+    }
     if (context_ == EGL_NO_CONTEXT)
-      fail(name_ + ": eglCreateContext (OpenGL 3.3 core): " + egl_error_text());
+      fail(name_ + ": eglCreateContext (OpenGL 4.3 or 3.3 core): " + egl_error_text());
     make_current();
   }
 

@@ -42,19 +42,23 @@ class OsmesaContext final : public GlContext {
     make_current_ = symbol<MakeCurrent>(library, "OSMesaMakeCurrent");
     destroy_ = symbol<DestroyContext>(library, "OSMesaDestroyContext");
     get_proc_ = symbol<GetProcAddress>(library, "OSMesaGetProcAddress");
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           0,
-                           OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           3,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           3,
-                           0};
-    context_ = create_(attribs, nullptr);
-    if (context_ == nullptr) fail("OSMesaCreateContextAttribs (OpenGL 3.3 core) returned null");
+    for (const int major : {4, 3}) {  // 4.3 core for the compute march, else 3.3 core
+      const int attribs[] = {OSMESA_FORMAT,
+                             OSMESA_RGBA,
+                             OSMESA_DEPTH_BITS,
+                             0,
+                             OSMESA_PROFILE,
+                             OSMESA_CORE_PROFILE,
+                             OSMESA_CONTEXT_MAJOR_VERSION,
+                             major,
+                             OSMESA_CONTEXT_MINOR_VERSION,
+                             3,
+                             0};
+      context_ = create_(attribs, nullptr);
+      if (context_ != nullptr) break;
+    }
+    if (context_ == nullptr)
+      fail("OSMesaCreateContextAttribs (OpenGL 4.3 or 3.3 core) returned null");
     make_current();
   }
 
