@@ -164,9 +164,13 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());
     if (frames)
-      std::fprintf(stderr, "glasssim: frames splatted on %s, drawn by %s (%s), %d PNG encoders\n",
+      std::fprintf(stderr,
+                   "glasssim: frames splatted on %s, drawn by %s (%s, %s march), %d PNG encoders\n",
                    frames->volume_path(), frames->renderer().gl_renderer().c_str(),
-                   frames->renderer().gl_provider().c_str(), png_writer.workers());
+                   frames->renderer().gl_provider().c_str(),
+                   frames->renderer().march_shader() == render::MarchShader::kCompute ? "compute"
+                                                                                      : "fragment",
+                   png_writer.workers());
   }
   if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
   return exit_code;
