@@ -167,9 +167,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       std::fprintf(stderr,
                    "glasssim: frames splatted on %s, drawn by %s (%s, %s march), %d PNG encoders\n",
                    frames->volume_path(), frames->renderer().gl_renderer().c_str(),
-                   frames->renderer().gl_provider().c_str(),
-                   frames->renderer().march_shader() == render::MarchShader::kCompute ? "compute"
-                                                                                      : "fragment",
+                   frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
   if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());

@@ -98,11 +98,12 @@ std::vector<RenderBenchResult> bench_render(const RenderSpec& base, int frames,
         gpu_ms += renderer.last_timings().march_gpu_ms / frames;
       }
     };
-    r.march_shader = renderer.march_shader();
-    if (r.march_shader == MarchShader::kCompute) {
+    r.march_shader = renderer.march_shader_name();
+    if (renderer.march_shader() == MarchShader::kCompute) {
       renderer.set_march_shader(MarchShader::kFragment);
       mean_march(r.fragment_march_ms, r.fragment_march_gpu_ms);
       renderer.set_march_shader(MarchShader::kCompute);
+      r.fragment_compared = true;
     }
 
     if (compare_half_float) {
@@ -130,8 +131,7 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
                   "render %dx%d from %d^3: %.3f ms/frame (splat %.3f, upload %.3f, march %.3f, "
                   "readback %.3f; %d frames of %s, %s march) on %s, %s\n",
                   r.width, r.height, r.volume_resolution, r.total_ms(), r.splat_ms, r.upload_ms,
-                  r.march_ms, r.readback_ms, r.frames, r.source.c_str(),
-                  r.march_shader == MarchShader::kCompute ? "compute" : "fragment",
+                  r.march_ms, r.readback_ms, r.frames, r.source.c_str(), r.march_shader.c_str(),
                   r.provider.c_str(), r.gl_renderer.c_str());
     out += line;
     std::snprintf(line, sizeof line, "  march by GL timer query %.3f ms", r.march_gpu_ms);
@@ -149,7 +149,7 @@ std::string format_bench(const std::vector<RenderBenchResult>& results) {
     if (!p.splat_phases_ms.empty()) out += "; splat phases [ms]:";
     phases(p.splat_phases_ms);
     out += "\n";
-    if (r.march_shader == MarchShader::kCompute) {
+    if (r.fragment_compared) {
       std::snprintf(line, sizeof line,
                     "  march by the fragment shader instead (same frames): %.3f, by GL timer query "
                     "%.3f\n",

@@ -28,9 +28,10 @@ struct RenderBenchResult {
   RenderTimings pipelined;  // [ms] their mean timings (phases: splat_phases above are render()'s)
   // render() again from an RG16F host volume: what half floats would save in the march.
   bool half_float_compared = false;
-  double half_march_ms = 0, half_march_gpu_ms = 0;    // [ms] mean per frame
-  MarchShader march_shader = MarchShader::kFragment;  // the renderer's, which frames above use
+  double half_march_ms = 0, half_march_gpu_ms = 0;  // [ms] mean per frame
+  std::string march_shader;  // the renderer's, which frames above use: "compute" or "fragment"
   // render() again with the fragment march, where frames use the compute one: what compute saves.
+  bool fragment_compared = false;
   double fragment_march_ms = 0, fragment_march_gpu_ms = 0;  // [ms] mean per frame
 };
 

@@ -411,6 +411,10 @@ MarchShader FrameRenderer::march_shader() const {
   return impl_->march_shader;
 }
 
+const char* FrameRenderer::march_shader_name() const {
+  return impl_->march_shader == MarchShader::kCompute ? "compute" : "fragment";
+}
+
 void FrameRenderer::set_march_shader(MarchShader shader) {
   if (shader == MarchShader::kCompute && impl_->compute_program == 0)
     throw RunError("render: a compute march needs OpenGL 4.3, " + impl_->context->provider() +

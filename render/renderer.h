@@ -90,6 +90,7 @@ class FrameRenderer {  // owns its GL context; not thread-safe; create once per 
   // for the benchmark's and the tests' comparison; kCompute without GL 4.3 throws RunError.
   MarchShader march_shader() const;
   void set_march_shader(MarchShader shader);
+  const char* march_shader_name() const;  // "compute" or "fragment"
 
   RenderTimings last_timings() const;
   std::string gl_renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
