@@ -1,6 +1,7 @@
-// Particle state as structure of arrays. ParticleView is the non-owning view that per-particle
-// functions take by value (host and device); HostParticles owns the arrays on the host and
-// allocates only the fields the enabled modules need ("model only what the scene requires").
+// Particle state as structure of arrays, generated from the field table (core/particle_fields.h).
+// ParticleView is the non-owning view that per-particle functions take by value (host and
+// device); HostParticles owns the arrays on the host and allocates only the fields the enabled
+// modules need ("model only what the scene requires").
 #pragma once
 
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "core/gs_hd.h"
+#include "core/particle_fields.h"
 
 namespace gs {
 
@@ -35,27 +37,68 @@ struct ParticleFields {
   bool color = false;        // surface tension colour field
 };
 
+// Whether a field of the table (core/particle_fields.h) is allocated for these modules.
+GS_HD GS_INLINE constexpr bool field_present(FieldNeed need, ParticleFields fields, bool heat) {
+  switch (need) {
+    case FieldNeed::kAlways:
+      return true;
+    case FieldNeed::kTemperature:
+      return fields.temperature;
+    case FieldNeed::kViscosity:
+      return fields.viscosity;
+    case FieldNeed::kHeat:
+      return fields.temperature && heat;
+    case FieldNeed::kSurfaceTension:
+      return fields.color;
+  }
+  return false;
+}
+
+// One pointer per field of the table, (n) values each; null where the field is not allocated.
 template <typename Real>
 struct ParticleView {
-  int n = 0;                         // particle count
-  Real* x = nullptr;                 // [m] (n) position
-  Real* y = nullptr;                 // [m] (n)
-  Real* z = nullptr;                 // [m] (n)
-  Real* vx = nullptr;                // [m/s] (n) velocity
-  Real* vy = nullptr;                // [m/s] (n)
-  Real* vz = nullptr;                // [m/s] (n)
-  Real* density = nullptr;           // [kg/m^3] (n)
-  Real* pressure = nullptr;          // [Pa] (n)
-  Real* viscosity = nullptr;         // [Pa s] (n) after clamping; null without viscosity
-  Real* temperature = nullptr;       // [degC] (n); null without heat and viscosity
-  Real* temperature_next = nullptr;  // [degC] (n) next step's temperature; null without heat
-  Real* color = nullptr;             // [-] (n) colour field C (2.21); null without surface tension
-  Real* ax = nullptr;                // [m/s^2] (n) acceleration accumulator
-  Real* ay = nullptr;                // [m/s^2] (n)
-  Real* az = nullptr;                // [m/s^2] (n)
-  std::uint32_t* flags = nullptr;    // [-] (n) flag:: bits
-  std::int32_t* id = nullptr;        // [-] (n) index in the initial lattice
+  int n = 0;  // particle count
+#define GS_VIEW_MEMBER(member, type, ...) type* member = nullptr;
+  GS_PARTICLE_FIELDS(GS_VIEW_MEMBER)
+#undef GS_VIEW_MEMBER
 };
+
+// fn(info, pointer) for every field of the table, in table order; the pointer by reference for a
+// non-const view.
+template <typename Real, typename Fn>
+void for_each_field(ParticleView<Real>& v, Fn&& fn) {
+#define GS_VISIT(member, type, unit, need, dump, restart, carried, device, what)             \
+  fn(FieldInfo{#member, #type, unit, FieldNeed::need, dump, restart, carried, device, what}, \
+     v.member);
+  GS_PARTICLE_FIELDS(GS_VISIT)
+#undef GS_VISIT
+}
+template <typename Real, typename Fn>
+void for_each_field(const ParticleView<Real>& v, Fn&& fn) {
+  ParticleView<Real> copy = v;
+  for_each_field(copy, [&](const FieldInfo& f, auto* a) { fn(f, a); });
+}
+// fn(info, a_field, b_field) for every field of two views.
+template <typename Real, typename Fn>
+void for_each_field(const ParticleView<Real>& a, const ParticleView<Real>& b, Fn&& fn) {
+#define GS_VISIT2(member, type, unit, need, dump, restart, carried, device, what)            \
+  fn(FieldInfo{#member, #type, unit, FieldNeed::need, dump, restart, carried, device, what}, \
+     a.member, b.member);
+  GS_PARTICLE_FIELDS(GS_VISIT2)
+#undef GS_VISIT2
+}
+
+// The reorder of a step: particle i of src goes to slot k of dst, with every carried field it has.
+template <typename Real>
+GS_HD GS_INLINE void move_carried_fields(const ParticleView<Real>& dst,
+                                         const ParticleView<Real>& src, int k, int i) {
+#define GS_MOVE(member, type, unit, need, dump, restart, carried, device, what)             \
+  if constexpr (carried) {                                                                  \
+    if (FieldNeed::need == FieldNeed::kAlways || src.member) dst.member[k] = src.member[i]; \
+  }
+  GS_PARTICLE_FIELDS(GS_MOVE)
+#undef GS_MOVE
+}
 
 // Host-owned arrays; unused optional fields stay empty and their view pointers null.
 template <typename Real>
@@ -66,15 +109,14 @@ class HostParticles {
 
   ParticleView<Real> view();
   int count() const { return n_; }
-  // Names of the allocated arrays, e.g. {"x", ..., "temperature"}, for tests and reports.
+  // Names of the allocated arrays in table order, e.g. {"x", ..., "id"}, for tests and reports.
   std::vector<std::string> allocated() const;
 
  private:
   int n_ = 0;
-  std::vector<Real> x_, y_, z_, vx_, vy_, vz_, density_, pressure_, viscosity_, temperature_,
-      temperature_next_, color_, ax_, ay_, az_;
-  std::vector<std::uint32_t> flags_;
-  std::vector<std::int32_t> id_;
+#define GS_HOST_MEMBER(member, type, ...) std::vector<type> member##_;
+  GS_PARTICLE_FIELDS(GS_HOST_MEMBER)
+#undef GS_HOST_MEMBER
 };
 
 }  // namespace gs

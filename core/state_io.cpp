@@ -1,6 +1,7 @@
 #include "core/state_io.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -19,55 +20,49 @@ constexpr Precision precision_of(double) {
   return Precision::kDouble;
 }
 
-template <typename Real>
-std::vector<Real>& values(SnapshotField& f) {
-  if constexpr (std::is_same_v<Real, float>) {
+// The values of a snapshot field holding elements of type T (Real or the flags' std::uint32_t).
+template <typename T>
+std::vector<T>& values(SnapshotField& f) {
+  if constexpr (std::is_same_v<T, float>) {
     return f.f32;
-  } else {
+  } else if constexpr (std::is_same_v<T, double>) {
     return f.f64;
-  }
-}
-
-template <typename Real>
-const std::vector<Real>& values(const SnapshotField& f) {
-  if constexpr (std::is_same_v<Real, float>) {
-    return f.f32;
   } else {
-    return f.f64;
+    static_assert(std::is_same_v<T, std::uint32_t>, "a dumped field is float, double or uint32");
+    return f.u32;
   }
 }
 
-// Snapshot field of per-particle arrays (1 or 3 components), written in id order.
-template <typename Real>
-SnapshotField gather(const ParticleView<Real>& p, const std::string& name, const std::string& unit,
-                     bool restart, std::initializer_list<const Real*> arrays) {
-  SnapshotField f;
-  f.name = name;
-  f.unit = unit;
-  f.components = static_cast<int>(arrays.size());
-  f.restart = restart;
-  std::vector<Real>& out = values<Real>(f);
-  out.resize(static_cast<std::size_t>(p.n) * arrays.size());
-  for (int i = 0; i < p.n; ++i) {
-    int c = 0;
-    for (const Real* a : arrays)
-      out[static_cast<std::size_t>(p.id[i]) * arrays.size() + c++] = a[i];
-  }
-  return f;
+template <typename T>
+const std::vector<T>& values(const SnapshotField& f) {
+  return values<T>(const_cast<SnapshotField&>(f));
 }
 
-template <typename Real>
+template <typename T>
 const SnapshotField& require(const Snapshot& s, const std::string& name, int components, int n) {
   const SnapshotField* f = s.find(name);
   if (!f) throw InputError("snapshot has no '" + name + "' field, which a restart needs");
   const std::size_t size = static_cast<std::size_t>(n) * components;
-  const std::size_t got = name == "flags" ? f->u32.size() : values<Real>(*f).size();
+  const std::size_t got = values<T>(*f).size();
   if (f->components != components || got != size)
     throw InputError("snapshot field '" + name + "' has " + std::to_string(got) + " values of " +
                      std::to_string(f->components) + " components; expected " +
                      std::to_string(size) + " (" + std::to_string(n) + " particles)");
   return *f;
 }
+
+// Component c of a dump name whose rows the table lists consecutively: counts the rows seen.
+struct ComponentCursor {
+  const char* name = "";
+  int next = 0;
+  int operator()(const char* dump) {
+    if (std::strcmp(name, dump) != 0) {
+      name = dump;
+      next = 0;
+    }
+    return next++;
+  }
+};
 
 }  // namespace
 
@@ -79,17 +74,21 @@ Snapshot make_snapshot(const ParticleView<Real>& p, long long step, double time,
   s.time = time;
   s.precision = precision_of(Real{});
   s.count = p.n;
-  s.fields.push_back(gather<Real>(p, "position", "m", true, {p.x, p.y, p.z}));
-  s.fields.push_back(gather<Real>(p, "velocity", "m/s", true, {p.vx, p.vy, p.vz}));
-  if (p.temperature)
-    s.fields.push_back(gather<Real>(p, "temperature", "degC", true, {p.temperature}));
-  s.fields.push_back(gather<Real>(p, "density", "kg/m^3", false, {p.density}));
-  s.fields.push_back(gather<Real>(p, "pressure", "Pa", false, {p.pressure}));
-  if (p.viscosity) s.fields.push_back(gather<Real>(p, "viscosity", "Pa s", false, {p.viscosity}));
-  if (p.color) s.fields.push_back(gather<Real>(p, "color", "1", false, {p.color}));
-  SnapshotField flags{"flags", "1", 1, true, {}, {}, std::vector<std::uint32_t>(p.n)};
-  for (int i = 0; i < p.n; ++i) flags.u32[static_cast<std::size_t>(p.id[i])] = p.flags[i];
-  s.fields.push_back(std::move(flags));
+  ComponentCursor component;
+  for_each_field(p, [&](const FieldInfo& f, const auto* a) {
+    if (f.dump[0] == '\0' || a == nullptr) return;
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(a)>>;
+    if constexpr (!std::is_same_v<T, std::int32_t>) {
+      const int c = component(f.dump), comps = dump_components(f.dump);
+      if (c == 0) {
+        SnapshotField field{std::string(f.dump), std::string(f.unit), comps, f.restart, {}, {}, {}};
+        values<T>(field).resize(static_cast<std::size_t>(p.n) * comps);
+        s.fields.push_back(std::move(field));
+      }
+      std::vector<T>& out = values<T>(s.fields.back());
+      for (int i = 0; i < p.n; ++i) out[static_cast<std::size_t>(p.id[i]) * comps + c] = a[i];
+    }
+  });
   s.tool_state = tools.save();
   return s;
 }
@@ -105,25 +104,25 @@ void load_snapshot(const Snapshot& s, const ParticleView<Real>& p, ToolState& to
                      (s.precision == Precision::kFloat ? "float" : "double") +
                      "; this simulation runs in " +
                      (std::is_same_v<Real, float> ? "float" : "double"));
-  const std::vector<Real>& pos = values<Real>(require<Real>(s, "position", 3, n));
-  const std::vector<Real>& vel = values<Real>(require<Real>(s, "velocity", 3, n));
-  const std::vector<std::uint32_t>& flags = require<Real>(s, "flags", 1, n).u32;
-  const std::vector<Real>* temp = nullptr;
-  if (p.temperature) temp = &values<Real>(require<Real>(s, "temperature", 1, n));
+  // Check every restart field before writing any.
+  for_each_field(p, [&](const FieldInfo& f, const auto* a) {
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(a)>>;
+    if constexpr (!std::is_same_v<T, std::int32_t>)
+      if (f.restart && a != nullptr) require<T>(s, f.dump, dump_components(f.dump), n);
+  });
   ToolState loaded;
   loaded.load(s.tool_state);
-  for (int i = 0; i < n; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    p.id[i] = i;
-    p.x[i] = pos[3 * k];
-    p.y[i] = pos[3 * k + 1];
-    p.z[i] = pos[3 * k + 2];
-    p.vx[i] = vel[3 * k];
-    p.vy[i] = vel[3 * k + 1];
-    p.vz[i] = vel[3 * k + 2];
-    p.flags[i] = flags[k];
-    if (temp) p.temperature[i] = (*temp)[k];
-  }
+  for (int i = 0; i < n; ++i) p.id[i] = i;
+  ComponentCursor component;
+  for_each_field(p, [&](const FieldInfo& f, auto* a) {
+    using T = std::remove_pointer_t<decltype(a)>;
+    if constexpr (!std::is_same_v<T, std::int32_t>) {
+      if (!f.restart || a == nullptr) return;
+      const int c = component(f.dump), comps = dump_components(f.dump);
+      const std::vector<T>& in = values<T>(*s.find(f.dump));
+      for (int i = 0; i < n; ++i) a[i] = in[static_cast<std::size_t>(i) * comps + c];
+    }
+  });
   tools = loaded;
 }
 

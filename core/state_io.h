@@ -11,7 +11,7 @@
 
 namespace gs {
 
-// Fields in id order (restart fields: position, velocity, temperature, flags), tool_state.
+// The dumped fields of the table (core/particle_fields.h) in id order, and tool_state.
 template <typename Real>
 Snapshot make_snapshot(const ParticleView<Real>& p, long long step, double time,
                        const ToolState& tools);

@@ -60,8 +60,8 @@ struct StepBuffers {
   int* cell_start = nullptr;  // [-] (grid.cells() + 1)
 };
 
-// Grid: cell of each particle, counting sort by (cell, id), reorder of the state fields; sets the
-// grid's cell_start.
+// Grid: cell of each particle, counting sort by (cell, id), reorder of the carried fields (the
+// field table, core/particle_fields.h); sets the grid's cell_start.
 template <typename Real, typename Exec>
 void sort_and_reorder(Exec& exec, StepBuffers<Real>& b) {
   const ParticleView<Real> src = b.particles, dst = b.spare;
@@ -69,18 +69,7 @@ void sort_and_reorder(Exec& exec, StepBuffers<Real>& b) {
   exec.sort_by_cell(
       "grid", src.n, g.cells(),
       [=] GS_HD(int i) { return cell_index(g, src.x[i], src.y[i], src.z[i]); }, src.id, b.cell,
-      b.cell_start, b.order,
-      [=] GS_HD(int k, int i) {
-        dst.x[k] = src.x[i];
-        dst.y[k] = src.y[i];
-        dst.z[k] = src.z[i];
-        dst.vx[k] = src.vx[i];
-        dst.vy[k] = src.vy[i];
-        dst.vz[k] = src.vz[i];
-        if (src.temperature) dst.temperature[k] = src.temperature[i];
-        dst.flags[k] = src.flags[i];
-        dst.id[k] = src.id[i];
-      });
+      b.cell_start, b.order, [=] GS_HD(int k, int i) { move_carried_fields(dst, src, k, i); });
   std::swap(b.particles, b.spare);
   b.neighbors.grid.cell_start = b.cell_start;
 }

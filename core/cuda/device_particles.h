@@ -1,9 +1,11 @@
-// Particle arrays in device memory, allocated with exactly the fields HostParticles allocates for
-// the same setup, and copies between a device view and a host view field by field.
+// Particle arrays in device memory, allocated from the field table (core/particle_fields.h) with
+// exactly the fields HostParticles allocates for the same setup (those marked `device`), and
+// copies between a device view and a host view field by field.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "core/cuda/device_buffer.h"
@@ -11,34 +13,12 @@
 
 namespace gs::cuda {
 
-// Calls fn(a_field, b_field) for every array of two views with the same fields.
-template <typename Real, typename Fn>
-void for_each_field(const ParticleView<Real>& a, const ParticleView<Real>& b, Fn fn) {
-  fn(a.x, b.x);
-  fn(a.y, b.y);
-  fn(a.z, b.z);
-  fn(a.vx, b.vx);
-  fn(a.vy, b.vy);
-  fn(a.vz, b.vz);
-  fn(a.density, b.density);
-  fn(a.pressure, b.pressure);
-  fn(a.viscosity, b.viscosity);
-  fn(a.temperature, b.temperature);
-  fn(a.temperature_next, b.temperature_next);
-  fn(a.color, b.color);
-  fn(a.ax, b.ax);
-  fn(a.ay, b.ay);
-  fn(a.az, b.az);
-  fn(a.flags, b.flags);
-  fn(a.id, b.id);
-}
-
 // Copies every field both views have (null in either: skipped), n elements each.
 template <typename Real>
 void copy_fields(const ParticleView<Real>& dst, const ParticleView<Real>& src, cudaMemcpyKind kind,
                  cudaStream_t stream) {
   const std::size_t n = static_cast<std::size_t>(src.n);
-  for_each_field(dst, src, [&](auto* to, auto* from) {
+  for_each_field(dst, src, [&](const FieldInfo&, auto* to, auto* from) {
     if (to != nullptr && from != nullptr)
       GS_CUDA_CHECK(cudaMemcpyAsync(to, from, n * sizeof(*from), kind, stream));
   });
@@ -47,60 +27,32 @@ void copy_fields(const ParticleView<Real>& dst, const ParticleView<Real>& src, c
 template <typename Real>
 class DeviceParticles {
  public:
-  DeviceParticles(int n, ParticleFields fields, bool heat) : n_(n) {
-    const std::size_t size = static_cast<std::size_t>(n);
-    HostParticles<Real> shape(1, fields, heat);  // one particle: just the field set
-    for (const auto& name : shape.allocated()) {
-      if (name == "flags")
-        flags_ = DeviceBuffer<std::uint32_t>(size);
-      else if (name == "id")
-        id_ = DeviceBuffer<std::int32_t>(size);
-      else
-        real_.emplace_back(name, DeviceBuffer<Real>(size));
-    }
+  DeviceParticles(int n, ParticleFields fields, bool heat) {
+    view_.n = n;
+    for_each_field(view_, [&](const FieldInfo& f, auto*& a) {
+      using T = std::remove_reference_t<decltype(*a)>;
+      if (!f.device || !field_present(f.need, fields, heat)) return;
+      buffers_.emplace_back(static_cast<std::size_t>(n) * sizeof(T));
+      a = reinterpret_cast<T*>(buffers_.back().data());
+    });
   }
 
   // Device memory for n particles with these fields.
   static std::size_t bytes(int n, ParticleFields fields, bool heat) {
-    const std::size_t reals = HostParticles<Real>(1, fields, heat).allocated().size() - 2;
-    return static_cast<std::size_t>(n) *
-           (reals * sizeof(Real) + sizeof(std::uint32_t) + sizeof(std::int32_t));
+    std::size_t total = 0;
+    ParticleView<Real> shape;
+    for_each_field(shape, [&](const FieldInfo& f, auto* a) {
+      if (f.device && field_present(f.need, fields, heat))
+        total += static_cast<std::size_t>(n) * sizeof(*a);
+    });
+    return total;
   }
 
-  ParticleView<Real> view() const {
-    ParticleView<Real> v;
-    v.n = n_;
-    v.x = find("x");
-    v.y = find("y");
-    v.z = find("z");
-    v.vx = find("vx");
-    v.vy = find("vy");
-    v.vz = find("vz");
-    v.density = find("density");
-    v.pressure = find("pressure");
-    v.viscosity = find("viscosity");
-    v.temperature = find("temperature");
-    v.temperature_next = find("temperature_next");
-    v.color = find("color");
-    v.ax = find("ax");
-    v.ay = find("ay");
-    v.az = find("az");
-    v.flags = flags_.data();
-    v.id = id_.data();
-    return v;
-  }
+  ParticleView<Real> view() const { return view_; }
 
  private:
-  Real* find(const char* name) const {
-    for (const auto& field : real_)
-      if (field.first == name) return field.second.data();
-    return nullptr;
-  }
-
-  int n_ = 0;
-  std::vector<std::pair<std::string, DeviceBuffer<Real>>> real_;  // named Real arrays, (n) each
-  DeviceBuffer<std::uint32_t> flags_;                             // [-] (n)
-  DeviceBuffer<std::int32_t> id_;                                 // [-] (n)
+  ParticleView<Real> view_;                           // pointers into buffers_
+  std::vector<DeviceBuffer<unsigned char>> buffers_;  // one per field on the device, (n) each
 };
 
 }  // namespace gs::cuda
