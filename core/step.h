@@ -8,7 +8,9 @@
 // slot k: cell_start (cells + 1 entries) is the exclusive prefix sum of the cell counts with
 // cell_start[cells] = n, and order[k] is the current slot of the particle that goes to slot k. One
 // call, so that a GPU can compute cells while counting them and move particles as it ranks them.
-// The executor times each call by its label.
+// The executor times each call by its label. It also offers a reduction, the result on the host:
+//   exec.parallel_reduce(const char* label, int n, T identity, map, combine)  // map(int i) -> T,
+//                    // combine(T, T) -> T associative, both GS_HD; deterministic on the CPU
 // Lambdas capture views and params by value (`[=] GS_HD`), never host objects, so the CUDA backend
 // runs the same bodies as device lambdas.
 // A host executor may also offer SIMD lanes (the CPU; kHasLanes in core/neighbor_lanes.h):

@@ -1,6 +1,7 @@
 // The CPU executor of the step recipe (core/step.h): OpenMP loops with a static schedule and a
-// serial counting sort, each call timed by its label. It offers SIMD lanes (core/step.h, top): the
-// neighbour passes then run on blocks of Lanes<Real>::width consecutive particles, one per lane.
+// serial counting sort, deterministic reductions, each call timed by its label. It offers SIMD
+// lanes (core/step.h, top): the neighbour passes then run on blocks of Lanes<Real>::width
+// consecutive particles, one per lane.
 #pragma once
 
 #include <immintrin.h>
@@ -146,6 +147,31 @@ class OpenMpExecutor {
 #pragma omp parallel for schedule(static) num_threads(threads_) if (n >= kParallelMin)
     for (int b = 0; b < blocks; ++b) block(b * width);
     record(label, t0);
+  }
+
+  // Chunk of parallel_reduce: a fixed index range, so the grouping of the sums never depends on the
+  // thread count.
+  static constexpr int kReduceChunk = 1024;
+
+  // combine over map(i) for i in [0, n), starting from identity; combine must be associative.
+  // Deterministic: each chunk of kReduceChunk indices is combined in index order, then the chunk
+  // partials in chunk order, so 1 and N threads give the same bits.
+  template <typename T, typename Map, typename Combine>
+  T parallel_reduce(const char* label, int n, T identity, const Map& map, const Combine& combine) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int chunks = n > 0 ? (n + kReduceChunk - 1) / kReduceChunk : 0;
+    std::vector<T> partial(static_cast<std::size_t>(chunks), identity);
+#pragma omp parallel for schedule(static) num_threads(threads_) if (chunks > 1)
+    for (int c = 0; c < chunks; ++c) {
+      const int end = c * kReduceChunk + kReduceChunk < n ? c * kReduceChunk + kReduceChunk : n;
+      T acc = identity;
+      for (int i = c * kReduceChunk; i < end; ++i) acc = combine(acc, map(i));
+      partial[static_cast<std::size_t>(c)] = acc;
+    }
+    T result = identity;
+    for (const T& part : partial) result = combine(result, part);
+    record(label, t0);
+    return result;
   }
 
   // Scratch of the lane passes: `count` Reals, 64-byte aligned, kept (and reused) between calls.

@@ -1,6 +1,20 @@
 #include "core/cuda/cuda_executor.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace gs::cuda {
+
+void CudaExecutor::require_direct(const char* what) const {
+  if (mode_ != LaunchMode::kDirect)
+    throw std::logic_error(std::string(what) +
+                           " hands a value to the host: it cannot run inside a CUDA graph capture");
+}
+
+void* CudaExecutor::reduce_scratch(std::size_t bytes) {
+  if (reduce_scratch_.size() < bytes) reduce_scratch_ = DeviceBuffer<unsigned char>(bytes);
+  return reduce_scratch_.data();
+}
 
 void CudaExecutor::start_capture(std::vector<CapturedKernel>* kernels) {
   kernels_ = kernels;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/cuda/cuda_check.h"
+#include "core/cuda/device_buffer.h"
 #include "core/cuda/pass_timer.h"
 #include "core/neighbor_groups.h"
 
@@ -30,6 +31,33 @@ __global__ void for_each_index(int n, Fn fn) {
   const int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x);
   if (i < n) fn(i);
 }
+
+// parallel_reduce's first pass: each block combines a grid-stride share of map(i), i in [0, n),
+// then its threads' values as a tree in shared memory, into partial[blockIdx.x].
+constexpr int kReduceBlock = 256;
+template <typename T, typename Map, typename Combine>
+__global__ void reduce_blocks(int n, T identity, Map map, Combine combine, T* partial) {
+  __shared__ alignas(T) unsigned char raw[kReduceBlock * sizeof(T)];
+  T* const s = reinterpret_cast<T*>(raw);
+  T acc = identity;
+  for (int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x); i < n;
+       i += static_cast<int>(gridDim.x * blockDim.x))
+    acc = combine(acc, map(i));
+  s[threadIdx.x] = acc;
+  __syncthreads();
+  for (unsigned w = kReduceBlock / 2; w > 0; w /= 2) {
+    if (threadIdx.x < w) s[threadIdx.x] = combine(s[threadIdx.x], s[threadIdx.x + w]);
+    __syncthreads();
+  }
+  if (threadIdx.x == 0) partial[blockIdx.x] = s[0];
+}
+
+// The second pass reads the first pass's partials.
+template <typename T>
+struct LoadPartial {
+  const T* partial;
+  __device__ T operator()(int i) const { return partial[i]; }
+};
 
 // The group of `lanes` consecutive threads (a power of two up to 32) that global thread t belongs
 // to. Blocks are whole warps, so a group never straddles one.
@@ -108,6 +136,31 @@ class CudaExecutor {
   void sort_by_cell(const char* label, int n, int cells, int* cell, const std::int32_t* id,
                     int* cell_start, int* order);
 
+  // combine over map(i) for i in [0, n) from identity (combine associative; map and combine GS_HD),
+  // the result on the host: a block tree, then one block over the block partials, then a copy that
+  // waits for the stream. The grouping differs from the CPU's, so sums agree within round-off.
+  // Only when launching directly: a graph cannot hand a value back to the host mid-step.
+  template <typename T, typename Map, typename Combine>
+  T parallel_reduce(const char* label, int n, T identity, Map map, Combine combine) {
+    require_direct("parallel_reduce");
+    if (n <= 0) return identity;
+    const bool timed = begin_timing(label);
+    const int blocks_needed = (n + kReduceBlock - 1) / kReduceBlock;
+    const int blocks = blocks_needed < kReduceBlocksMax ? blocks_needed : kReduceBlocksMax;
+    T* const partial = reinterpret_cast<T*>(reduce_scratch((blocks + 1) * sizeof(T)));
+    reduce_blocks<<<blocks, kReduceBlock, 0, stream_>>>(n, identity, map, combine, partial);
+    GS_CUDA_CHECK_LAUNCH("parallel_reduce block pass");
+    reduce_blocks<<<1, kReduceBlock, 0, stream_>>>(blocks, identity, LoadPartial<T>{partial},
+                                                   combine, partial + blocks);
+    GS_CUDA_CHECK_LAUNCH("parallel_reduce final pass");
+    if (timed) end_timing();
+    T result = identity;
+    GS_CUDA_CHECK(
+        cudaMemcpyAsync(&result, partial + blocks, sizeof(T), cudaMemcpyDeviceToHost, stream_));
+    GS_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    return result;
+  }
+
   // fn(i) for i in [0, n) as one kernel, untimed (parts of a timed pass use this).
   template <typename Fn>
   void launch(int n, Fn fn) {
@@ -148,6 +201,12 @@ class CudaExecutor {
     return true;
   }
   void end_timing() { timer_->end(stream_); }
+  // Throws std::logic_error naming `what` unless launching directly.
+  void require_direct(const char* what) const;
+  // Device scratch of at least `bytes`, kept between calls (parallel_reduce's partials).
+  void* reduce_scratch(std::size_t bytes);
+  // At most this many first-pass blocks: the final pass's single block then reads few partials.
+  static constexpr int kReduceBlocksMax = 1024;
   unsigned block_size(int n) const {
     // Small steps: narrower blocks spread the few threads over more SMs.
     return n < multiprocessors_ * 256 ? 64u : 256u;
@@ -165,8 +224,9 @@ class CudaExecutor {
   CellSort* cell_sort_ = nullptr;
   std::vector<CapturedKernel>* kernels_ = nullptr;
   cudaGraphExec_t exec_ = nullptr;
-  std::size_t next_ = 0;   // kUpdate: index of the next expected kernel
-  bool mismatch_ = false;  // kUpdate: the recipe left the captured sequence
+  std::size_t next_ = 0;                        // kUpdate: index of the next expected kernel
+  bool mismatch_ = false;                       // kUpdate: the recipe left the captured sequence
+  DeviceBuffer<unsigned char> reduce_scratch_;  // parallel_reduce's partials, grown on demand
 };
 
 }  // namespace gs::cuda

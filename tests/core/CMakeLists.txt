@@ -5,6 +5,7 @@ add_executable(glasssim_core_tests
   heat_conduction_oda_test.cpp
   kernels_muller2003_test.cpp
   neighbor_grid_test.cpp
+  openmp_executor_test.cpp
   pressure_wcsph_test.cpp
   simulation_cpu_test.cpp
   stability_limits_test.cpp

@@ -8,6 +8,7 @@ endif()
 add_executable(glasssim_cuda_tests
   cell_sort_test.cu
   cuda_graph_test.cu
+  parallel_reduce_test.cu
   cuda_device_test.cpp
   simulation_cuda_parity_test.cpp
   cuda_test_support.cpp

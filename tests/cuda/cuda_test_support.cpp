@@ -47,6 +47,28 @@ void cpu_sort_by_cell(int n, int cells, const int* cell, const std::int32_t* id,
 
 namespace {
 
+template <typename T, typename Combine>
+T cpu_reduce(const std::vector<T>& x, T identity, Combine combine) {
+  cpu::OpenMpExecutor exec(2);
+  const T* v = x.data();
+  return exec.parallel_reduce(
+      "reduce", static_cast<int>(x.size()), identity, [=](int i) { return v[i]; }, combine);
+}
+
+}  // namespace
+
+double cpu_sum(const std::vector<double>& x) {
+  return cpu_reduce(x, 0.0, [](double a, double b) { return a + b; });
+}
+float cpu_sum(const std::vector<float>& x) {
+  return cpu_reduce(x, 0.0f, [](float a, float b) { return a + b; });
+}
+float cpu_max(const std::vector<float>& x) {
+  return cpu_reduce(x, -1e30f, [](float a, float b) { return a > b ? a : b; });
+}
+
+namespace {
+
 // Values of a field as double, whichever precision it holds.
 std::vector<double> as_double(const SnapshotField& f) {
   if (!f.f32.empty()) return {f.f32.begin(), f.f32.end()};

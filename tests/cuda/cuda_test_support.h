@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/cuda/cuda_backend.h"
 #include "core/simulation.h"
@@ -32,6 +33,12 @@ void advance(Simulation& sim, const Scene& scene, long long steps);
 // The CPU backend's sort_by_cell (core/cpu/openmp_executor.h), the reference order for the GPU's.
 void cpu_sort_by_cell(int n, int cells, const int* cell, const std::int32_t* id, int* cell_start,
                       int* order);
+
+// The CPU backend's parallel_reduce (core/cpu/openmp_executor.h, 2 threads), the reference for the
+// GPU's: the sum and the largest value of x.
+double cpu_sum(const std::vector<double>& x);
+float cpu_sum(const std::vector<float>& x);
+float cpu_max(const std::vector<float>& x);
 
 // How far snapshot b is from snapshot a (same setup, same precision).
 struct Deviation {
