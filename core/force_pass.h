@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/executor.h"
 #include "core/gravity.h"
 #include "core/neighbor_grid.h"
 #include "core/neighbor_groups.h"
@@ -134,6 +135,7 @@ template <typename Real, typename L, int W = L::width>
 void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, const Real* records,
                  const StepParams<Real>& sp, const LaneBlock<W>& b) {
   using V = typename L::value;
+  check_records(p, records, b);
   const bool visc = sp.viscosity != 0;
   bool surface = false;
   for (int l = 0; l < W; ++l)
@@ -180,10 +182,11 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
   }
 }
 
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                 const StepParams<Real>& sp) {
   if constexpr (kHasLanes<Real, Exec>) {
+    static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
     using L = typename Exec::template Lanes<Real>;
     const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
     exec.parallel_for_blocks("forces", p.n, L::width, [=](int i0) {

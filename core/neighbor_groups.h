@@ -3,7 +3,7 @@
 // ~30 neighbours alone; with G lanes per particle, lane r takes list entries r, r + G, r + 2G, ...
 // and the group adds up the lanes' partial sums. Only the order of the additions changes: a group
 // of one lane (what every executor without groups gets) runs the scalar loop exactly.
-// An executor may offer exec.parallel_for_groups(label, n, fn) (and say so, kLaneGroups = true):
+// An executor may offer exec.parallel_for_groups(label, n, fn) (GroupExecutor, core/executor.h):
 // fn(i, LaneGroup) for every particle i, the executor choosing the group size; all lanes of a group
 // run the same loops.
 #pragma once
@@ -51,21 +51,6 @@ struct LaneGroup {
 #endif
   }
 };
-
-// Whether the executor offers parallel_for_groups (it says so with kLaneGroups = true).
-template <typename Exec>
-inline constexpr bool kHasGroups = requires {
-  requires Exec::kLaneGroups;
-};
-
-// fn(i, group) for i in [0, n): the executor's groups, or one lane per particle.
-template <typename Exec, typename Fn>
-void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
-  if constexpr (kHasGroups<Exec>)
-    exec.parallel_for_groups(label, n, fn);
-  else
-    exec.parallel_for(label, n, [=](int i) { fn(i, LaneGroup{}); });
-}
 
 // Stores the neighbours of slot i (itself included) in for_each_neighbor order, and their count.
 // A group tests `size` consecutive candidates per round, one per lane, and stores the kept ones in

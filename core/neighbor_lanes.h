@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <utility>
 
@@ -14,14 +16,6 @@
 #include "core/particle_state.h"
 
 namespace gs {
-
-// Whether the executor offers SIMD lanes (Exec::Lanes<Real>: `value` and `mask` vector types,
-// `width`, and bits / store8 / load_records; exec.lane_scratch): the neighbour passes then run
-// their lane forms.
-template <typename Real, typename Exec>
-inline constexpr bool kHasLanes = requires {
-  typename Exec::template Lanes<Real>;
-};
 
 // The lanes of V from a[j[0]], a[j[1]], ...: one brace list, which the compiler builds in
 // registers (lane-by-lane stores through memory would stall on store forwarding).
@@ -211,8 +205,12 @@ template <typename Real, typename V, typename M, int W, typename Fn>
 // What the colour and force passes read of every neighbour, copied by the density pass of the same
 // step into one record of kRecordFields per particle (records[kRecordFields * i + field], in the
 // executor's lane_scratch): the lane vectors of all of them are then one transposition of W
-// records (Lanes::load_records) instead of W scalar loads per field. Nothing in between changes
-// them (the colour pass writes colour, temperature, viscosity and flags).
+// records (Lanes::load_records) instead of W scalar loads per field. The records are a copy, so
+// they hold only while no pass in between writes a recorded field (today the colour pass writes
+// colour, temperature, viscosity and flags): a pass that changes positions, densities, pressures
+// or velocities there (a viscosity solve) must rewrite the records (write_record) of the particles
+// it changes. The force pass checks it (check_records), so a stale record stops the run instead of
+// making the lanes (CPU) and the scalar loops (GPU) disagree.
 namespace record {
 enum : int { kX, kY, kZ, kDensity, kPressure, kVx, kVy, kVz };
 }
@@ -229,6 +227,37 @@ template <typename Real>
   r[record::kVx] = p.vx[i];
   r[record::kVy] = p.vy[i];
   r[record::kVz] = p.vz[i];
+}
+
+// Whether the record of particle i still holds its fields, bit for bit (a NaN equals itself).
+template <typename Real>
+[[gnu::always_inline]] inline bool record_current(const ParticleView<Real>& p, const Real* records,
+                                                  int i) {
+  Real now[kRecordFields];
+  now[record::kX] = p.x[i];
+  now[record::kY] = p.y[i];
+  now[record::kZ] = p.z[i];
+  now[record::kDensity] = p.density[i];
+  now[record::kPressure] = p.pressure[i];
+  now[record::kVx] = p.vx[i];
+  now[record::kVy] = p.vy[i];
+  now[record::kVz] = p.vz[i];
+  return std::memcmp(now, records + static_cast<long long>(i) * kRecordFields, sizeof now) == 0;
+}
+
+// Stops the run when a record of block b's particles is stale (see above). Every particle is in
+// one block, so checking each block's own particles checks every record a neighbour reads.
+template <typename Real, int W>
+inline void check_records(const ParticleView<Real>& p, const Real* records, const LaneBlock<W>& b) {
+  for (int l = 0; l < b.lanes; ++l)
+    if (!record_current(p, records, b.slot[l])) {
+      std::fprintf(stderr,
+                   "glasssim: internal error: the lane record of slot %d no longer holds its "
+                   "particle: a pass after the density pass changed a recorded field without "
+                   "write_record (core/neighbor_lanes.h)\n",
+                   b.slot[l]);
+      std::abort();
+    }
 }
 
 // for_each_neighbor_lanes with the neighbours' records (L: the executor's Lanes<Real>): calls

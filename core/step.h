@@ -1,29 +1,11 @@
 // The step recipe (SPEC.md "Per-step order" 2.8), written once for every backend. A backend
-// supplies an executor `exec` with
-//   exec.parallel_for(const char* label, int n, fn)  // fn(int i) for i in [0, n), GS_HD
-//   exec.sort_by_cell(const char* label, int n, int cells, cell_of, const std::int32_t* id,
-//                     int* cell, int* cell_start, int* order, move)
-// where sort_by_cell takes the cell of slot i from cell_of(i) (GS_HD; the executor keeps it in
-// cell[i]), orders the particles by (cell, id) and calls move(k, order[k]) (GS_HD) for every sorted
-// slot k: cell_start (cells + 1 entries) is the exclusive prefix sum of the cell counts with
-// cell_start[cells] = n, and order[k] is the current slot of the particle that goes to slot k. One
-// call, so that a GPU can compute cells while counting them and move particles as it ranks them.
-// The executor times each call by its label. It also offers a reduction, the result on the host:
-//   exec.parallel_reduce(const char* label, int n, T identity, map, combine)  // map(int i) -> T,
-//                    // combine(T, T) -> T associative, both GS_HD; deterministic on the CPU
-// Lambdas capture views and params by value (`[=] GS_HD`), never host objects, so the CUDA backend
-// runs the same bodies as device lambdas.
-// A host executor may also offer SIMD lanes (the CPU; kHasLanes in core/neighbor_lanes.h):
-//   Exec::Lanes<Real>  // value / mask vector types of `width` lanes, bits(mask), store8,
-//                      // load_records
-//   exec.parallel_for_blocks(const char* label, int n, int width, block)  // block(i0), host only
-//   exec.lane_scratch<Real>(count)  // the same aligned buffer for the same count, host only
-// and the neighbour passes then run their lane forms (one particle per lane, each lane summing its
-// own neighbours in list order): the same pair functions, the same results bit for bit.
-// An executor may instead offer lane groups (the GPU; kHasGroups in core/neighbor_groups.h):
-//   exec.parallel_for_groups(const char* label, int n, fn)  // fn(int i, LaneGroup g), GS_HD
-// and the neighbour passes then split each particle's neighbour loop over the group's lanes and add
-// up their sums; without either, they run the scalar loops (a group of one lane).
+// supplies an executor `exec` satisfying Executor (core/executor.h: parallel_for, sort_by_cell,
+// parallel_reduce). An executor that also offers SIMD lanes (LaneExecutor, the CPU) runs the
+// neighbour passes in their lane forms (one particle per lane, each lane summing its own
+// neighbours in list order): the same pair functions, the same results bit for bit. One that
+// offers lane groups instead (GroupExecutor, the GPU) splits each particle's neighbour loop over
+// the group's lanes and adds up their sums; without either, the passes run the scalar loops (a
+// group of one lane).
 #pragma once
 
 #include <cstddef>
@@ -34,6 +16,7 @@
 #include "core/burner_heating.h"
 #include "core/density_sph.h"
 #include "core/domain_box.h"
+#include "core/executor.h"
 #include "core/force_pass.h"
 #include "core/glass_viscosity_vft.h"
 #include "core/heat_conduction_oda.h"
@@ -64,7 +47,7 @@ struct StepBuffers {
 
 // Grid: cell of each particle, counting sort by (cell, id), reorder of the carried fields (the
 // field table, core/particle_fields.h); sets the grid's cell_start.
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 void sort_and_reorder(Exec& exec, StepBuffers<Real>& b) {
   const ParticleView<Real> src = b.particles, dst = b.spare;
   const GridView<Real> g = b.neighbors.grid;
@@ -77,7 +60,7 @@ void sort_and_reorder(Exec& exec, StepBuffers<Real>& b) {
 }
 
 // Grid and neighbour lists.
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
   sort_and_reorder(exec, b);
   const ParticleView<Real> p = b.particles;
@@ -108,10 +91,11 @@ GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<R
 // density reads positions only, and the list it walks was just written. With lanes (the CPU): the
 // lists of a block, then its densities one particle per lane, then the records of its particles
 // (write_record) for the colour and force passes.
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
   if constexpr (kHasLanes<Real, Exec>) {
+    static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
     using L = typename Exec::template Lanes<Real>;
     using V = typename L::value;
     Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
@@ -176,7 +160,7 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
 // With lanes (the CPU) and both terms on, the same loop also does viscosity_tools for each
 // particle after its new temperature (it reads nothing of the neighbours): one loop and one
 // barrier fewer. Returns whether it did.
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
   if (!sp.surface_tension && !sp.heat) return false;
@@ -187,6 +171,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
   ParticleView<Real> after = p;  // the state once this pass is done
   if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
+    static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
     using L = typename Exec::template Lanes<Real>;
     using V = typename L::value;
     constexpr int W = L::width;
@@ -233,7 +218,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
 // tools -> forces -> integrate -> walls. Work is fused into one loop wherever no particle reads a
 // neighbour's result of that loop: each loop ends in a barrier, and on a loaded machine a barrier
 // waits for a descheduled thread.
-template <typename Real, typename Exec>
+template <typename Real, Executor Exec>
 void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   sort_and_reorder(exec, b);
   const NeighborView<Real> nb = b.neighbors;

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 
+#include "core/executor.h"
+
 namespace gs::cpu {
+
+static_assert(LaneExecutor<OpenMpExecutor, float> && LaneExecutor<OpenMpExecutor, double>,
+              "the CPU executor offers the contract of core/executor.h with SIMD lanes");
 
 void OpenMpExecutor::counting_sort(int n, int cells, const int* cell, const std::int32_t* id,
                                    int* cell_start, int* order) {

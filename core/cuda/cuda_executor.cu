@@ -3,7 +3,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/executor.h"
+
 namespace gs::cuda {
+
+static_assert(GroupExecutor<CudaExecutor>,
+              "the CUDA executor offers the contract of core/executor.h with lane groups");
 
 void CudaExecutor::require_direct(const char* what) const {
   if (mode_ != LaunchMode::kDirect)

@@ -29,7 +29,27 @@ struct ScalarExecutor {
   void sort_by_cell(const Args&... args) {
     inner.sort_by_cell(args...);
   }
+  template <typename T, typename Map, typename Combine>
+  T parallel_reduce(const char* label, int n, T identity, const Map& map, const Combine& combine) {
+    return inner.parallel_reduce(label, n, identity, map, combine);
+  }
 };
+static_assert(Executor<ScalarExecutor> && !LaneExecutor<ScalarExecutor, float> &&
+              !GroupExecutor<ScalarExecutor>);
+
+// Without parallel_reduce it is no executor: step() refuses it with "constraints not satisfied".
+struct NoReduce {
+  cpu::OpenMpExecutor inner{1};
+  template <typename Fn>
+  void parallel_for(const char* label, int n, const Fn& fn) {
+    inner.parallel_for(label, n, fn);
+  }
+  template <typename... Args>
+  void sort_by_cell(const Args&... args) {
+    inner.sort_by_cell(args...);
+  }
+};
+static_assert(!Executor<NoReduce>);
 
 constexpr int kCount = 1001;   // not a multiple of any lane width
 constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
@@ -92,6 +112,21 @@ void expect_lanes_equal_scalar(bool border) {
   double amax = 0;
   for (int i = 0; i < kCount; ++i) amax = std::max(amax, std::abs(double(a.ax[i])));
   EXPECT_GT(amax, 0.0);  // forces acted: equal zeros would prove nothing
+}
+
+// The force pass's lanes read velocities, positions, densities and pressures from the records the
+// density pass wrote; a pass in between that changed one without rewriting its record must stop
+// the run, not make the lanes disagree with the scalar loops.
+TEST(StepLanesDeathTest, AStaleRecordStopsTheRun) {
+  Scene sc = bench_scene(10);
+  test::TestCloud<float> cloud = hot_cloud<float>(sc.setup, false);
+  const ParticleView<float> p = cloud.view();
+  std::vector<float> records(static_cast<std::size_t>(kRecordFields) * kCount);
+  for (int i = 0; i < kCount; ++i) write_record(p, records.data(), i);
+  const LaneBlock<4> b = lane_block<4>(cloud.neighbors(), kCount, 8);
+  check_records(p, records.data(), b);  // current: returns
+  p.vy[10] += 1e-3f;
+  EXPECT_DEATH(check_records(p, records.data(), b), "lane record of slot 10 no longer holds");
 }
 
 TEST(StepLanes, FloatLanesEqualScalarLoops) {

@@ -1,0 +1,109 @@
+// The executor contract of the step recipe (core/step.h) as concepts, so that an executor missing
+// a member fails at the recipe with one error naming the requirement. A backend's executor
+// satisfies Executor; the CPU's also LaneExecutor (SIMD lanes, core/cpu/), the GPU's
+// GroupExecutor (warp lane groups, core/cuda/). Each executor's own source static_asserts its
+// concept, so a broken executor fails where it is defined.
+//
+//   exec.parallel_for(label, n, fn)            fn(int i) for i in [0, n), GS_HD
+//   exec.sort_by_cell(label, n, cells, cell_of, id, cell, cell_start, order, move)
+//       takes the cell of slot i from cell_of(i) (GS_HD; kept in cell[i]), orders the particles
+//       by (cell, id) and calls move(k, order[k]) (GS_HD) for every sorted slot k: cell_start
+//       (cells + 1 entries) is the exclusive prefix sum of the cell counts with cell_start[cells]
+//       = n, and order[k] is the current slot of the particle that goes to slot k. One call, so
+//       that a GPU can compute cells while counting them and move particles as it ranks them.
+//   T exec.parallel_reduce(label, n, identity, map, combine)
+//       combine over i in [0, n) of map(i) (GS_HD T(int)), combine GS_HD T(T, T) associative;
+//       the result on the host. CPU: the same bits for any thread count (chunks of 1024 indices
+//       combined in index order, then the chunk partials in chunk order); GPU: a block tree and a
+//       second pass (equal within rounding).
+// The executor times each call by its label. Lambdas capture views and params by value
+// (`[=] GS_HD`), never host objects, so the CUDA backend runs the same bodies as device lambdas.
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/gs_hd.h"
+#include "core/neighbor_groups.h"
+
+namespace gs {
+
+// Functors of the shapes the recipe passes, to state the contract with.
+namespace probe {
+struct Index {
+  GS_HD void operator()(int) const {}
+};
+struct CellOf {
+  GS_HD int operator()(int) const { return 0; }
+};
+struct Move {
+  GS_HD void operator()(int, int) const {}
+};
+struct Map {
+  GS_HD double operator()(int) const { return 0; }
+};
+struct Combine {
+  GS_HD double operator()(double a, double b) const { return a + b; }
+};
+struct Group {
+  GS_HD void operator()(int, LaneGroup) const {}
+};
+}  // namespace probe
+
+template <typename E>
+concept Executor = requires(E& e, const std::int32_t* id, int* cell, int* cell_start, int* order) {
+  e.parallel_for("label", 1, probe::Index{});
+  e.sort_by_cell("label", 1, 1, probe::CellOf{}, id, cell, cell_start, order, probe::Move{});
+  { e.parallel_reduce("label", 1, 0.0, probe::Map{}, probe::Combine{}) } -> std::same_as<double>;
+};
+
+// SIMD lanes (the CPU, core/cpu/openmp_executor.h): Lanes<Real> holds `value` and `mask` vector
+// types of `width` lanes and bits / store8 / load_records; blocks of `width` consecutive particles
+// run one per lane (core/cpu/neighbor_lanes.h).
+//   exec.parallel_for_blocks(label, n, width, block)  block(i0), host only
+//   exec.lane_scratch<Real>(count)  the same 64-byte aligned buffer for the same count, host only
+template <typename E, typename Real>
+concept LaneExecutor = Executor<E> &&
+    requires(E& e, typename E::template Lanes<Real>::mask m, int* out, const std::uint8_t* offset,
+             const Real* records, const int* j, typename E::template Lanes<Real>::value* values) {
+  typename E::template Lanes<Real>::value;
+  { E::template Lanes<Real>::width } -> std::convertible_to<int>;
+  { E::template Lanes<Real>::bits(m) } -> std::convertible_to<int>;
+  E::template Lanes<Real>::store8(out, 0, offset);
+  E::template Lanes<Real>::load_records(records, j, values);
+  e.parallel_for_blocks("label", 1, 1, probe::Index{});
+  { e.template lane_scratch<Real>(std::size_t{1}) } -> std::same_as<Real*>;
+};
+
+// Warp lane groups (the GPU, core/cuda/cuda_executor.h): kLaneGroups = true and
+//   exec.parallel_for_groups(label, n, fn)  fn(int i, LaneGroup g) for i in [0, n), GS_HD
+template <typename E>
+concept GroupExecutor = Executor<E> && E::kLaneGroups && requires(E& e) {
+  e.parallel_for_groups("label", 1, probe::Group{});
+};
+
+// Whether an executor says it offers lanes or groups; one that says so must satisfy the concept
+// (the passes static_assert it, so a half-made one fails there, not by falling back silently).
+template <typename Real, typename Exec>
+inline constexpr bool kHasLanes = requires {
+  typename Exec::template Lanes<Real>;
+};
+template <typename Exec>
+inline constexpr bool kHasGroups = requires {
+  requires Exec::kLaneGroups;
+};
+
+// fn(i, group) for i in [0, n): the executor's groups, or one lane per particle.
+template <Executor Exec, typename Fn>
+void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
+  if constexpr (kHasGroups<Exec>) {
+    static_assert(GroupExecutor<Exec>,
+                  "an executor with kLaneGroups must offer parallel_for_groups");
+    exec.parallel_for_groups(label, n, fn);
+  } else {
+    exec.parallel_for(label, n, [=](int i) { fn(i, LaneGroup{}); });
+  }
+}
+
+}  // namespace gs
