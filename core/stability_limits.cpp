@@ -64,10 +64,8 @@ void check_heat(const SimulationSetup& setup, double rho0) {
   if (p.conduction * weight > 1)
     fail("conduction", p.conduction * weight,
          si ? "material.conductivity / (density heat_capacity)" : "physics.heat.thesis.lambda");
-  if (p.air_cooling + p.burner_heating > 1)
-    fail("air cooling + burner", p.air_cooling + p.burner_heating,
-         si ? "physics.heat.air_heat_transfer, burner_heat_transfer"
-            : "physics.heat.thesis.alpha, alpha_b");
+  const SurfaceHeatTerms::Fraction surface = SurfaceHeatTerms::per_step_fraction(setup);
+  if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
 }
 
 }  // namespace
@@ -109,6 +107,8 @@ std::string likely_instability_cause(const SimulationSetup& setup, double rho0, 
 
 namespace gs {
 
-void check_setup(const SimulationSetup& setup) { check_setup(setup, rest_density(setup)); }
+void check_setup(const SimulationSetup& setup) {
+  check_setup(setup, rest_density(setup));
+}
 
 }  // namespace gs

@@ -12,8 +12,6 @@
 #include <cstdint>
 #include <utility>
 
-#include "core/air_cooling.h"
-#include "core/burner_heating.h"
 #include "core/density_sph.h"
 #include "core/domain_box.h"
 #include "core/executor.h"
@@ -27,6 +25,7 @@
 #include "core/particle_state.h"
 #include "core/pressure_wcsph.h"
 #include "core/step_params.h"
+#include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/tweezers_constriction.h"
@@ -131,7 +130,7 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
   if (!sp.heat) return;
   Real dt = sp.conduction * tsum;
   if (p.flags[i] & flag::kSurface)
-    dt += air_cooling(sp, t) + burner_heating(sp, p.x[i], p.y[i], p.z[i], t);
+    dt += SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
   p.temperature_next[i] = t + dt;
 }
 

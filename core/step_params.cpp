@@ -60,16 +60,11 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.heat = ph.heat ? 1 : 0;
   if (ph.heat_model == HeatModel::kSi) {
     const double diffusivity = mat.conductivity / (mat.density * mat.heat_capacity);
-    const double newton = s * s / (mass * mat.heat_capacity) * dt;  // [1/(W/(m^2 K))] per step
     p.conduction = r(diffusivity * 22.0 / (h * h) * (mass / rho0) * dt);
-    p.air_cooling = r(ph.air_heat_transfer * newton);
-    p.burner_heating = r(ph.burner_heat_transfer * newton);
   } else {
     p.conduction = r(ph.thesis_lambda * s * s * s);
-    p.air_cooling = r(ph.thesis_alpha);
-    p.burner_heating = r(ph.thesis_alpha_b);
   }
-  p.air_temperature = r(ph.air_temperature);
+  p.surface_heat = SurfaceHeatTerms::make<Real>(setup);
   p.surface_density = r(ph.surface_density_ratio * rho0);
 
   p.surface_tension = ph.surface_tension ? 1 : 0;

@@ -7,6 +7,7 @@
 #include "core/kernels_muller2003.h"
 #include "core/particle_state.h"
 #include "core/simulation.h"
+#include "core/surface_heat_terms.h"
 #include "core/tool_command.h"
 
 namespace gs {
@@ -52,12 +53,10 @@ struct StepParams {
   Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
   Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
 
-  int heat = 0;              // conduction, air cooling, burner on
+  int heat = 0;              // conduction and the surface heat terms on
   Real conduction = 0;       // [m^3] per-step factor of sum_j (T_j - T_i) W_poly6 (2.18)
-  Real air_cooling = 0;      // [-] per-step fraction of (T_r - T_s) (2.19)
-  Real burner_heating = 0;   // [-] per-step fraction of (T_b - T_s) at the flame centre (2.20)
-  Real air_temperature = 0;  // [degC] T_r
   Real surface_density = 0;  // [kg/m^3] surface_density_ratio * rho0
+  SurfaceHeatTerms::Params<Real> surface_heat;  // air cooling, burner, ... (surface_heat_terms.h)
 
   int surface_tension = 0;  // Morris 2000 on
   Real sigma = 0;           // [N/m]
