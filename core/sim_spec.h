@@ -45,6 +45,7 @@ struct MaterialSpec {
   double conductivity = 1.2;          // [W/(m K)]
   double heat_capacity = 1200.0;      // [J/(kg K)]
   double surface_tension = 0.3;       // [N/m]
+  double emissivity = 0.0;            // [-] radiative heat loss of the surface; 0 = off
 };
 
 // The thesis gives heat increments per step (no dt); kSi turns its terms into rates with SI

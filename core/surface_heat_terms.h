@@ -15,6 +15,7 @@
 #include "core/air_cooling.h"
 #include "core/burner_heating.h"
 #include "core/gs_hd.h"
+#include "core/radiation_stefan_boltzmann.h"
 #include "core/simulation.h"
 
 namespace gs {
@@ -78,6 +79,7 @@ struct SurfaceHeatList {
 using SurfaceHeatTerms = SurfaceHeatList<
     AirCooling
   , BurnerHeating
+  , RadiationStefanBoltzmann
 >;
 // clang-format on
 

@@ -101,6 +101,10 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("material.surface_tension", "N/m", between(0, 10),
                         "surface tension sigma (2.25)",
                         [](S& s) { return &s.material.surface_tension; }));
+  t.push_back(
+      number<S>("material.emissivity", "-", between(0, 1),
+                "radiative heat loss eps sigma_SB (T^4 - T_r^4) of surface particles; 0 = off",
+                [](S& s) { return &s.material.emissivity; }));
 
   t.push_back(
       flag<S>("physics.gravity.enabled", "apply gravity", [](S& s) { return &s.physics.gravity; }));

@@ -8,6 +8,7 @@ add_executable(glasssim_core_tests
   openmp_executor_test.cpp
   particle_fields_test.cpp
   pressure_wcsph_test.cpp
+  radiation_stefan_boltzmann_test.cpp
   simulation_cpu_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp

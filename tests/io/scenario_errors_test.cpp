@@ -190,7 +190,7 @@ TEST(ScenarioErrors, MultiErrorFixtureNamesEveryProblem) {
     EXPECT_EQ(lines[0], path +
                             ":3:3: unknown key 'material.densty' (did you mean 'density'?) "
                             "(allowed: preset, density, vft, conductivity, heat_capacity, "
-                            "surface_tension)");
+                            "surface_tension, emissivity)");
     EXPECT_EQ(lines[1], path +
                             ":5:9: material.vft.t0: 5000 is out of range "
                             "(allowed: -273.15..2000)");
