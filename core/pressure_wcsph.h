@@ -13,7 +13,7 @@ namespace gs {
 // (2.15) p = k_p (rho - rho0), k_p = c^2.
 template <typename Real>
 GS_HD GS_INLINE Real pressure_wcsph(const StepParams<Real>& sp, Real rho) {
-  return sp.kp * (rho - sp.rho0);
+  return sp.stiffness * (rho - sp.rho0);
 }
 
 // Pair factor s of (2.14) for a neighbour with pressure pj and density rhoj at distance r of a

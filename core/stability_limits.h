@@ -5,8 +5,8 @@
 // - body forces (gravity, attraction): dt <= 0.25 sqrt(h / |a|)
 // - surface tension (capillary waves, Brackbill et al. 1992): dt <= 0.25 sqrt(rho0 h^3 / (2 pi
 // sigma))
-// - heat: per-step factors of conduction (times sum_j W), air and burner below 1/2 (explicit
-// decay).
+// - heat: the per-step factor of conduction (times sum_j W), and the surface heat terms' per-step
+// fractions together, at most 1 (explicit decay).
 #pragma once
 
 #include <string>

@@ -72,7 +72,7 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
 template <typename Real>
 GS_HD GS_INLINE void viscosity_tools(const ParticleView<Real>& p, const StepParams<Real>& sp,
                                      int i) {
-  if (sp.viscosity) glass_viscosity_vft(p, sp, i);
+  if (sp.vft_viscosity) glass_viscosity_vft(p, sp, i);
   if (sp.tweezers) tweezers_grip(p, sp, i);
 }
 
@@ -153,11 +153,11 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
   if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum);
 }
 
-// (2.21) colour field and (2.18-2.20) next temperature from conduction, air cooling and the burner,
+// (2.21) colour field and (2.18-2.20) next temperature from conduction and the surface heat terms,
 // in one loop over the neighbours sharing W_poly6; then the next temperature becomes current.
-// Each keeps its own sum, so the results equal color_field and heat_conduction_oda bit for bit.
-// With lanes (the CPU) and both terms on, the same loop also does viscosity_tools for each
-// particle after its new temperature (it reads nothing of the neighbours): one loop and one
+// Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
+// for bit. With both terms on, the same loop also does viscosity_tools for each particle after its
+// new temperature (it reads nothing of the neighbours), on every executor: one loop and one
 // barrier fewer. Returns whether it did.
 template <typename Real, Executor Exec>
 bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
@@ -166,7 +166,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
   const ParticleView<Real> p = state;
   const bool color = sp.surface_tension, heat = sp.heat;
   const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
-  const bool tools = color && heat && (sp.viscosity || sp.tweezers);
+  const bool tools = color && heat && (sp.vft_viscosity || sp.tweezers);
   ParticleView<Real> after = p;  // the state once this pass is done
   if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
@@ -224,7 +224,7 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   neighbors_density_pass(exec, b.particles, nb, sp);
   const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp);
   const ParticleView<Real> p = b.particles;
-  if (!tools_done && (sp.viscosity || sp.tweezers))
+  if (!tools_done && (sp.vft_viscosity || sp.tweezers))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { viscosity_tools(p, sp, i); });
   force_pass(exec, p, nb, sp);
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {

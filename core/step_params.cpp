@@ -31,7 +31,7 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.dt = r(dt);
   p.mass = r(mass);
   p.rho0 = r(rho0);
-  p.kp = r(ph.speed_of_sound * ph.speed_of_sound);
+  p.stiffness = r(ph.speed_of_sound * ph.speed_of_sound);
   if (ph.gravity) {
     p.gx = r(ph.gravity_vector.x);
     p.gy = r(ph.gravity_vector.y);
@@ -45,7 +45,7 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.hi_z = r(ph.domain_max.z);
   p.restitution = r(ph.wall_restitution);
 
-  p.viscosity = ph.viscosity ? 1 : 0;
+  p.vft_viscosity = ph.viscosity ? 1 : 0;
   p.vft_a = r(mat.vft_a);
   p.vft_b = r(mat.vft_b);
   p.vft_t0 = r(mat.vft_t0);
@@ -121,8 +121,7 @@ void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolComma
     TweezersParams<Real>& tp = params.tool[t];
     tp = TweezersParams<Real>{};
     if (!present) {
-      // A tweezers that disappeared while gripping lets go.
-      tp.released = s.gripping ? 1 : 0;
+      // A tweezers that disappeared while gripping lets go (its grip stays open: active = 0).
       if (s.gripping) params.tweezers_count = t + 1;
       s = ToolState::Pull{};
       continue;
@@ -130,7 +129,6 @@ void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolComma
     params.tweezers_count = t + 1;
     const TweezersCommand& c = tools.tweezers[t];
     tp.started = c.grip && !s.gripping ? 1 : 0;
-    tp.released = !c.grip && s.gripping ? 1 : 0;
     tp.active = c.grip ? 1 : 0;
     if (tp.started) s.start = c.position;
     const Vec3d v = s.seen ? (c.position - s.previous) * (1.0 / dt) : Vec3d{};

@@ -23,7 +23,6 @@ struct TweezersParams {
   Real radius = 0;              // [m] grip radius M_r
   int active = 0;               // 1 while the grip is closed
   int started = 0;              // 1 on the step the grip closes: select the gripped particles
-  int released = 0;             // 1 on the step the grip opens: let go of every particle
 };
 
 template <typename Real>
@@ -40,13 +39,13 @@ struct StepParams {
   Real dt = 0;                  // [s]
   Real mass = 0;                // [kg] per particle, density * spacing^3
   Real rho0 = 0;                // [kg/m^3] rest density of the initial lattice interior (2.15)
-  Real kp = 0;                  // [m^2/s^2] stiffness c^2 (2.15)
+  Real stiffness = 0;           // [m^2/s^2] WCSPH k_p = c^2 (2.15)
   Real gx = 0, gy = 0, gz = 0;  // [m/s^2] gravity; zero when off
   Real lo_x = 0, lo_y = 0, lo_z = 0;  // [m] domain box
   Real hi_x = 0, hi_y = 0, hi_z = 0;  // [m]
   Real restitution = 0;               // [-] normal velocity kept on wall contact
 
-  int viscosity = 0;            // VFT viscosity and viscous force on
+  int vft_viscosity = 0;        // VFT viscosity and viscous force on (p.viscosity: the field)
   Real vft_a = 0;               // [log10(Pa s)]
   Real vft_b = 0;               // [degC]
   Real vft_t0 = 0;              // [degC]
@@ -62,7 +61,7 @@ struct StepParams {
   Real sigma = 0;           // [N/m]
 
   int tweezers = 0;           // constriction-corrected tweezers on
-  Real attraction = 0;        // [m/s^2] k_p of (2.39)
+  Real attraction = 0;        // [m/s^2] the attraction acceleration (k_p of 2.39)
   Real grip_temperature = 0;  // [degC]
 
   int tweezers_count = 0;

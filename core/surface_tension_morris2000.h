@@ -21,17 +21,6 @@ GS_HD GS_INLINE V color_field_pair(V w, V rhoj) {
   return w / rhoj;
 }
 
-// (2.21) C_i = sum_j m / rho_j W_poly6(r_ij).
-template <typename Real>
-GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
-                                 const StepParams<Real>& sp, int i) {
-  Real sum = 0;
-  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += color_field_pair(poly6(sp.kernel, r2), p.density[j]);
-  });
-  return sp.mass * sum;
-}
-
 // Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m. V: Real, or a CPU
 // lane vector (one particle per lane).
 template <typename V>
@@ -65,20 +54,6 @@ GS_HD GS_INLINE Vec3<Real> surface_tension_from_sums(const ColorSums<Real>& s,
   // Below 1e-3 / h the normal is rounding noise, not an interface.
   if (!(len * sp.kernel.h > Real(1e-3))) return {};
   return n * (-sp.sigma * lap / (len * rho_i));
-}
-
-// (2.22-2.25) on surface particles: n = grad C, k = -lap C / |n|, f = sigma k n; returns f / rho_i.
-template <typename Real>
-GS_HD GS_INLINE Vec3<Real> surface_tension_acceleration(const NeighborView<Real>& nb,
-                                                        const ParticleView<Real>& p,
-                                                        const StepParams<Real>& sp, int i) {
-  if (!is_surface_particle(sp, p.density[i])) return {};
-  const Real ci = p.color[i];
-  ColorSums<Real> s;
-  for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    color_sums_add(s, sp, true, ci, p.color[j], p.density[j], dx, dy, dz, r2);
-  });
-  return surface_tension_from_sums(s, sp, p.density[i]);
 }
 
 }  // namespace gs

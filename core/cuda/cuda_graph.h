@@ -36,7 +36,6 @@ class GraphStep {
     GS_CUDA_CHECK(cudaGraphLaunch(graph_exec_, exec.stream()));
   }
 
-  int kernel_count() const { return static_cast<int>(kernels_.size()); }
   int recaptures() const { return captures_; }  // captures after the first: launch sequence changed
 
   void reset() {

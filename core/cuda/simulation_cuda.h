@@ -24,7 +24,7 @@
 
 namespace gs::cuda {
 
-// Neighbour list entries per particle: room for the ~33 lattice neighbours within h = 2 spacings
+// Neighbour list entries per particle: room for the 27 lattice neighbours within h = 2 spacings
 // and compression; past it a particle falls back to the grid scan (same neighbours, same order).
 inline constexpr int kNeighborCapacity = 64;
 
@@ -45,7 +45,6 @@ class CudaSimulation final : public Simulation {
   // Device memory the setup needs, state, grid and sort scratch together.
   static std::size_t device_bytes(const SimulationSetup& setup);
   // Kernels in one captured step (0 before the first step or without graphs).
-  int graph_kernels() const { return graph_.kernel_count(); }
 
  private:
   // The state, in id order, into host_ (waits for the GPU); throws RunError on NaN/Inf.
