@@ -12,6 +12,7 @@ add_executable(glasssim_core_tests
   simulation_cpu_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
+  terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp
