@@ -74,10 +74,32 @@ target_compile_options(glasssim_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra>
   $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>)
 
+# Each library exports only its own headers: its include root (in the build tree) holds one link,
+# named after the library's source folder, to that folder. A target sees the headers of the
+# libraries it links and no others, so a render/ source that includes "io/..." does not compile.
+# The layering itself (which folder may include which, core/cuda and render/cuda included) is
+# checked by tools/check-layers.cmake (tests Layers.*, docs/architecture.md).
+function(glasssim_export_headers target folder)
+  set(root ${PROJECT_BINARY_DIR}/include/${target})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  # Relative, so that the source and build trees can move together.
+  file(RELATIVE_PATH target_folder ${parent} ${PROJECT_SOURCE_DIR}/${folder})
+  file(CREATE_LINK ${target_folder} ${root}/${folder} SYMBOLIC)
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    target_include_directories(${target} INTERFACE ${root})
+  else()
+    target_include_directories(${target} PUBLIC ${root})
+  endif()
+endfunction()
+
 enable_testing()
 include(GoogleTest)
 
+# Dependency direction: app -> {backends, render, io} -> core.
 add_subdirectory(core)
+add_subdirectory(backends)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(app)

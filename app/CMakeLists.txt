@@ -1,7 +1,3 @@
-set(GLASSSIM_CUDA_BOOL false)
-if(GLASSSIM_HAVE_CUDA)
-  set(GLASSSIM_CUDA_BOOL true)
-endif()
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h @ONLY)
 
 # The app's pieces as a library, so tests drive the same run loop the executable does.
@@ -15,16 +11,12 @@ add_library(glasssim_app STATIC
   driven_command.cpp
   frame_writer.cpp
   progress.cpp
-  render_frame.cpp
-  resume_check.cpp
   run_loop.cpp
 )
+glasssim_export_headers(glasssim_app app)
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(glasssim_app PUBLIC glasssim_core glasssim_io glasssim_render glasssim_falcon CLI11::CLI11
-  Threads::Threads PRIVATE glasssim_warnings)
-if(GLASSSIM_HAVE_CUDA)
-  target_link_libraries(glasssim_app PUBLIC glasssim_render_cuda)
-endif()
+target_link_libraries(glasssim_app PUBLIC glasssim_backends glasssim_io glasssim_render
+  glasssim_falcon CLI11::CLI11 Threads::Threads PRIVATE glasssim_warnings)
 
 add_executable(glasssim main.cpp)
 target_link_libraries(glasssim PRIVATE glasssim_app glasssim_warnings)

@@ -9,13 +9,12 @@
 #include <string>
 
 #include "app/commands.h"
-#include "core/bench.h"
+#include "backends/backends.h"
+#include "backends/bench.h"
 #include "core/error.h"
+#include "render/device_volume.h"
 #include "render/render_bench.h"
 #include "render/snapshot_particles.h"
-#ifdef GLASSSIM_HAVE_CUDA
-#include "render/cuda/cuda_volume.h"
-#endif
 
 namespace gs::app {
 namespace {
@@ -76,7 +75,6 @@ void print_json(const std::vector<Row>& rows, const std::string& backend) {
   std::printf("\n]}\n");
 }
 
-#ifdef GLASSSIM_HAVE_CUDA
 // Frames of the pulled 16^3 bench scene simulated on CUDA, splatted on the GPU into the texture of
 // the NVIDIA EGL device (the path `run` takes there), camera 8 cm in front of the body's centre.
 void bench_render_cuda(const RenderSpec& spec) {
@@ -85,7 +83,7 @@ void bench_render_cuda(const RenderSpec& spec) {
   setup.solver.backend = BackendKind::kCuda;
   std::unique_ptr<Simulation> sim = make_simulation(setup);
   for (int s = 0; s < 300; ++s) sim->step(scene.commands_at(sim->time() + setup.solver.dt));
-  const double h = setup.body.spacing * setup.physics.smoothing_length_ratio;
+  const double h = support_radius(setup);
   render::SnapshotParticles particles;
   const render::ParticlesView view =
       particles.view(sim->snapshot(), h, setup.body.spacing, setup.body.temperature);
@@ -102,7 +100,8 @@ void bench_render_cuda(const RenderSpec& spec) {
   RenderSpec egl = spec;
   egl.gl = GlChoice::kEgl;
   std::unique_ptr<render::DeviceVolume> volume =
-      render::make_cuda_volume(*sim, h, setup.body.spacing, setup.body.temperature);
+      render::make_device_volume(*sim, h, setup.body.spacing, setup.body.temperature);
+  if (!volume) throw RunError("bench --render: the CUDA backend's state is not on a device");
   const auto draw = [&](render::FrameRenderer& renderer,
                         bool pipelined) -> std::optional<render::Image> {
     const CameraKeyframe camera = render::camera_at(lens, 0);
@@ -125,7 +124,6 @@ void bench_render_cuda(const RenderSpec& spec) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count() /
           100);
 }
-#endif
 
 int bench(const BenchArgs& args) {
   const BackendKind backend = args.backend == "cpu"    ? BackendKind::kCpu
@@ -169,9 +167,7 @@ int bench(const BenchArgs& args) {
   if (args.render) {
     const RenderSpec spec;
     std::printf("%s", render::format_bench(render::bench_render(spec, 10)).c_str());
-#ifdef GLASSSIM_HAVE_CUDA
     if (backend_name.rfind("cuda", 0) == 0) bench_render_cuda(spec);
-#endif
   }
   return 0;
 }

@@ -6,7 +6,7 @@
 
 #include "app/commands.h"
 #include "app/version.h"
-#include "core/simulation.h"
+#include "backends/backends.h"
 #include "render/renderer.h"
 
 namespace gs::app {

@@ -6,12 +6,12 @@
 
 #include "app/commands.h"
 #include "app/frame_writer.h"
-#include "app/render_frame.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
 #include "io/scenario_yaml.h"
+#include "render/frame_maker.h"
 
 namespace gs::app {
 namespace {
@@ -69,7 +69,7 @@ int render_dump(const RenderArgs& args) {
       args.out.empty() ? std::filesystem::path(args.dump).parent_path() / "rendered"
                        : std::filesystem::path(args.out);
   ensure_output_directory(out.string());
-  FrameMaker maker(scenario);
+  render::FrameMaker maker(scenario, scenario.render, scenario.camera, scenario.light);
   FrameWriter writer;
   for (int frame : frames) {
     render::Image image = maker.render(read_dump_frame(args.dump, frame));

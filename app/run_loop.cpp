@@ -7,23 +7,20 @@
 
 #include "app/frame_writer.h"
 #include "app/progress.h"
-#include "app/render_frame.h"
-#include "app/resume_check.h"
 #include "app/version.h"
+#include "backends/backends.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
+#include "io/resume_check.h"
 #include "io/run_report.h"
+#include "render/frame_maker.h"
 
 namespace gs::app {
 namespace fs = std::filesystem;
 
 namespace {
-
-SimulationSetup setup_of(const Scenario& s) {
-  return {s.body, s.material, s.physics, s.solver};
-}
 
 // Creates the output directory and proves it writable before any step runs.
 fs::path prepare_output_dir(const std::string& dir) {
@@ -46,7 +43,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path out_dir =
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
-  std::unique_ptr<Simulation> sim = make_simulation(setup_of(scenario));
+  std::unique_ptr<Simulation> sim = make_simulation(scenario);
 
   std::optional<DumpWriter> dump;
   std::string dump_path;
@@ -62,27 +59,27 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
 
   const OutputSpec& outs = scenario.outputs;
   const bool frames_on = scenario.render.enabled && outs.frame_every > 0;
-  std::unique_ptr<FrameMaker> frames;
+  std::unique_ptr<render::FrameMaker> frames;
   if (frames_on) {
     ensure_output_directory((out_dir / "frames").string());
-    frames = std::make_unique<FrameMaker>(scenario);
+    frames = std::make_unique<render::FrameMaker>(scenario, scenario.render, scenario.camera,
+                                                  scenario.light);
   }
   FrameWriter png_writer;
-  // Frames are pipelined (FrameMaker::submit): a frame's PNG is queued when the next frame is
-  // submitted, the last one after the loop. `pending_frame` is the path of the one in flight.
+  // Frames are pipelined (render::FrameMaker::submit): a frame's PNG is queued when the next frame
+  // is submitted, the last one after the loop. `pending_frame` is the path of the one in flight.
   std::string pending_frame;
   auto write_frame = [&](std::optional<render::Image> image) {
     if (image) png_writer.write(pending_frame, image->width, image->height, std::move(image->rgba));
   };
 
-  RunReport report;
-  report.scenario = scenario.name;
-  report.backend = sim->backend_name();
-  report.particles = sim->count();
-  report.command_line = options.command_line;
-  report.dump_path = dump_path;
+  RunRecord record;
+  record.scenario = scenario.name;
+  record.command_line = options.command_line;
+  record.dump_path = dump_path;
+  record.first_step = sim->step_index();
 
-  const long long first = sim->step_index();
+  const long long first = record.first_step;
   const long long last = scenario.solver.steps;
   Progress progress(first, last, options.quiet);
   auto emit_outputs = [&](bool final_state) {
@@ -101,7 +98,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     if (first == 0) emit_outputs(last == 0);
     while (sim->step_index() < last) {
       if (driver.keep_going && !driver.keep_going()) {
-        report.warnings.push_back("run ended early by its driver at step " +
+        record.warnings.push_back("run ended early by its driver at step " +
                                   std::to_string(sim->step_index()));
         emit_outputs(true);
         break;
@@ -122,8 +119,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     if (frames) write_frame(frames->finish());
     png_writer.finish();
   } catch (const std::exception& e) {
-    report.status = std::string("failed: ") + e.what();
-    report.warnings.push_back(e.what());
+    record.failure = e.what();
     exit_code = 1;
     // The frames drawn before the failure are still written, as they were without pipelining;
     // the first error is the one reported.
@@ -135,31 +131,15 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   }
   progress.done();
 
-  const double wall =
+  record.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const StepStats stats = sim->stats();
-  report.steps = sim->step_index() - first;
-  report.total_steps = sim->step_index();
-  report.simulated_time_s = sim->time();
-  report.wall_time_s = wall;
-  report.steps_per_s = wall > 0 ? report.steps / wall : 0;
-  report.particle_steps_per_s = report.steps_per_s * sim->count();
-  report.min_temperature = stats.min_temperature;
-  report.max_temperature = stats.max_temperature;
-  report.min_viscosity = stats.min_viscosity;
-  report.max_viscosity = stats.max_viscosity;
-  report.kinetic_energy = stats.kinetic_energy;
-  report.pass_seconds = sim->pass_times();
-  report.frames_written = png_writer.written();
-  if (stats.clamped > 0)
-    report.warnings.push_back(std::to_string(stats.clamped) +
-                              " particles had their VFT viscosity clamped to the explicit step's "
-                              "working range [physics.viscosity.min, max]");
-  report.dump_frames = dump->frames();
+  record.frames_written = png_writer.written();
+  record.dump_frames = dump->frames();
+  const RunReport report = report_run(*sim, record);
   if (outs.report) write_run_report((out_dir / "report.json").string(), report);
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
-                 wall, report.steps_per_s, report.backend.c_str());
+                 report.wall_time_s, report.steps_per_s, report.backend.c_str());
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());

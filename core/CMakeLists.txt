@@ -1,19 +1,17 @@
-# glasssim_core: particle state, physics (GS_HD headers), neighbour grid, step recipe, CPU backend;
-# the CUDA backend (core/cuda, its own library) is linked in when the build has CUDA.
+# glasssim_core: particle state, physics (GS_HD headers), neighbour grid, step recipe, CPU backend.
+# The CUDA backend (core/cuda) is its own library on top of this one; backends/ chooses between them.
 add_library(glasssim_core STATIC
-  bench.cpp
   cpu/openmp_executor.cpp
   cpu/simulation_cpu.cpp
   initial_state.cpp
   particle_state.cpp
-  simulation.cpp
   stability_limits.cpp
   state_io.cpp
   step_params.cpp
   thesis_scenes.cpp
   tool_path.cpp
 )
-target_include_directories(glasssim_core PUBLIC ${PROJECT_SOURCE_DIR})
+glasssim_export_headers(glasssim_core core)
 target_link_libraries(glasssim_core PUBLIC OpenMP::OpenMP_CXX PRIVATE glasssim_warnings)
 # -O3 for the per-particle loops. No -march=native (CI and the GPU host are other machines): the
 # top-level GLASSSIM_X86_64_V3 picks x86-64-v3 by what the build host runs.
@@ -22,9 +20,5 @@ target_compile_options(glasssim_core PRIVATE $<$<AND:$<CONFIG:Release>,$<COMPILE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 
 if(GLASSSIM_HAVE_CUDA)
-  target_compile_definitions(glasssim_core PUBLIC GLASSSIM_HAVE_CUDA=1)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
-    add_subdirectory(cuda)
-    target_link_libraries(glasssim_core PUBLIC glasssim_core_cuda)
-  endif()
+  add_subdirectory(cuda)
 endif()

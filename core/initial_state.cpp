@@ -12,7 +12,7 @@ int particle_count(const BodySpec& body) {
 
 double rest_density(const SimulationSetup& setup) {
   const double s = setup.body.spacing;
-  return lattice_rest_density(s, setup.physics.smoothing_length_ratio * s,
+  return lattice_rest_density(s, support_radius(setup),
                               setup.material.density * s * s * s);
 }
 

@@ -1,5 +1,6 @@
 // The simulation as the app sees it: built from a spec, stepped with tool commands, copied out as
 // snapshots. Backends (cpu/, cuda/) implement it; the physics they run is the same GS_HD code.
+// backends/backends.h builds the one a setup asks for.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,12 @@ struct SimulationSetup {
   PhysicsSpec physics;
   SolverSpec solver;
 };
+
+// [m] The kernel's support radius h: physics.kernel.support_ratio lattice spacings. Everything that
+// needs h (the step, the stability limits, the splat) takes it from here.
+inline double support_radius(const SimulationSetup& setup) {
+  return setup.physics.smoothing_length_ratio * setup.body.spacing;
+}
 
 // Whole-body figures for progress lines and the run report.
 struct StepStats {
@@ -77,13 +84,5 @@ class Simulation {
   double time_ = 0;
   int count_ = 0;
 };
-
-// Builds the backend the setup asks for. kAuto picks CUDA when a device is usable, else the CPU.
-// Throws RunError when the chosen backend cannot run here (no GPU, out of device memory).
-std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);
-
-// Whether the CUDA backend was built in, and the name of the usable device ("" when none).
-bool cuda_built();
-std::string cuda_device_name();
 
 }  // namespace gs

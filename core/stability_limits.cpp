@@ -24,7 +24,7 @@ std::string num(double v) {
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,
                                              double max_speed) {
   const PhysicsSpec& ph = setup.physics;
-  const double h = ph.smoothing_length_ratio * setup.body.spacing;
+  const double h = support_radius(setup);
   std::vector<StabilityLimit> out;
   const double c = ph.speed_of_sound + max_speed;
   out.push_back({"sound (CFL)", 0.4 * h / c,
@@ -109,6 +109,8 @@ std::string likely_instability_cause(const SimulationSetup& setup, double rho0, 
 
 namespace gs {
 
-void check_setup(const SimulationSetup& setup) { check_setup(setup, rest_density(setup)); }
+void check_setup(const SimulationSetup& setup) {
+  check_setup(setup, rest_density(setup));
+}
 
 }  // namespace gs

@@ -113,6 +113,40 @@ class JsonWriter {
 
 }  // namespace
 
+RunReport report_run(const Simulation& sim, const RunRecord& record) {
+  RunReport r;
+  r.scenario = record.scenario;
+  r.backend = sim.backend_name();
+  r.command_line = record.command_line;
+  r.particles = sim.count();
+  r.steps = sim.step_index() - record.first_step;
+  r.total_steps = sim.step_index();
+  r.simulated_time_s = sim.time();
+  r.wall_time_s = record.wall_time_s;
+  r.steps_per_s = record.wall_time_s > 0 ? r.steps / record.wall_time_s : 0;
+  r.particle_steps_per_s = r.steps_per_s * sim.count();
+  r.warnings = record.warnings;
+  if (!record.failure.empty()) {
+    r.status = "failed: " + record.failure;
+    r.warnings.push_back(record.failure);
+  }
+  const StepStats stats = sim.stats();
+  r.min_temperature = stats.min_temperature;
+  r.max_temperature = stats.max_temperature;
+  r.min_viscosity = stats.min_viscosity;
+  r.max_viscosity = stats.max_viscosity;
+  r.kinetic_energy = stats.kinetic_energy;
+  if (stats.clamped > 0)
+    r.warnings.push_back(std::to_string(stats.clamped) +
+                         " particles had their VFT viscosity clamped to the explicit step's "
+                         "working range [physics.viscosity.min, max]");
+  r.pass_seconds = sim.pass_times();
+  r.dump_path = record.dump_path;
+  r.dump_frames = record.dump_frames;
+  r.frames_written = record.frames_written;
+  return r;
+}
+
 std::string run_report_json(const RunReport& report) {
   JsonWriter json;
   json.begin_object();

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/simulation.h"
+
 namespace gs {
 
 struct RunReport {
@@ -31,6 +33,24 @@ struct RunReport {
   int frames_written = 0;                                    // [-] PNG frames
   std::string status = "completed";                          // or "failed: <error>"
 };
+
+// What only the run loop knows about a run; report_run() adds what the simulation tells.
+struct RunRecord {
+  std::string scenario;               // scenario name
+  std::string command_line;           // how glasssim was invoked
+  std::string dump_path;              // "" when no dump was written
+  long long first_step = 0;           // [-] step index the invocation started from (resume)
+  double wall_time_s = 0;             // [s] this invocation
+  int dump_frames = 0;                // [-] complete frames in the dump
+  int frames_written = 0;             // [-] PNG frames
+  std::vector<std::string> warnings;  // raised by the loop, in order
+  std::string failure;                // the error that ended the run; "" when it completed
+};
+
+// The report of a run that has ended with `sim` in its final state: counts, rates, extremes and
+// pass times from the simulation, the rest from `record`. The failure, when there is one, becomes
+// the status and follows the loop's warnings; a clamped viscosity adds a warning last.
+RunReport report_run(const Simulation& sim, const RunRecord& record);
 
 // The report as JSON text: UTF-8, two-space indent, keys in a fixed order, units in the key names,
 // and non-finite numbers as null (JSON has no NaN or infinity).

@@ -77,6 +77,9 @@ struct Field {
   std::string doc;
   std::string doc_default;  // shown in the docs instead of the written default, when set
   bool required = false;
+  // A --resume must keep it (io/resume_check.h); false for what only names, lengthens, places,
+  // shows or writes a run. A field decides until it is marked otherwise (may_change_on_resume).
+  bool decides_trajectory = true;
   std::function<void(T&, const TreeNode&, const std::string& path, Problems&)> read;
   std::function<std::optional<TreeNode>(T&)> write;  // nullopt: not part of the resolved YAML
 };
@@ -182,6 +185,13 @@ Field<T> choice(std::string key, std::string doc, std::vector<std::pair<std::str
 template <typename T>
 Field<T> required(Field<T> f) {
   f.required = true;
+  return f;
+}
+
+// The same field, which does not decide the trajectory: a resumed run may change it.
+template <typename T>
+Field<T> may_change_on_resume(Field<T> f) {
+  f.decides_trajectory = false;
   return f;
 }
 

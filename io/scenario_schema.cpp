@@ -54,13 +54,15 @@ Field<S> end_time_field() {
 
 std::vector<Field<S>> make_scenario_fields() {
   std::vector<Field<S>> t;
-  t.push_back(text<S>("name", "run name used in reports", [](S& s) { return &s.name; }));
+  t.push_back(may_change_on_resume(
+      text<S>("name", "run name used in reports", [](S& s) { return &s.name; })));
   t.back().doc_default = "file stem";
-  t.push_back(text<S>("description", "free text", [](S& s) { return &s.description; }));
+  t.push_back(may_change_on_resume(
+      text<S>("description", "free text", [](S& s) { return &s.description; })));
 
-  t.push_back(number<S>("body.particles_per_side", "-", between(2, 256),
-                        "the body is a cube of n^3 particles",
-                        [](S& s) { return &s.body.particles_per_side; }));
+  t.push_back(number<S>(
+      "body.particles_per_side", "-", between(2, 256),
+      "the body is a cube of n^3 particles", [](S& s) { return &s.body.particles_per_side; }));
   t.push_back(number<S>("body.spacing", "m", above_to(0, 0.1), "lattice spacing",
                         [](S& s) { return &s.body.spacing; }));
   t.push_back(number<S>("body.center", "m", any(), "centre of the cube",
@@ -172,37 +174,42 @@ std::vector<Field<S>> make_scenario_fields() {
 
   t.push_back(
       number<S>("solver.dt", "s", above_to(0, 1), "time step", [](S& s) { return &s.solver.dt; }));
-  t.push_back(number<S>("solver.steps", "-", between(0, 1e12), "steps of the whole run",
-                        [](S& s) { return &s.solver.steps; }));
-  t.push_back(end_time_field());
-  t.push_back(choice<S, BackendKind>(
+  t.push_back(may_change_on_resume(number<S>("solver.steps", "-", between(0, 1e12),
+                                             "steps of the whole run",
+                                             [](S& s) { return &s.solver.steps; })));
+  t.push_back(may_change_on_resume(end_time_field()));
+  t.push_back(may_change_on_resume(choice<S, BackendKind>(
       "solver.backend", "auto: CUDA when a device is usable, else the CPU",
       {{"auto", BackendKind::kAuto}, {"cpu", BackendKind::kCpu}, {"cuda", BackendKind::kCuda}},
-      [](S& s) { return &s.solver.backend; }));
+      [](S& s) { return &s.solver.backend; })));
   t.push_back(choice<S, Precision>("solver.precision", "working precision of the particle state",
                                    {{"float", Precision::kFloat}, {"double", Precision::kDouble}},
                                    [](S& s) { return &s.solver.precision; }));
-  t.push_back(number<S>("solver.threads", "-", between(0, 4096), "CPU threads, 0 = all",
-                        [](S& s) { return &s.solver.threads; }));
+  t.push_back(may_change_on_resume(number<S>("solver.threads", "-", between(0, 4096),
+                                             "CPU threads, 0 = all",
+                                             [](S& s) { return &s.solver.threads; })));
 
   t.push_back(tools_field());
   t.push_back(list<S, HeatPass>("heat_passes", "straight burner passes (entries below)",
                                 &heat_pass_fields, 0, [](S& s) { return &s.heat_passes; }));
 
-  t.push_back(number<S>("camera.up", "-", any(), "up direction; not along the view direction",
-                        [](S& s) { return &s.camera.up; }));
-  t.push_back(number<S>("camera.fov", "deg", inside(0, 180), "vertical field of view",
-                        [](S& s) { return &s.camera.fov_deg; }));
-  t.push_back(list<S, CameraKeyframe>("camera.keyframes", "camera path (entries below)",
-                                      &camera_keyframe_fields, 1,
-                                      [](S& s) { return &s.camera.keyframes; }));
-  t.push_back(number<S>("light.color", "-", between(0, 100), "linear RGB intensity",
-                        [](S& s) { return &s.light.color; }));
-  t.push_back(number<S>("light.ambient", "-", between(0, 1), "ambient term",
-                        [](S& s) { return &s.light.ambient; }));
-  t.push_back(list<S, LightKeyframe>("light.keyframes", "light path (entries below)",
-                                     &light_keyframe_fields, 1,
-                                     [](S& s) { return &s.light.keyframes; }));
+  t.push_back(may_change_on_resume(number<S>("camera.up", "-", any(),
+                                             "up direction; not along the view direction",
+                                             [](S& s) { return &s.camera.up; })));
+  t.push_back(
+      may_change_on_resume(number<S>("camera.fov", "deg", inside(0, 180), "vertical field of view",
+                                     [](S& s) { return &s.camera.fov_deg; })));
+  t.push_back(may_change_on_resume(list<S, CameraKeyframe>(
+      "camera.keyframes", "camera path (entries below)", &camera_keyframe_fields, 1,
+      [](S& s) { return &s.camera.keyframes; })));
+  t.push_back(
+      may_change_on_resume(number<S>("light.color", "-", between(0, 100), "linear RGB intensity",
+                                     [](S& s) { return &s.light.color; })));
+  t.push_back(may_change_on_resume(number<S>("light.ambient", "-", between(0, 1), "ambient term",
+                                             [](S& s) { return &s.light.ambient; })));
+  t.push_back(may_change_on_resume(
+      list<S, LightKeyframe>("light.keyframes", "light path (entries below)",
+                             &light_keyframe_fields, 1, [](S& s) { return &s.light.keyframes; })));
   return t;
 }
 
@@ -211,8 +218,8 @@ std::vector<Field<S>> make_scenario_fields() {
 const std::vector<Field<S>>& scenario_fields() {
   static const std::vector<Field<S>> table = [] {
     std::vector<Field<S>> t = make_scenario_fields();
-    std::vector<Field<S>> rest = render_output_falcon_fields();
-    t.insert(t.end(), rest.begin(), rest.end());
+    // How frames look, what is written and how a Falcon maps: never the trajectory.
+    for (Field<S>& f : render_output_falcon_fields()) t.push_back(may_change_on_resume(f));
     return t;
   }();
   return table;

@@ -18,7 +18,7 @@ template <typename T>
 std::string default_text(const Field<T>& f) {
   if (!f.doc_default.empty()) return f.doc_default;
   if (f.required) return "required";
-  T sample{};
+  T sample = T();
   const std::optional<TreeNode> node = f.write(sample);
   if (!node) return "none";
   std::string quoted = "`";
@@ -57,6 +57,27 @@ void list_section(std::ostringstream& md, const std::string& title, const std::s
   tables(md, fields, "", false);
 }
 
+// The keys a resumed run may change (Field::decides_trajectory false), a section whose keys all
+// may as `section.*`, in schema order.
+std::string free_on_resume(const std::vector<Field<Scenario>>& fields) {
+  auto section_of = [](const std::string& key) { return key.substr(0, key.find('.')); };
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].decides_trajectory) continue;
+    const std::string section = section_of(fields[i].key);
+    bool whole = section != fields[i].key;
+    for (const Field<Scenario>& g : fields)
+      if (section_of(g.key) == section && g.decides_trajectory) whole = false;
+    if (!whole) {
+      items.push_back("`" + fields[i].key + "`");
+      continue;
+    }
+    items.push_back("`" + section + ".*`");
+    while (i + 1 < fields.size() && section_of(fields[i + 1].key) == section) ++i;
+  }
+  return schema::join(items, ", ");
+}
+
 }  // namespace
 
 std::string scenario_schema_markdown() {
@@ -83,6 +104,9 @@ std::string scenario_schema_markdown() {
         "  keyframes out of order). A problem of an override starts `--set key=value:`.\n"
         "- The resolved scenario (bases, preset, defaults and overrides applied) is stored in\n"
         "  every HDF5 dump and reads back to the same scenario.\n"
+        "- `run --resume DUMP` continues a dump only when every key that decides the trajectory\n"
+        "  has the dump's value; these may change: "
+     << free_on_resume(schema::scenario_fields()) << ".\n"
         "\n## Top-level keys\n";
   tables(md, schema::scenario_fields(), "", true);
   md << "\n## List entries\n";

@@ -41,6 +41,7 @@ configure_file(shaders/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/render
 
 add_library(glasssim_render STATIC
   camera.cpp
+  frame_maker.cpp
   glow_cie1931.cpp
   gl/egl_context.cpp
   gl/gl_context.cpp
@@ -53,6 +54,7 @@ add_library(glasssim_render STATIC
   synthetic_body.cpp
   volume_builder.cpp
 )
+glasssim_export_headers(glasssim_render render)
 target_include_directories(glasssim_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
   ${GLASSSIM_OSMESA_INCLUDE_DIR})
 # Lets GCC turn the kernels' selects into vector blends (nothing here relies on FP traps): the splat's
@@ -63,12 +65,14 @@ target_link_libraries(glasssim_render PUBLIC glasssim_core
 
 # The GPU volume (render/cuda): splats the CUDA backend's device state straight into the renderer's
 # GL texture through CUDA-GL interop. Only the GL headers' types are used; nothing links libGL.
+# Without CUDA, no_device_volume.cpp says there is no GPU volume and frames splat on the CPU.
 if(GLASSSIM_HAVE_CUDA)
-  add_library(glasssim_render_cuda STATIC cuda/cuda_volume.cu)
+  target_sources(glasssim_render PRIVATE cuda/cuda_volume.cu)
   get_target_property(glasssim_render_cuda_archs glasssim_core_cuda CUDA_ARCHITECTURES)
-  set_target_properties(glasssim_render_cuda PROPERTIES
+  set_target_properties(glasssim_render PROPERTIES
     CUDA_ARCHITECTURES "${glasssim_render_cuda_archs}"
     POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(glasssim_render_cuda PUBLIC glasssim_render glasssim_core_cuda
-    PRIVATE glasssim_warnings)
+  target_link_libraries(glasssim_render PUBLIC glasssim_core_cuda)
+else()
+  target_sources(glasssim_render PRIVATE no_device_volume.cpp)
 endif()

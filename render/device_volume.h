@@ -3,10 +3,12 @@
 // the rendered pixels. render/cuda/cuda_volume.h makes one; FrameRenderer::render draws it.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/simulation.h"
 #include "render/splat_volume.h"
 #include "render/volume_builder.h"
 
@@ -31,5 +33,13 @@ class DeviceVolume {
   // checks.
   virtual std::vector<float> download_texels() const = 0;
 };
+
+// The GPU volume of sim's frames, or null where there is none: the state is not on a CUDA device,
+// or the build has no CUDA (render/cuda/cuda_volume.cu defines this with CUDA,
+// render/no_device_volume.cpp without). `sim` must outlive the volume; h is the splat radius,
+// spacing the rest lattice spacing and uniform_temperature what a state without temperatures glows
+// at, as in ParticlesView. The GL context must be current.
+std::unique_ptr<DeviceVolume> make_device_volume(const Simulation& sim, double support_radius,
+                                                 double spacing, double uniform_temperature);
 
 }  // namespace gs::render

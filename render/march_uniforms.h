@@ -4,7 +4,7 @@
 
 #include <glad/gl.h>
 
-#include "io/scenario.h"
+#include "core/render_spec.h"
 #include "render/volume_builder.h"
 
 namespace gs::render {

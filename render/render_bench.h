@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scenario.h"
+#include "core/render_spec.h"
 #include "render/renderer.h"
 
 namespace gs::render {

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/scenario.h"
+#include "core/render_spec.h"
 #include "render/gl/gl_context.h"
 
 namespace gs::render {

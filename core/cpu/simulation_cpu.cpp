@@ -21,7 +21,7 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.particles = state_[0].view();
   buffers_.spare = state_[1].view();
   fill_initial_state(setup, buffers_.particles);
-  const double h = setup.physics.smoothing_length_ratio * setup.body.spacing;
+  const double h = support_radius(setup);
   NeighborView<Real>& nb = buffers_.neighbors;
   nb.grid = make_grid<Real>(setup.physics.domain_min, setup.physics.domain_max, h);
   nb.capacity = kNeighborCapacity;

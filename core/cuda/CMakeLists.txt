@@ -1,6 +1,6 @@
 # glasssim_core_cuda: the CUDA backend. It runs the same GS_HD physics headers and step recipe as
 # the CPU backend, instantiated with a CUDA executor (cuda_executor.h). core/CMakeLists.txt adds
-# this directory and links the library into glasssim_core when the build has CUDA.
+# this directory when the build has CUDA; backends/ links it. Its headers are core's (core/cuda/).
 
 # Real sm_XX code for every requested architecture plus PTX of the newest one, so a newer GPU can
 # still JIT the kernels: CMAKE_CUDA_ARCHITECTURES=90 gives 90-real;90-virtual.
@@ -35,10 +35,7 @@ set_target_properties(glasssim_core_cuda PROPERTIES
 # std:: helpers (std::min, std::numeric_limits) from device code. PUBLIC: CUDA sources that use the
 # executor (tests/cuda) need the same flags.
 target_compile_options(glasssim_core_cuda PUBLIC $<$<COMPILE_LANGUAGE:CUDA>:${glasssim_cuda_flags}>)
-target_include_directories(glasssim_core_cuda PUBLIC ${PROJECT_SOURCE_DIR})
 # The static runtime keeps libcudart out of the bundle that goes to a GPU host; the driver is there.
-# glasssim_core and this library use each other (host setup <-> backend); CMake allows the cycle
-# between static libraries.
 target_link_libraries(glasssim_core_cuda
   PUBLIC CUDA::cudart_static glasssim_core
   PRIVATE glasssim_warnings)

@@ -14,7 +14,7 @@ namespace {
 
 template <typename Real>
 GridView<Real> grid_geometry(const SimulationSetup& setup) {
-  const double h = setup.physics.smoothing_length_ratio * setup.body.spacing;
+  const double h = support_radius(setup);
   return make_grid<Real>(setup.physics.domain_min, setup.physics.domain_max, h);
 }
 

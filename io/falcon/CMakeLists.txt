@@ -16,7 +16,7 @@ add_library(glasssim_falcon STATIC
   falcon_session.cpp
   falcon_simulated.cpp
 )
-target_link_libraries(glasssim_falcon PUBLIC glasssim_core PkgConfig::LIBUSB Threads::Threads
+target_link_libraries(glasssim_falcon PUBLIC glasssim_io PkgConfig::LIBUSB Threads::Threads
   PRIVATE glasssim_warnings)
 
 # Writes the sample session scenarios/falcon/pull-spike-session.csv (tools/make-falcon-session).

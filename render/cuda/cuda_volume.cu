@@ -432,4 +432,10 @@ std::unique_ptr<DeviceVolume> make_cuda_volume(const Simulation& sim, double sup
   return std::make_unique<CudaVolume>(sim, support_radius, spacing, uniform_temperature);
 }
 
+std::unique_ptr<DeviceVolume> make_device_volume(const Simulation& sim, double support_radius,
+                                                 double spacing, double uniform_temperature) {
+  if (!sim.device_state().on_device()) return nullptr;
+  return make_cuda_volume(sim, support_radius, spacing, uniform_temperature);
+}
+
 }  // namespace gs::render

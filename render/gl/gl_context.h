@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/scenario.h"
+#include "core/render_spec.h"
 
 namespace gs::render {
 

@@ -5,7 +5,8 @@ add_executable(glasssim_app_tests
   resume_test.cpp
   shipped_scenes_test.cpp
 )
-target_link_libraries(glasssim_app_tests PRIVATE glasssim_app GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_app_tests PRIVATE glasssim_app glasssim_test_headers GTest::gtest_main
+  glasssim_warnings)
 target_compile_definitions(glasssim_app_tests PRIVATE
   GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "core/simulation.h"
+#include "backends/backends.h"
 #include "core/thesis_scenes.h"
 #include "io/scenario_yaml.h"
 
@@ -25,7 +25,7 @@ void expect_same_scene(const std::string& file, const Scene& scene) {
   const Scenario yaml = load_scenario(std::string(GS_SOURCE_DIR) + "/scenarios/" + file);
   EXPECT_EQ(yaml.solver.dt, scene.setup.solver.dt) << file;
   EXPECT_EQ(yaml.body.particles_per_side, scene.setup.body.particles_per_side) << file;
-  const SimulationSetup setup{yaml.body, yaml.material, yaml.physics, yaml.solver};
+  const SimulationSetup& setup = yaml;
   const Snapshot a = run_steps(setup, yaml.tools, yaml.heat_passes, 30);
   const Snapshot b = run_steps(scene.setup, scene.tools, scene.heat_passes, 30);
   ASSERT_EQ(a.fields.size(), b.fields.size()) << file;
@@ -73,7 +73,7 @@ TEST(ShippedScenes, EveryShippedSceneValidates) {
   for (const char* file : {"pull-spike.yaml", "cooling-cube.yaml", "light-move.yaml",
                            "falcon/pull-spike-falcon.yaml"}) {
     const Scenario s = load_scenario(std::string(GS_SOURCE_DIR) + "/scenarios/" + file);
-    EXPECT_NO_THROW(check_setup({s.body, s.material, s.physics, s.solver})) << file;
+    EXPECT_NO_THROW(check_setup(s)) << file;
   }
 }
 

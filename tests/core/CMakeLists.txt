@@ -13,7 +13,8 @@ add_executable(glasssim_core_tests
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp
 )
-target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
+  GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene CoolingCube PullSpike)
   add_test(NAME slow.ThesisScenes.${scene}

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 
+#include "backends/backends.h"
 #include "core/error.h"
 #include "core/thesis_scenes.h"
 

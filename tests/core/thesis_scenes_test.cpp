@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "backends/backends.h"
 #include "core/particle_state.h"
 #include "test_cloud.h"
 

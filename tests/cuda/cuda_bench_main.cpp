@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "core/bench.h"
+#include "backends/bench.h"
 #include "core/error.h"
 #include "tests/cuda/cuda_test_support.h"
 
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
       gs::SimulationSetup setup = scene.setup;
       setup.solver.backend = gs::BackendKind::kCuda;
       const gs::BenchResult r = gs::run_bench(setup, warmup, steps);
-      std::printf("| %lld | run_bench (core/bench.h) | %.0f | %.3g |\n", n, r.steps_per_s,
+      std::printf("| %lld | run_bench (backends/bench.h) | %.0f | %.3g |\n", n, r.steps_per_s,
                   r.particle_steps_per_s);
       std::fflush(stdout);
     }

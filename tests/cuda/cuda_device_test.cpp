@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "backends/backends.h"
 #include "core/error.h"
 #include "tests/cuda/cuda_test_support.h"
 

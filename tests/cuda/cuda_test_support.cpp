@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "backends/backends.h"
 #include "core/cpu/openmp_executor.h"
 #include "core/error.h"
 

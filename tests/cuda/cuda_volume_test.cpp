@@ -13,6 +13,7 @@
 
 #include "../render/frame_compare.h"
 #include "../render/golden_file.h"
+#include "backends/backends.h"
 #include "core/error.h"
 #include "core/tool_path.h"
 #include "cuda_test_support.h"
@@ -162,7 +163,7 @@ TEST(CudaVolume, GoldenSceneOnTheGpuMatchesTheGoldens) {
   if (render::testing::updating_goldens()) GTEST_SKIP() << "goldens come from Mesa llvmpipe only";
   Scenario s = load_scenario((render::testing::golden_dir() / "golden-scene.yaml").string());
   s.solver.backend = BackendKind::kCuda;
-  std::unique_ptr<Simulation> sim = make_simulation({s.body, s.material, s.physics, s.solver});
+  std::unique_ptr<Simulation> sim = make_simulation(s);
   render::FrameRenderer renderer(s.render, render::create_egl_context(render::EglTarget::kDevice));
   const double h = s.body.spacing * s.physics.smoothing_length_ratio;
   std::unique_ptr<render::DeviceVolume> gpu =

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "backends/backends.h"
 #include "core/thesis_scenes.h"
 #include "io/falcon/falcon_driver.h"
 #include "io/scenario_yaml.h"
@@ -88,7 +89,7 @@ TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
     GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (40000 steps, 1.5-8 min)";
   const Scenario scene = load_scenario(kScenePath);
   const FalconDriver d(read_falcon_log(kSessionPath), scene.falcon);
-  auto sim = make_simulation({scene.body, scene.material, scene.physics, scene.solver});
+  auto sim = make_simulation(scene);
   const double dt = scene.solver.dt;
   const double h = scene.physics.smoothing_length_ratio * scene.body.spacing;
   std::vector<int> piece;

@@ -1,15 +1,18 @@
-// The run report: exact JSON text (keys, order, numbers, escaping) and atomic writing.
+// The run report: assembled from a simulation and the run loop's record, exact JSON text (keys,
+// order, numbers, escaping) and atomic writing.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <sstream>
 
+#include "core/cpu/simulation_cpu.h"
 #include "core/error.h"
-#include "tests/io/scratch_dir.h"
 #include "io/run_report.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
@@ -134,6 +137,78 @@ TEST(ReportRun, UnwritableDirectoryIsRunError) {
     EXPECT_STREQ(e.what(),
                  ("cannot write output directory '" + sub + "': Not a directory").c_str());
   }
+}
+
+// A small CPU simulation after 5 steps, as a run that resumed at step 2 ends.
+std::unique_ptr<Simulation> stepped_simulation() {
+  SimulationSetup setup;
+  setup.body.particles_per_side = 4;
+  setup.solver.threads = 1;
+  std::unique_ptr<Simulation> sim = cpu::make_simulation(setup);
+  for (int i = 0; i < 5; ++i) sim->step(ToolCommands{});
+  return sim;
+}
+
+RunRecord sample_record() {
+  RunRecord record;
+  record.scenario = "tiny";
+  record.command_line = "glasssim run tiny.yaml --resume out/tiny.h5";
+  record.dump_path = "out/tiny.h5";
+  record.first_step = 2;
+  record.wall_time_s = 0.5;
+  record.dump_frames = 3;
+  record.frames_written = 4;
+  record.warnings = {"run ended early by its driver at step 5"};
+  return record;
+}
+
+TEST(ReportRun, AssemblesTheReportFromTheSimulationAndTheRecord) {
+  const std::unique_ptr<Simulation> sim = stepped_simulation();
+  const StepStats stats = sim->stats();
+  // 1500 degC glass is more viscous than the default clamp allows: particles are clamped.
+  ASSERT_GT(stats.clamped, 0);
+  const RunReport r = report_run(*sim, sample_record());
+  EXPECT_EQ(r.scenario, "tiny");
+  EXPECT_EQ(r.backend, sim->backend_name());
+  EXPECT_EQ(r.command_line, "glasssim run tiny.yaml --resume out/tiny.h5");
+  EXPECT_EQ(r.status, "completed");
+  EXPECT_EQ(r.particles, 64);
+  EXPECT_EQ(r.steps, 3);  // this invocation's, from step 2 to 5
+  EXPECT_EQ(r.total_steps, 5);
+  EXPECT_EQ(r.simulated_time_s, sim->time());
+  EXPECT_EQ(r.wall_time_s, 0.5);
+  EXPECT_EQ(r.steps_per_s, 6.0);
+  EXPECT_EQ(r.particle_steps_per_s, 384.0);
+  EXPECT_EQ(r.min_temperature, stats.min_temperature);
+  EXPECT_EQ(r.max_temperature, stats.max_temperature);
+  EXPECT_EQ(r.min_viscosity, stats.min_viscosity);
+  EXPECT_EQ(r.max_viscosity, stats.max_viscosity);
+  EXPECT_EQ(r.kinetic_energy, stats.kinetic_energy);
+  ASSERT_EQ(r.pass_seconds.size(), sim->pass_times().size());
+  for (std::size_t i = 0; i < r.pass_seconds.size(); ++i)
+    EXPECT_EQ(r.pass_seconds[i].first, sim->pass_times()[i].first);
+  EXPECT_EQ(r.dump_path, "out/tiny.h5");
+  EXPECT_EQ(r.dump_frames, 3);
+  EXPECT_EQ(r.frames_written, 4);
+  ASSERT_EQ(r.warnings.size(), 2u);
+  EXPECT_EQ(r.warnings[0], "run ended early by its driver at step 5");
+  EXPECT_EQ(r.warnings[1], std::to_string(stats.clamped) +
+                               " particles had their VFT viscosity clamped to the explicit step's "
+                               "working range [physics.viscosity.min, max]");
+}
+
+TEST(ReportRun, AFailureIsTheStatusAndFollowsTheLoopsWarnings) {
+  const std::unique_ptr<Simulation> sim = stepped_simulation();
+  RunRecord record = sample_record();
+  record.failure = "disk full";
+  record.wall_time_s = 0;
+  const RunReport r = report_run(*sim, record);
+  EXPECT_EQ(r.status, "failed: disk full");
+  EXPECT_EQ(r.steps_per_s, 0.0);  // no wall time measured: no rate
+  ASSERT_EQ(r.warnings.size(), 3u);
+  EXPECT_EQ(r.warnings[0], "run ended early by its driver at step 5");
+  EXPECT_EQ(r.warnings[1], "disk full");
+  EXPECT_EQ(r.warnings[2].rfind(std::to_string(sim->stats().clamped) + " particles had", 0), 0u);
 }
 
 }  // namespace

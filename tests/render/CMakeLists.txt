@@ -10,12 +10,11 @@ add_executable(glasssim_render_tests
   render_test_scene.cpp
   splat_volume_test.cpp
 )
-target_link_libraries(glasssim_render_tests PRIVATE glasssim_render glasssim_io glasssim_core
-  GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_render_tests PRIVATE glasssim_render glasssim_io glasssim_backends
+  glasssim_test_headers GTest::gtest_main glasssim_warnings)
 # The GPU volume's pipelined frames (label gpu), where the CUDA backend is built.
 if(GLASSSIM_HAVE_CUDA)
   target_sources(glasssim_render_tests PRIVATE gpu_pipelined_frames_test.cpp)
-  target_link_libraries(glasssim_render_tests PRIVATE glasssim_render_cuda)
 endif()
 target_compile_definitions(glasssim_render_tests PRIVATE
   GLASSSIM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "backends/backends.h"
 #include "core/error.h"
-#include "core/simulation.h"
 #include "core/tool_path.h"
 #include "frame_compare.h"
 #include "golden_file.h"
@@ -43,7 +43,7 @@ const SceneRun& golden_scene_run() {
     SceneRun r;
     r.scenario = load_scenario((testing::golden_dir() / "golden-scene.yaml").string());
     const Scenario& s = r.scenario;
-    std::unique_ptr<Simulation> sim = make_simulation({s.body, s.material, s.physics, s.solver});
+    std::unique_ptr<Simulation> sim = make_simulation(s);
     for (const long long frame_step : kFrameSteps) {
       while (sim->step_index() < frame_step)
         sim->step(evaluate_tool_paths(s.tools, s.heat_passes, sim->time() + s.solver.dt));

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/cuda/cuda_backend.h"
-#include "core/simulation.h"
+#include "backends/backends.h"
 #include "core/tool_path.h"
 #include "golden_file.h"
 #include "io/scenario_yaml.h"
@@ -26,7 +26,7 @@ TEST(GpuPipelinedFrames, DeviceVolumeFramesAreTheRenderedOnesInOrder) {
   if (!std::filesystem::exists("/dev/nvidia0")) GTEST_SKIP() << "no NVIDIA device (/dev/nvidia0)";
   Scenario s = load_scenario((testing::golden_dir() / "golden-scene.yaml").string());
   s.solver.backend = BackendKind::kCuda;
-  std::unique_ptr<Simulation> sim = make_simulation({s.body, s.material, s.physics, s.solver});
+  std::unique_ptr<Simulation> sim = make_simulation(s);
   const double h = s.body.spacing * s.physics.smoothing_length_ratio;
   // One volume per renderer: each registers its own renderer's texture once.
   FrameRenderer direct(s.render, create_egl_context(EglTarget::kDevice));

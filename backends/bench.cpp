@@ -1,6 +1,8 @@
-#include "core/bench.h"
+#include "backends/bench.h"
 
 #include <chrono>
+
+#include "backends/backends.h"
 
 namespace gs {
 

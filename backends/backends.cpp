@@ -1,4 +1,4 @@
-#include "core/simulation.h"
+#include "backends/backends.h"
 
 #include "core/cpu/simulation_cpu.h"
 #include "core/error.h"
