@@ -12,6 +12,7 @@
 #include "backends/backends.h"
 #include "backends/bench.h"
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "render/device_volume.h"
 #include "render/render_bench.h"
 #include "render/snapshot_particles.h"
@@ -182,7 +183,8 @@ void add_bench_command(CLI::App& cli, Command& chosen) {
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   b->add_option("--particles", args->particles,
                 "Particle counts to time (rounded to cubes; default 4096 32768 262144)")
-      ->check(CLI::Range(8LL, 1LL << 28));
+      ->check(CLI::Range(8LL, static_cast<long long>(kMaxParticlesPerSide) * kMaxParticlesPerSide *
+                                  kMaxParticlesPerSide));
   b->add_option("--seconds", args->seconds, "Wall time to spend per measurement")
       ->check(CLI::Range(0.05, 600.0));
   b->add_flag("--json", args->json, "Print JSON instead of a table");

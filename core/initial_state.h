@@ -8,6 +8,12 @@
 
 namespace gs {
 
+// [-] body.particles_per_side a setup may ask for (the schema and check_setup read these): a cube
+// of at least 2 per side, and no more than keeps 3 n^3 (the interleaved position components of a
+// snapshot or a frame, indexed by int) within a 32-bit int.
+inline constexpr int kMinParticlesPerSide = 2;
+inline constexpr int kMaxParticlesPerSide = 894;
+
 int particle_count(const BodySpec& body);
 
 // WCSPH rest density rho0 (2.15) of the setup's lattice.

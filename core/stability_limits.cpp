@@ -74,9 +74,10 @@ void check_heat(const SimulationSetup& setup, double rho0) {
 
 void check_setup(const SimulationSetup& setup, double rho0) {
   const BodySpec& b = setup.body;
-  if (b.particles_per_side < 1 || b.particles_per_side > 1290)
+  if (b.particles_per_side < kMinParticlesPerSide || b.particles_per_side > kMaxParticlesPerSide)
     throw InputError("body.particles_per_side = " + std::to_string(b.particles_per_side) +
-                     " is outside [1, 1290]");
+                     " is outside [" + std::to_string(kMinParticlesPerSide) + ", " +
+                     std::to_string(kMaxParticlesPerSide) + "]");
   if (!(b.spacing > 0)) throw InputError("body.spacing = " + num(b.spacing) + " m must be > 0");
   if (!(setup.solver.dt > 0))
     throw InputError("solver.dt = " + num(setup.solver.dt) + " s must be > 0");

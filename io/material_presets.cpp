@@ -5,22 +5,13 @@
 namespace gs {
 namespace {
 
-// Corning 7740 (Pyrex) borosilicate. VFT from the thesis (2.17) converted to Pa s: the thesis's
+// Corning 7740 (Pyrex) borosilicate: the MaterialSpec defaults (core/sim_spec.h), so a scenario
+// without `material:` is this preset. VFT from the thesis (2.17) converted to Pa s: the thesis's
 // A = -2.09 is in poise (1 P = 0.1 Pa s), so A = -3.09; B and T0 unchanged (degC). Density 2230
 // and conductivity ~1.1-1.2 W/(m K) as Corning gives for 7740; heat capacity ~1200 J/(kg K) and
-// surface tension ~0.28-0.3 N/m are typical of borosilicate at working temperature. These are
-// also the MaterialSpec defaults, so a scenario without `material:` is this preset.
+// surface tension ~0.28-0.3 N/m are typical of borosilicate at working temperature.
 MaterialSpec borosilicate() {
-  MaterialSpec m;
-  m.name = "borosilicate";
-  m.density = 2230.0;
-  m.vft_a = -3.09;
-  m.vft_b = 7071.0;
-  m.vft_t0 = 91.0;
-  m.conductivity = 1.2;
-  m.heat_capacity = 1200.0;
-  m.surface_tension = 0.3;
-  return m;
+  return MaterialSpec{};
 }
 
 // Soda-lime-silica float glass. VFT of the DGG-1 viscosity standard glass (Deutsche

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/initial_state.h"
 #include "io/material_presets.h"
 
 namespace gs::schema {
@@ -61,7 +62,7 @@ std::vector<Field<S>> make_scenario_fields() {
       text<S>("description", "free text", [](S& s) { return &s.description; })));
 
   t.push_back(number<S>(
-      "body.particles_per_side", "-", between(2, 256),
+      "body.particles_per_side", "-", between(kMinParticlesPerSide, kMaxParticlesPerSide),
       "the body is a cube of n^3 particles", [](S& s) { return &s.body.particles_per_side; }));
   t.push_back(number<S>("body.spacing", "m", above_to(0, 0.1), "lattice spacing",
                         [](S& s) { return &s.body.spacing; }));
@@ -77,7 +78,7 @@ std::vector<Field<S>> make_scenario_fields() {
        {"bottom_layer", HolderKind::kBottomLayer},
        {"none", HolderKind::kNone}},
       [](S& s) { return &s.body.holder.kind; }));
-  t.push_back(number<S>("body.holder.layers", "-", between(1, 255),
+  t.push_back(number<S>("body.holder.layers", "-", between(1, kMaxParticlesPerSide - 1),
                         "fixed layers (bottom_layer); fewer than particles_per_side",
                         [](S& s) { return &s.body.holder.layers; }));
   t.push_back(number<S>("body.holder.radius", "m", above_to(0, 0.1), "rod radius (rod)",

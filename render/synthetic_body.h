@@ -1,5 +1,5 @@
-// Deterministic particle states for render tests, golden frames and the render benchmark, until
-// states from the real cooling and pull scenes replace them in the goldens.
+// Deterministic particle states for the render benchmark, which the render tests and golden frames
+// draw too (tests/render/render_test_scene.h adds the necked column they also use).
 #pragma once
 
 #include <vector>
@@ -19,11 +19,5 @@ struct SyntheticBody {
 
 // An n^3 lattice centred on `center`, temperature linear in z from `bottom` to `top` [degC].
 SyntheticBody lattice_body(int n, double spacing, Vec3d center, double bottom, double top);
-
-// A vertical column (radius `radius`, `height` long, base at `base`) necked at mid-height to
-// `neck_fraction` of its radius, as a pull leaves it; hottest (`neck_celsius`) at the neck, cooling
-// to `end_celsius` at both ends.
-SyntheticBody necked_body(double spacing, Vec3d base, double radius, double height,
-                          double neck_fraction, double neck_celsius, double end_celsius);
 
 }  // namespace gs::render

@@ -57,16 +57,19 @@ TEST(ScenarioYaml, EmptyScenarioHasTheStructDefaultsAndTheFileStemAsName) {
   EXPECT_TRUE(s.tools.empty());
 }
 
-TEST(ScenarioYaml, BorosilicatePresetIsTheDefaultMaterial) {
-  const MaterialSpec boro = material_preset("borosilicate");
-  const MaterialSpec def;
-  EXPECT_EQ(boro.density, def.density);
-  EXPECT_EQ(boro.vft_a, def.vft_a);
-  EXPECT_EQ(boro.vft_b, def.vft_b);
-  EXPECT_EQ(boro.vft_t0, def.vft_t0);
-  EXPECT_EQ(boro.conductivity, def.conductivity);
-  EXPECT_EQ(boro.heat_capacity, def.heat_capacity);
-  EXPECT_EQ(boro.surface_tension, def.surface_tension);
+TEST(ScenarioYaml, DefaultMaterialIsTheThesisBorosilicate) {
+  // Corning 7740 as io/material_presets.cpp cites it: the thesis's VFT (2.17) in Pa s.
+  for (const MaterialSpec& m :
+       {material_preset("borosilicate"), load_scenario_text("", "d.yaml").material}) {
+    EXPECT_EQ(m.name, "borosilicate");
+    EXPECT_EQ(m.density, 2230.0);
+    EXPECT_EQ(m.vft_a, -3.09);
+    EXPECT_EQ(m.vft_b, 7071.0);
+    EXPECT_EQ(m.vft_t0, 91.0);
+    EXPECT_EQ(m.conductivity, 1.2);
+    EXPECT_EQ(m.heat_capacity, 1200.0);
+    EXPECT_EQ(m.surface_tension, 0.3);
+  }
 }
 
 TEST(ScenarioYaml, PresetSetsDefaultsAndExplicitKeysWin) {

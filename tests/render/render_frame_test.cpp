@@ -20,6 +20,7 @@ namespace gs::render {
 namespace {
 
 using testing::coverage;
+using testing::necked_body;
 using testing::render_scene;
 using testing::Scene;
 

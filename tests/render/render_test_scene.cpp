@@ -1,5 +1,6 @@
 #include "render_test_scene.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace gs::render::testing {
@@ -48,6 +49,30 @@ double coverage(const Image& image, const std::array<int, 3>& background, int to
         break;
       }
   return double(covered) / double(pixels);
+}
+
+SyntheticBody necked_body(double spacing, Vec3d base, double radius, double height,
+                          double neck_fraction, double neck_celsius, double end_celsius) {
+  SyntheticBody b;
+  b.spacing = spacing;
+  b.support_radius = 2.0 * spacing;
+  const int layers = static_cast<int>(std::floor(height / spacing)) + 1;
+  const int across = static_cast<int>(std::floor(radius / spacing));
+  const double width = 0.18 * height;  // [m] length of the neck
+  for (int k = 0; k < layers; ++k) {
+    const double z = k * spacing;
+    const double u = (z - 0.5 * height) / width;
+    const double r = radius * (1.0 - (1.0 - neck_fraction) * std::exp(-u * u));
+    const double celsius = end_celsius + (neck_celsius - end_celsius) * std::exp(-0.5 * u * u);
+    for (int j = -across; j <= across; ++j)
+      for (int i = -across; i <= across; ++i)
+        if (std::hypot(i * spacing, j * spacing) <= r) {
+          const Vec3d p = base + Vec3d{i * spacing, j * spacing, z};
+          b.position.insert(b.position.end(), {float(p.x), float(p.y), float(p.z)});
+          b.temperature.push_back(float(celsius));
+        }
+  }
+  return b;
 }
 
 }  // namespace gs::render::testing

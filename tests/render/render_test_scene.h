@@ -29,6 +29,12 @@ inline void PrintTo(const Scene& scene, std::ostream* os) {
 // neck (thesis glow), and the lattice with glow off under a moved light.
 std::vector<Scene> golden_scenes();
 
+// A vertical column (radius `radius`, `height` long, base at `base`) necked at mid-height to
+// `neck_fraction` of its radius, as a pull leaves it; hottest (`neck_celsius`) at the neck, cooling
+// to `end_celsius` at both ends.
+SyntheticBody necked_body(double spacing, Vec3d base, double radius, double height,
+                          double neck_fraction, double neck_celsius, double end_celsius);
+
 Image render_scene(FrameRenderer& renderer, const Scene& scene);
 
 // Fraction of pixels that differ from `background` (RGB, 8-bit) by more than `tolerance`.

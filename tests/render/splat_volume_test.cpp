@@ -10,9 +10,12 @@
 #include "core/error.h"
 #include "render/synthetic_body.h"
 #include "render/volume_builder.h"
+#include "render_test_scene.h"
 
 namespace gs::render {
 namespace {
+
+using testing::necked_body;
 
 double voxel_volume(const VolumeGrid& g) {
   return double(g.voxel) * g.voxel * g.voxel;
