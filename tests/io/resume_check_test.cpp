@@ -31,7 +31,7 @@ std::string resolved(const std::vector<std::string>& sets = {}) {
 
 TEST(ResumeCheck, FieldsThatDecideTheTrajectoryRefuse) {
   const std::string base = resolved();
-  for (const std::string& set :
+  for (const std::string set :
        {"physics.viscosity.max=30", "body.temperature=1200", "material.density=2300",
         "solver.dt=2.0e-5", "solver.precision=double", "heat_passes.0.temperature=1400",
         "physics.heat.enabled=false", "material.preset=soda_lime"}) {
@@ -47,7 +47,7 @@ TEST(ResumeCheck, FieldsThatDecideTheTrajectoryRefuse) {
 
 TEST(ResumeCheck, FieldsThatOnlyShowOrLengthenARunDoNot) {
   const std::string base = resolved();
-  for (const std::string& set :
+  for (const std::string set :
        {"solver.steps=40", "solver.backend=cpu", "solver.threads=1", "name=other",
         "description=more", "camera.fov=50", "light.ambient=0.2", "render.width=64",
         "render.glow=off", "outputs.dump_every=5", "outputs.directory=elsewhere",
