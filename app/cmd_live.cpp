@@ -1,17 +1,20 @@
 // `glasssim live --scenario BASE.yaml [--device usb|simulated] [--record LOG]`: a Novint Falcon
 // drives the tools while the simulation runs at its own pace.
 #include <cstdio>
+#include <iterator>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "app/driven_command.h"
 #include "app/run_loop.h"
 #include "core/error.h"
+#include "io/falcon/falcon_clock.h"
+#include "io/falcon/falcon_device.h"
 #include "io/falcon/falcon_driver.h"
 #include "io/falcon/falcon_firmware.h"
-#include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_live.h"
-#include "io/falcon/falcon_simulated.h"
 
 namespace gs::app {
 
@@ -24,37 +27,37 @@ struct LiveArgs {
 };
 
 // Brings the device up (firmware, homing) and returns the driver; the session ends with the
-// driver (its closures own it); the scenario's heat passes burn as bench torches. The run stops
-// early when the device goes away.
-ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args) {
-  std::unique_ptr<falcon::UsbLink> link;
+// driver (its closures own it); the scenario's heat passes burn as bench torches. The glass at
+// time t takes the device's sample at the device time t stands for at time_scale
+// (falcon::GlassClock), from the session's start. The run stops early when the device goes away.
+ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args, double time_scale) {
   falcon::LiveOptions options;
   options.spec = scenario.falcon;
   options.record_path = args.record;
   options.force_feedback = args.force_feedback;
   if (!args.firmware.empty()) options.firmware = falcon::read_firmware_file(args.firmware);
-  if (args.device == "usb") {
-    link = falcon::open_usb_falcon(args.index);
-  } else if (args.device == "simulated") {
-    falcon::SimulatedFalconOptions simulated;
-    simulated.hand = falcon::pull_spike_hand();
-    simulated.firmware_loaded = options.firmware.empty();
-    link = std::make_unique<falcon::SimulatedFalcon>(simulated);
+  const falcon::FalconDevice device =
+      falcon::choose_falcon_device(args.device, args.index, !options.firmware.empty());
+  if (device.simulated)
     std::fprintf(stderr, "live: using the SIMULATED Falcon (a scripted hand heats, then pulls)\n");
-  } else {
-    throw InputError("--device '" + args.device + "' is not a device (allowed: usb, simulated)");
-  }
-  auto session = std::make_shared<falcon::LiveSession>(std::move(link), std::move(options));
+  auto session = std::make_shared<falcon::LiveSession>(device.open, std::move(options));
   session->start();
   std::fprintf(stderr, "live: %s homed, I/O loop running%s\n", session->device_name().c_str(),
                args.record.empty() ? "" : (", recording to " + args.record).c_str());
   ToolDriver driver;
-  driver.commands = [session, &scenario](double t) {
-    return falcon::with_bench_torches(session->latest(), scenario.heat_passes, t);
+  driver.time_scale = time_scale;
+  auto clock = std::make_shared<falcon::GlassClock>(time_scale);
+  auto device_start = std::make_shared<double>(-1);  // [s] session time of the first step
+  driver.commands = [session, clock, device_start, &scenario](double t) {
+    const double device = clock->pace(t);
+    if (*device_start < 0) *device_start = session->latest_sample().time;
+    return falcon::with_bench_torches(session->at(*device_start + device), scenario.heat_passes, t);
   };
   if (args.force_feedback)
-    driver.after_step = [session](const StepStats& s) {
-      session->set_grip_reaction(s.grip_reaction);
+    driver.after_step = [session](const Simulation& sim) {
+      // The Falcon's tweezers are the first of its commands (falcon::commands_for).
+      const std::vector<Vec3d> reaction = sim.grip_reactions();
+      session->set_grip_reaction(reaction.empty() ? Vec3d{} : reaction.front());
     };
   driver.keep_going = [session, record = args.record] {
     const falcon::LiveStatus s = session->status();
@@ -77,7 +80,8 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
   add_driven_run_options(live, *args);
   live->add_option("--device", live_options.device,
                    "usb: a Falcon on USB; simulated: a simulated Falcon with a scripted hand")
-      ->check(CLI::IsMember({"usb", "simulated"}));
+      ->check(CLI::IsMember(std::vector<std::string>(std::begin(falcon::kFalconDeviceNames),
+                                                     std::end(falcon::kFalconDeviceNames))));
   live->add_option("--index", live_options.index, "Which Falcon on the bus (0 = first)")
       ->check(CLI::NonNegativeNumber);
   live->add_option("--firmware", live_options.firmware,
@@ -87,9 +91,10 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
   live->add_flag("--force-feedback", live_options.force_feedback,
                  "Send the pull of the gripped glass to the motors");
   live->callback([args, live_args, &chosen, command_line] {
-    choose_driven_run(chosen, args, command_line, [live_args](const Scenario& scenario) {
-      return live_driver(scenario, *live_args);
-    });
+    choose_driven_run(chosen, args, command_line, "live",
+                      [live_args](const Scenario& scenario, double time_scale) {
+                        return live_driver(scenario, *live_args, time_scale);
+                      });
   });
 }
 

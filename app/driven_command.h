@@ -23,10 +23,12 @@ struct DrivenRunArgs {
 // Adds --scenario (required), --out, --set and --quiet to `command`, filling `args`.
 void add_driven_run_options(CLI::App* command, DrivenRunArgs& args);
 
-// Once parsing succeeded: loads the scenario (with its --set overrides), makes its driver and
-// runs it as `run` does.
+// Once parsing succeeded: loads the scenario (with its --set overrides), measures how fast its
+// backend simulates it (a short bench run), picks real time or a slow motion from that
+// (falcon::choose_time_scale), says which on stderr, makes the driver for that time scale and runs
+// it as `run` does.
 void choose_driven_run(Command& chosen, std::shared_ptr<const DrivenRunArgs> args,
-                       const std::string& command_line,
-                       std::function<ToolDriver(const Scenario&)> make_driver);
+                       const std::string& command_line, const std::string& command_name,
+                       std::function<ToolDriver(const Scenario&, double time_scale)> make_driver);
 
 }  // namespace gs::app

@@ -97,6 +97,10 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   };
 
   int exit_code = 0;
+  // The achieved pace is measured over the steps alone, from the first one's start to the last
+  // one's end, as the driver paces them.
+  const double first_time = sim->time();
+  std::chrono::steady_clock::time_point steps_start, steps_end;
   try {
     if (first == 0) emit_outputs(last == 0);
     while (sim->step_index() < last) {
@@ -106,12 +110,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(true);
         break;
       }
+      if (sim->step_index() == first) steps_start = std::chrono::steady_clock::now();
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
       sim->step(driver.commands(sim->time() + scenario.solver.dt));
+      steps_end = std::chrono::steady_clock::now();
+      if (driver.after_step) driver.after_step(*sim);
       const bool progress_due = progress.due(sim->step_index());
       StepStats stats;
-      if (driver.after_step || progress_due) stats = sim->stats();
-      if (driver.after_step) driver.after_step(stats);
+      if (progress_due) stats = sim->stats();
       const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();
       if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
@@ -134,6 +140,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     }
   }
   progress.done();
+  const double steps_wall = std::chrono::duration<double>(steps_end - steps_start).count();
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -144,6 +151,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   report.wall_time_s = wall;
   report.steps_per_s = wall > 0 ? report.steps / wall : 0;
   report.particle_steps_per_s = report.steps_per_s * sim->count();
+  report.time_scale = driver.time_scale;
+  report.realtime_ratio = steps_wall > 0 ? (sim->time() - first_time) / steps_wall : 0;
   report.min_temperature = stats.min_temperature;
   report.max_temperature = stats.max_temperature;
   report.min_viscosity = stats.min_viscosity;
@@ -160,6 +169,12 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
                  wall, report.steps_per_s, report.backend.c_str());
+    if (driver.time_scale > 0)
+      std::fprintf(stderr,
+                   "glasssim: paced to %.3g simulated s per wall s (%s); achieved %.3g over the "
+                   "steps\n",
+                   driver.time_scale, driver.time_scale == 1 ? "real time" : "slow motion",
+                   report.realtime_ratio);
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());

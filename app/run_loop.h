@@ -20,10 +20,14 @@ struct RunOptions {
 // Where a step's tool commands come from: scripted keyframes, a Falcon log, the live device.
 struct ToolDriver {
   std::function<ToolCommands(double t)> commands;
-  // Called after each step with the step's stats (force feedback); may be empty.
-  std::function<void(const StepStats&)> after_step;
+  // Called after each step with the simulation (force feedback reads grip_reactions()); may be
+  // empty.
+  std::function<void(const Simulation&)> after_step;
   // Asked before each step; returning false ends the run early (live: device unplugged, Ctrl-C).
   std::function<bool()> keep_going;
+  // Simulated seconds per wall second the commands pace the run to (falcon::GlassClock); 0: as fast
+  // as it goes (run).
+  double time_scale = 0;
 };
 
 ToolDriver scripted_driver(const Scenario& scenario);

@@ -100,6 +100,21 @@ GS_HD GS_INLINE ForceSums<Real> group_sum(LaneGroup g, ForceSums<Real> f, bool v
   return f;
 }
 
+// Acceleration of particle i by the glass around it and gravity (pressure, viscosity, surface
+// tension), without the tools; sums(surface) gives its pair sums.
+template <typename Real, typename Sums>
+GS_HD GS_INLINE Vec3<Real> glass_acceleration(const ParticleView<Real>& p,
+                                              const StepParams<Real>& sp, int i, Sums&& sums) {
+  const Real rhoi = p.density[i];
+  const bool surface = sp.surface_tension && is_surface_particle(sp, rhoi);
+  const ForceSums<Real> s = sums(surface);
+  const Real m_rho = sp.mass / rhoi;
+  Vec3<Real> a = gravity_acceleration(sp) + s.ap * m_rho;
+  if (sp.viscosity) a += s.av * m_rho;
+  if (surface) a += surface_tension_from_sums(s.cs, sp, rhoi);
+  return a;
+}
+
 // Acceleration of particle i; sums(surface) gives its pair sums and is called only for a particle
 // that moves freely.
 template <typename Real, typename Sums>
@@ -109,13 +124,7 @@ GS_HD GS_INLINE Vec3<Real> particle_acceleration(const ParticleView<Real>& p,
   // Held by the tweezers: only the pull toward S acts besides following M.
   if (f & flag::kGripped) return tweezers_attraction(p, sp, i);
   if (f & (flag::kFixed | flag::kFrozen)) return {};
-  const Real rhoi = p.density[i];
-  const bool surface = sp.surface_tension && is_surface_particle(sp, rhoi);
-  const ForceSums<Real> s = sums(surface);
-  const Real m_rho = sp.mass / rhoi;
-  Vec3<Real> a = gravity_acceleration(sp) + s.ap * m_rho;
-  if (sp.viscosity) a += s.av * m_rho;
-  if (surface) a += surface_tension_from_sums(s.cs, sp, rhoi);
+  Vec3<Real> a = glass_acceleration(p, sp, i, sums);
   if (sp.tweezers) a += tweezers_attraction(p, sp, i);
   return a;
 }

@@ -29,9 +29,9 @@ struct StepStats {
   double kinetic_energy = 0;                              // [J]
   long long neighbor_pairs = 0;                           // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
-  Vec3d grip_reaction = {
-      0, 0,
-      0};  // [N] minus the sum of tool + attraction forces on gripped particles (force feedback)
+  // [N] per tweezers of the last step's commands: the force of its gripped glass on it (zero
+  // while open; core/grip_reaction.h), as Simulation::grip_reactions()
+  std::vector<Vec3d> grip_reaction;
 };
 
 // Rejects a setup whose dt exceeds a stability limit (CFL, viscous, force) or whose body does not
@@ -62,6 +62,9 @@ class Simulation {
   // Replaces the state with a snapshot of the same setup (throws InputError when it does not fit).
   virtual void restore(const Snapshot& snapshot) = 0;
   virtual StepStats stats() const = 0;
+  // The force [N] of the gripped glass on each tweezers of the last step's commands, without the
+  // rest of stats() (for force feedback every step; empty before the first step).
+  virtual std::vector<Vec3d> grip_reactions() const = 0;
   // Accumulated wall seconds per named pass since construction, in step order.
   virtual std::vector<std::pair<std::string, double>> pass_times() const = 0;
   virtual std::string backend_name() const = 0;  // "cpu (2 threads)", "cuda (NVIDIA H100 ...)"

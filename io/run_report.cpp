@@ -127,6 +127,8 @@ std::string run_report_json(const RunReport& report) {
   json.value("wall_time_s", report.wall_time_s);
   json.value("steps_per_s", report.steps_per_s);
   json.value("particle_steps_per_s", report.particle_steps_per_s);
+  json.value("time_scale", report.time_scale);
+  json.value("realtime_ratio", report.realtime_ratio);
   json.begin_array("warnings");
   for (const auto& warning : report.warnings) json.value(nullptr, warning);
   json.end_array();

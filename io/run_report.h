@@ -19,6 +19,8 @@ struct RunReport {
   double wall_time_s = 0;             // [s] this invocation
   double steps_per_s = 0;             // [1/s] steps / wall_time_s
   double particle_steps_per_s = 0;    // [1/s] steps_per_s * particles
+  double time_scale = 0;              // [-] simulated s per wall s replay/live paced to; 0: unpaced
+  double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
   std::vector<std::string> warnings;  // in the order they were raised
   double min_temperature = 0;         // [degC] at the end of the run
   double max_temperature = 0;         // [degC]

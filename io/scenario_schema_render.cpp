@@ -60,7 +60,7 @@ std::vector<Field<Scenario>> render_output_falcon_fields() {
                         "scene = R * (scale * device) + offset",
                         [](S& s) { return &s.falcon.offset; }));
   t.push_back(number<S>("falcon.rotation_deg", "deg", between(-360, 360),
-                        "R: rotation about x, then y, then z",
+                        "R: rotation about x, then y, then z (device: y up, z to the user)",
                         [](S& s) { return &s.falcon.rotation_deg; }));
   t.push_back(number<S>("falcon.grip_button", "bit", between(0, 3),
                         "button held = tweezers closed; not mode_button",

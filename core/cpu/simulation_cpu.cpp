@@ -4,6 +4,7 @@
 
 #include <type_traits>
 
+#include "core/grip_reaction.h"
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
 #include "core/state_io.h"
@@ -62,14 +63,22 @@ Snapshot CpuSimulation<Real>::snapshot() const {
 template <typename Real>
 void CpuSimulation<Real>::restore(const Snapshot& s) {
   load_snapshot(s, buffers_.particles, tools_);
+  params_.tweezers_count = 0;  // no tool acts before the next step (its lists are stale too)
   step_index_ = s.step;
   time_ = s.time;
 }
 
 template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
-  return compute_stats(buffers_.particles, buffers_.neighbors.grid, params_,
-                       setup_.body.temperature);
+  StepStats st =
+      compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
+  st.grip_reaction = grip_reactions();
+  return st;
+}
+
+template <typename Real>
+std::vector<Vec3d> CpuSimulation<Real>::grip_reactions() const {
+  return gs::grip_reactions(exec_, buffers_.particles, buffers_.neighbors, params_);
 }
 
 template <typename Real>

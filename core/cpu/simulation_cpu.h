@@ -25,6 +25,7 @@ class CpuSimulation final : public Simulation {
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
   StepStats stats() const override;
+  std::vector<Vec3d> grip_reactions() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
   std::string backend_name() const override;
 
@@ -41,7 +42,7 @@ class CpuSimulation final : public Simulation {
   StepBuffers<Real> buffers_;
   StepParams<Real> params_;
   ToolState tools_;
-  OpenMpExecutor exec_;
+  mutable OpenMpExecutor exec_;  // const outputs run reductions (and time them) too
 };
 
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);

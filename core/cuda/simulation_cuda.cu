@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "core/error.h"
+#include "core/grip_reaction.h"
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
 #include "core/state_io.h"
@@ -164,6 +165,7 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
   tools_ = tools;
+  params_.tweezers_count = 0;  // no tool acts before the next step (its lists are stale too)
   step_index_ = snapshot.step;
   time_ = snapshot.time;
 }
@@ -171,7 +173,14 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
 template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
-  return compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  st.grip_reaction = grip_reactions();
+  return st;
+}
+
+template <typename Real>
+std::vector<Vec3d> CudaSimulation<Real>::grip_reactions() const {
+  return gs::grip_reactions(exec_, buffers_.particles, buffers_.neighbors, params_);
 }
 
 template <typename Real>

@@ -38,6 +38,7 @@ class CudaSimulation final : public Simulation {
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
   StepStats stats() const override;
+  std::vector<Vec3d> grip_reactions() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
   std::string backend_name() const override;
   DeviceState device_state() const override;
@@ -73,7 +74,7 @@ class CudaSimulation final : public Simulation {
   bool check_pending_ = false;
   CellSort sort_;
   mutable PassTimer timer_;
-  CudaExecutor exec_;
+  mutable CudaExecutor exec_;  // const outputs run reductions too
   GraphStep graph_;
   StepBuffers<Real> buffers_;
   StepParams<Real> params_;

@@ -4,6 +4,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)
 
 add_library(glasssim_falcon STATIC
+  falcon_clock.cpp
+  falcon_device.cpp
   falcon_driver.cpp
   falcon_firmware.cpp
   falcon_force_feedback.cpp

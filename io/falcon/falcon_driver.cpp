@@ -69,19 +69,6 @@ FalconMode ModeToggle::update(std::uint8_t buttons) {
 FalconDriver::FalconDriver(FalconLog log, const FalconSpec& spec)
     : log_(std::move(log)), mapping_(spec) {}
 
-ToolCommands FalconDriver::at(double t) const {
-  const auto& s = log_.samples;
-  const auto after = std::upper_bound(s.begin(), s.end(), t,
-                                      [](double v, const FalconSample& x) { return v < x.time; });
-  if (after == s.begin())
-    return commands_for(mapping_, s.front().position, s.front().buttons, s.front().mode);
-  const FalconSample& a = *(after - 1);
-  if (after == s.end()) return commands_for(mapping_, a.position, a.buttons, a.mode);
-  const FalconSample& b = *after;
-  const double w = (t - a.time) / (b.time - a.time);
-  return commands_for(mapping_, a.position + (b.position - a.position) * w, a.buttons, a.mode);
-}
-
 ToolCommands with_bench_torches(ToolCommands commands, const std::vector<HeatPass>& heat_passes,
                                 double t) {
   for (const BurnerCommand& burner : evaluate_tool_paths({}, heat_passes, t).burners)

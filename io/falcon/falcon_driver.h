@@ -2,6 +2,8 @@
 // that turns a recorded log into ToolCommands at any simulation time.
 #pragma once
 
+#include <algorithm>
+
 #include "core/tool_command.h"
 #include "core/tool_path.h"
 #include "io/falcon/falcon_kinematics_stamper1997.h"
@@ -42,13 +44,28 @@ class ModeToggle {
   FalconMode mode_ = FalconMode::kPull;
 };
 
+// The tools at time t from time-ordered samples (a log's, or a live session's latest): positions
+// interpolate linearly between samples; buttons and mode are those of the last sample at or before
+// t. Before the first sample the first holds, after the last the last. `s` must not be empty.
+template <typename Samples>
+ToolCommands commands_between(const SceneMapping& mapping, const Samples& s, double t) {
+  const auto after = std::upper_bound(s.begin(), s.end(), t,
+                                      [](double v, const FalconSample& x) { return v < x.time; });
+  if (after == s.begin())
+    return commands_for(mapping, s.front().position, s.front().buttons, s.front().mode);
+  const FalconSample& a = *(after - 1);
+  if (after == s.end()) return commands_for(mapping, a.position, a.buttons, a.mode);
+  const FalconSample& b = *after;
+  const double w = (t - a.time) / (b.time - a.time);
+  return commands_for(mapping, a.position + (b.position - a.position) * w, a.buttons, a.mode);
+}
+
 class FalconDriver {
  public:
   FalconDriver(FalconLog log, const FalconSpec& spec);
 
-  // Positions interpolate linearly between samples; buttons and mode are those of the last
-  // sample at or before t. Before the first sample the first holds, after the last the last.
-  ToolCommands at(double t) const;
+  // commands_between the log's samples.
+  ToolCommands at(double t) const { return commands_between(mapping_, log_.samples, t); }
   double duration() const { return log_.samples.back().time; }
   const FalconLog& log() const { return log_; }
 

@@ -15,10 +15,14 @@ bool nibble_byte(std::uint8_t byte) {
   return byte >= kNibbleBase && byte <= kNibbleBase + 0xf;
 }
 
+// Each byte's nibble is (byte - 0x41) & 0xf, as libnifalcon reads it.
+int nibble(std::uint8_t byte) {
+  return (byte - kNibbleBase) & 0xf;
+}
+
 std::int16_t get_int16(const Frame& in, int first) {
   std::uint16_t bits = 0;
-  for (int k = 0; k < 4; ++k)
-    bits |= static_cast<std::uint16_t>((in[first + k] - kNibbleBase) << (4 * k));
+  for (int k = 0; k < 4; ++k) bits |= static_cast<std::uint16_t>(nibble(in[first + k]) << (4 * k));
   return static_cast<std::int16_t>(bits);
 }
 
@@ -32,11 +36,12 @@ Frame frame_with(const std::array<std::int16_t, 3>& values, std::uint8_t field) 
   return out;
 }
 
-bool well_formed(const Frame& in, int field_max) {
+// Host frames, which only our own encoder writes (the simulated device reads them), strictly.
+bool well_formed_host(const Frame& in) {
   if (in[0] != '<' || in[15] != '>' || in[14] != kNibbleBase) return false;
-  for (int i = 1; i <= 12; ++i)
+  for (int i = 1; i <= 13; ++i)
     if (!nibble_byte(in[i])) return false;
-  return in[13] >= kNibbleBase && in[13] <= kNibbleBase + field_max;
+  return true;
 }
 
 }  // namespace
@@ -50,7 +55,7 @@ Frame encode_device(const DeviceFrame& f) {
 }
 
 bool decode_host(const Frame& bytes, HostFrame* f) {
-  if (!well_formed(bytes, 0xf)) return false;
+  if (!well_formed_host(bytes)) return false;
   for (int i = 0; i < 3; ++i) f->motor[i] = get_int16(bytes, 1 + 4 * i);
   const int field = bytes[13] - kNibbleBase;
   f->leds = static_cast<std::uint8_t>(field & 0xe);
@@ -58,8 +63,11 @@ bool decode_host(const Frame& bytes, HostFrame* f) {
   return true;
 }
 
+// As libnifalcon's FalconFirmwareNovintSDK::formatOutput: a frame is '<' ... '>', nothing else
+// is checked (byte 14 is unused and not always 0x41), each value byte gives its low nibble after
+// 0x41 is taken off, byte 13 its buttons (low nibble) and homed flags (bits 4-6).
 bool decode_device(const Frame& bytes, DeviceFrame* f) {
-  if (!well_formed(bytes, 0x7f)) return false;
+  if (bytes[0] != '<' || bytes[15] != '>') return false;
   for (int i = 0; i < 3; ++i) f->encoder[i] = get_int16(bytes, 1 + 4 * i);
   const int field = bytes[13] - kNibbleBase;
   f->buttons = static_cast<std::uint8_t>(field & 0xf);
@@ -75,8 +83,9 @@ std::vector<Frame> FrameReader::push(const std::uint8_t* data, int n) {
       ++dropped_;
       continue;
     }
-    // A '<' inside a frame starts a new one: the old one was cut short.
-    if (have_ > 0 && byte == '<') {
+    // A '<' among the value bytes starts a new frame: the old one was cut short. Byte 14 is
+    // unused and may hold anything, '<' too.
+    if (have_ > 0 && have_ != 14 && byte == '<') {
       dropped_ += have_;
       have_ = 0;
     }

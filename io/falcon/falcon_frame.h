@@ -6,7 +6,7 @@
 //   byte 13       a nibble field + 0x41: host -> device LEDs (green 0x2, blue 0x4, red 0x8) and
 //                 homing mode (0x1); device -> host grip buttons (bits 0..3) and per-motor homed
 //                 flags (bits 4..6)
-//   byte 14       0x41 (unused)
+//   byte 14       0x41 (unused; the device's is not always 0x41)
 //   byte 15       '>'
 #pragma once
 
@@ -35,12 +35,15 @@ struct DeviceFrame {
 
 Frame encode_host(const HostFrame& f);
 Frame encode_device(const DeviceFrame& f);
-// False when the frame is not well formed ('<', '>', nibble bytes in 0x41..0x50).
+// False when the frame is not well formed ('<', '>', nibble bytes in 0x41..0x50, byte 14 0x41).
 bool decode_host(const Frame& bytes, HostFrame* f);
+// Tolerant, as libnifalcon: false only without '<' first and '>' last; the other bytes give their
+// low nibble after 0x41 is taken off.
 bool decode_device(const Frame& bytes, DeviceFrame* f);
 
-// Reassembles frames from a byte stream cut anywhere; bytes before a '<' and frames that are not
-// well formed are dropped (counted in `dropped`).
+// Reassembles frames from a byte stream cut anywhere; bytes before a '<', a frame cut short by a
+// '<' among its value bytes (1-13) and 16 bytes not ending in '>' are dropped (counted in
+// `dropped`).
 class FrameReader {
  public:
   // Appends bytes; returns the complete frames they finish, oldest first.

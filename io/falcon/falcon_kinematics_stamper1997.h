@@ -45,16 +45,20 @@ inline constexpr double kEncoderZeroAngle = 35.0 * 3.14159265358979323846 / 180.
 double encoder_to_angle(int ticks);
 int angle_to_encoder(double theta1);
 
-// The device frame of logs and of the driver is the kinematic frame above moved down by
-// kKinematicCenter, so that its origin is the middle of the workspace (x right, y away from the
-// user, z up, as libnifalcon's). The workspace is the box in which inverse and forward kinematics
-// are regular (tested on a grid); the log reader and the live driver accept no point outside it.
-inline constexpr Vec3d kKinematicCenter = {0.0, 0.0,
-                                           0.1125};  // [m] workspace middle, kinematic frame
+// The kinematic frame is libnifalcon's: x to the user's right, y up, z along the device's axis
+// toward the user (the legs at 105, -15 and -135 degrees about z put motor 1 on top; libnifalcon's
+// examples pull the grip "all the way out" to z > 0.170 m). The device frame of logs and of the
+// driver is that frame moved by libnifalcon's workspace origin
+// (FalconKinematicStamper::getWorkspaceOrigin, z = 0.150 m).
+inline constexpr Vec3d kWorkspaceOrigin = {0.0, 0.0, 0.150};  // [m] kinematic frame
 
+// The travel of the grip, device frame: x and y within 5 cm of the axis; z from 9 cm in to 3 cm out
+// of the origin, kinematic z 0.060..0.180 m, the range over which the kinematics are regular on
+// the axis (tested). The delta's reach narrows toward both ends, so the box's far corners cannot be
+// reached; the log reader and the live driver accept no point outside the box.
 struct Workspace {
-  Vec3d min = {-0.05, -0.05, -0.0375};  // [m] device frame
-  Vec3d max = {0.05, 0.05, 0.0375};     // [m] device frame
+  Vec3d min = {-0.05, -0.05, -0.09};  // [m] device frame
+  Vec3d max = {0.05, 0.05, 0.03};     // [m] device frame
   bool contains(const Vec3d& p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y && p.z >= min.z &&
            p.z <= max.z;
@@ -62,10 +66,10 @@ struct Workspace {
 };
 
 inline Vec3d device_to_kinematic(const Vec3d& device) {
-  return device + kKinematicCenter;
+  return device + kWorkspaceOrigin;
 }
 inline Vec3d kinematic_to_device(const Vec3d& kinematic) {
-  return kinematic - kKinematicCenter;
+  return kinematic - kWorkspaceOrigin;
 }
 
 // Arm angles [rad] of the three legs at kinematic-frame position p [m]. False when p is out of

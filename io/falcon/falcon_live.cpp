@@ -18,8 +18,9 @@ double now_seconds() {
 
 }  // namespace
 
-LiveSession::LiveSession(std::unique_ptr<UsbLink> link, LiveOptions options)
-    : link_(std::move(link)),
+LiveSession::LiveSession(LinkOpener open, LiveOptions options)
+    : open_(std::move(open)),
+      link_(open_()),
       options_(std::move(options)),
       device_name_(link_->name()),
       mapping_(options_.spec),
@@ -44,9 +45,32 @@ bool LiveSession::exchange(const HostFrame& out, DeviceFrame* in) {
   return false;
 }
 
+void LiveSession::reopen() {
+  port_.reset();
+  link_.reset();  // closed before it is opened again
+  link_ = open_();
+  port_ = std::make_unique<FtdiPort>(*link_);
+}
+
+void LiveSession::load_firmware_with_retries() {
+  for (int attempt = 1;; ++attempt) {
+    try {
+      load_firmware(*port_, options_.firmware);
+      return;
+    } catch (const RunError& e) {
+      const auto* usb = dynamic_cast<const UsbError*>(&e);
+      if (usb && usb->code() == LIBUSB_ERROR_NO_DEVICE) throw;
+      if (attempt == kFirmwareAttempts)
+        throw RunError(std::string(e.what()) + " (" + std::to_string(attempt) +
+                       " attempts, the device reopened between them)");
+    }
+    reopen();
+  }
+}
+
 void LiveSession::bring_up() {
   if (!options_.firmware.empty()) {
-    load_firmware(*port_, options_.firmware);
+    load_firmware_with_retries();
   } else {
     enter_normal_mode(*port_);
   }
@@ -87,12 +111,15 @@ void LiveSession::start() {
 void LiveSession::publish(const FalconSample& sample) {
   std::lock_guard lock(mutex_);
   latest_ = sample;
+  history_.push_back(sample);
+  while (history_.front().time < sample.time - kHistorySeconds) history_.pop_front();
   ++status_.frames;
 }
 
 HostFrame LiveSession::motor_frame(const Vec3d& kinematic, Vec3d* force) const {
   HostFrame out;
   out.leds = kLedGreen;
+  out.homing = true;
   if (!options_.force_feedback) return out;
   Vec3d reaction;
   {
@@ -120,7 +147,7 @@ Vec3d LiveSession::track(const DeviceFrame& in, Vec3d* kinematic) const {
 
 void LiveSession::loop() {
   ModeToggle toggle(options_.spec.mode_button);
-  Vec3d kinematic = kKinematicCenter;
+  Vec3d kinematic = kWorkspaceOrigin;
   Vec3d force;
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / options_.rate_hz));
@@ -153,7 +180,9 @@ void LiveSession::loop() {
       std::this_thread::sleep_until(next);
     }
     DeviceFrame ignored;
-    exchange(HostFrame{}, &ignored);  // motors off
+    HostFrame off;
+    off.homing = true;
+    exchange(off, &ignored);  // motors off
   } catch (const UsbError& e) {
     std::lock_guard lock(mutex_);
     if (e.code() == LIBUSB_ERROR_NO_DEVICE) {
@@ -173,6 +202,13 @@ ToolCommands LiveSession::latest(FalconSample* sample) const {
   std::lock_guard lock(mutex_);
   if (sample) *sample = latest_;
   return commands_for(mapping_, latest_.position, latest_.buttons, latest_.mode);
+}
+
+ToolCommands LiveSession::at(double t) const {
+  std::lock_guard lock(mutex_);
+  if (history_.empty())
+    return commands_for(mapping_, latest_.position, latest_.buttons, latest_.mode);
+  return commands_between(mapping_, history_, t);
 }
 
 FalconSample LiveSession::latest_sample() const {

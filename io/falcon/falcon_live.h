@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "core/tool_command.h"
+#include "io/falcon/falcon_device.h"
 #include "io/falcon/falcon_driver.h"
 #include "io/falcon/falcon_frame.h"
 #include "io/falcon/falcon_ftdi.h"
@@ -19,6 +21,10 @@
 #include "io/falcon/falcon_usb.h"
 
 namespace gs::falcon {
+
+// Firmware uploads tried before giving up, the device closed and reopened between them (as
+// libnifalcon's FalconCLIBase::initialise does, 10 times).
+inline constexpr int kFirmwareAttempts = 10;
 
 struct LiveOptions {
   FalconSpec spec;
@@ -41,16 +47,23 @@ struct LiveStatus {
 
 class LiveSession {
  public:
-  LiveSession(std::unique_ptr<UsbLink> link, LiveOptions options);
+  // Opens the device with `open` (and again for each firmware retry).
+  LiveSession(LinkOpener open, LiveOptions options);
   ~LiveSession();
   LiveSession(const LiveSession&) = delete;
   LiveSession& operator=(const LiveSession&) = delete;
 
-  // Opens the log, loads firmware when given, homes (the LED is red until the user has moved the
-  // grip through its range, then green) and starts the I/O thread. RunError on failure.
+  // Opens the log, loads firmware when given (up to kFirmwareAttempts times, reopening the device
+  // in between), homes (the LED is red until the user has moved the grip through its range, then
+  // green) and starts the I/O thread. Every frame sent asks for homing: the firmware keeps its
+  // encoder origin only while it does (libnifalcon, FalconFirmware.h). RunError on failure.
   void start();
   // The tools at the newest device sample; `sample`, when given, receives that sample.
   ToolCommands latest(FalconSample* sample = nullptr) const;
+  // The tools at session time t [s since homing] (commands_between the samples of the last
+  // kHistorySeconds): a paced simulation asks for the device time its glass time stands for.
+  ToolCommands at(double t) const;
+  static constexpr double kHistorySeconds = 10;
   FalconSample latest_sample() const;
   // The simulation's grip reaction [N, scene frame] (StepStats::grip_reaction), for feedback.
   void set_grip_reaction(const Vec3d& grip_reaction);
@@ -62,12 +75,15 @@ class LiveSession {
 
  private:
   void bring_up();
+  void load_firmware_with_retries();
+  void reopen();
   bool exchange(const HostFrame& out, DeviceFrame* in);
   HostFrame motor_frame(const Vec3d& kinematic, Vec3d* force) const;
   Vec3d track(const DeviceFrame& in, Vec3d* kinematic) const;
   void loop();
   void publish(const FalconSample& sample);
 
+  LinkOpener open_;
   std::unique_ptr<UsbLink> link_;
   LiveOptions options_;
   std::string device_name_;
@@ -80,6 +96,7 @@ class LiveSession {
 
   mutable std::mutex mutex_;  // guards the fields below
   FalconSample latest_;
+  std::deque<FalconSample> history_;  // the samples of the last kHistorySeconds, oldest first
   Vec3d grip_reaction_;
   LiveStatus status_;
   double start_seconds_ = 0;

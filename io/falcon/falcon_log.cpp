@@ -147,6 +147,15 @@ FalconLog parse_falcon_log(const std::string& text, const std::string& display_n
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!have_version) {
+      if (line == "# glasssim-falcon-log 1") {
+        problems.add(number,
+                     "a version 1 log, whose device frame had z up and its origin at "
+                     "0.1125 m (allowed: '" +
+                         std::string(kLogVersionLine) +
+                         "', libnifalcon's frame: y up, z toward the user, origin "
+                         "0.150 m; record or generate the session again)");
+        problems.throw_if_any();
+      }
       if (line != kLogVersionLine) {
         problems.add(number, "first line '" + line + "' is not the log version (allowed: '" +
                                  kLogVersionLine + "')");

@@ -11,7 +11,9 @@
 
 namespace gs::falcon {
 
-inline constexpr const char* kLogVersionLine = "# glasssim-falcon-log 1";
+// Version 2: libnifalcon's device frame (y up, z toward the user, origin 0.150 m). Version 1 had
+// z up and its origin at 0.1125 m; its logs are refused with a word on why.
+inline constexpr const char* kLogVersionLine = "# glasssim-falcon-log 2";
 inline constexpr const char* kLogColumns = "time,x,y,z,buttons,mode";
 inline constexpr const char* kLogColumnsWithForce = "time,x,y,z,buttons,mode,fx,fy,fz";
 inline constexpr double kMaxDeviceForce = 9.0;  // [N] per axis; the Falcon peaks near 9 N (2 lbf)

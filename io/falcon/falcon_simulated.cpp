@@ -7,15 +7,16 @@ namespace gs::falcon {
 
 SimulatedFalcon::SimulatedFalcon(SimulatedFalconOptions options) : options_(std::move(options)) {
   if (options_.firmware_loaded) phase_ = Phase::kRunning;
+  inverse_kinematics(geometry_, kWorkspaceOrigin, &theta_);
 }
 
 bool SimulatedFalcon::unplugged() const {
-  return homed_ && options_.unplug_after >= 0 && hand_time() >= options_.unplug_after;
+  return started_ && options_.unplug_after >= 0 && hand_time() >= options_.unplug_after;
 }
 
 double SimulatedFalcon::hand_time() const {
-  if (!homed_) return 0;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - homed_at_).count();
+  if (!started_) return 0;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_at_).count();
 }
 
 int SimulatedFalcon::control(std::uint8_t request, std::uint16_t value, std::uint16_t) {
@@ -26,7 +27,18 @@ int SimulatedFalcon::control(std::uint8_t request, std::uint16_t value, std::uin
       if (value == 1) to_host_.clear();
       return 0;
     case kFtdiModemControl:
-      if (value & 0x0100) dtr_ = value & 0x1;
+      if (value & 0x0100) {
+        const bool rising = !dtr_ && (value & 0x1);
+        dtr_ = value & 0x1;
+        // DTR pulsed high at the bootloader's rate restarts the device into its bootloader (the
+        // upload handshake does this), dropping any firmware and homing.
+        if (rising && divisor_ == kBaud9600) {
+          phase_ = Phase::kBootloader;
+          probe_.clear();
+          homed_ = false;
+          homing_seen_ = 0;
+        }
+      }
       return 0;
     case kFtdiBaudRate:
       divisor_ = value;
@@ -64,12 +76,15 @@ int SimulatedFalcon::bulk_write(const std::uint8_t* data, int n, int) {
       if (divisor_ == kBaud140k && !dtr_ && data[0] == kUploadProbe) {
         to_host_.push_back(kUploadProbe);
         phase_ = Phase::kUploading;
+        firmware_bytes_ = 0;
+        ++uploads_;
       }
       return n;
     case Phase::kUploading:
       if (divisor_ != kBaud140k) return n;
       for (int i = 0; i < n; ++i) {
-        const bool corrupt = firmware_bytes_ == options_.corrupt_echo_at;
+        const bool corrupt =
+            firmware_bytes_ == options_.corrupt_echo_at && uploads_ <= options_.corrupt_uploads;
         to_host_.push_back(corrupt ? static_cast<std::uint8_t>(data[i] ^ 0xff) : data[i]);
         ++firmware_bytes_;
       }
@@ -87,23 +102,33 @@ int SimulatedFalcon::bulk_write(const std::uint8_t* data, int n, int) {
 
 void SimulatedFalcon::answer(const HostFrame& host) {
   last_host_ = host;
+  // libnifalcon (FalconFirmware.h): the homing bit must be set in every packet for the Falcon to
+  // stay homed; without it the encoders lose their origin and homing starts over.
+  if (homed_ && !host.homing) {
+    homed_ = false;
+    homing_seen_ = 0;
+    ++frames_without_homing_;
+  }
   if (!homed_ && host.homing && ++homing_seen_ >= options_.homing_frames) {
     homed_ = true;
-    homed_at_ = std::chrono::steady_clock::now();
+    if (!started_) started_at_ = std::chrono::steady_clock::now();
+    started_ = true;
   }
   const double t = hand_time();
   const Workspace box;
   Vec3d p = options_.hand.position(t);
   p = {std::clamp(p.x, box.min.x, box.max.x), std::clamp(p.y, box.min.y, box.max.y),
        std::clamp(p.z, box.min.z, box.max.z)};
+  // Where the delta cannot reach (the box's far corners) the arms stay where they last were, as a
+  // hand pushing against the mechanism's end would find them.
   Vec3d theta;
-  inverse_kinematics(geometry_, device_to_kinematic(p), &theta);
+  if (inverse_kinematics(geometry_, device_to_kinematic(p), &theta)) theta_ = theta;
   DeviceFrame out;
-  const double angles[3] = {theta.x, theta.y, theta.z};
+  const double angles[3] = {theta_.x, theta_.y, theta_.z};
   for (int i = 0; i < 3; ++i)
     out.encoder[i] = static_cast<std::int16_t>(angle_to_encoder(angles[i]) +
                                                (homed_ ? 0 : options_.unhomed_offset));
-  out.buttons = homed_ ? options_.hand.buttons(t) : 0;
+  out.buttons = started_ ? options_.hand.buttons(t) : 0;
   out.homed = homed_ ? 7 : 0;
   const Frame bytes = encode_device(out);
   to_host_.insert(to_host_.end(), bytes.begin(), bytes.end());
@@ -152,6 +177,51 @@ bool SimulatedFalcon::running() const {
   return phase_ == Phase::kRunning;
 }
 
+int SimulatedFalcon::opens() const {
+  std::lock_guard lock(mutex_);
+  return opens_;
+}
+
+long long SimulatedFalcon::frames_without_homing() const {
+  std::lock_guard lock(mutex_);
+  return frames_without_homing_;
+}
+
+void SimulatedFalcon::note_open() {
+  std::lock_guard lock(mutex_);
+  ++opens_;
+}
+
+namespace {
+
+// One opening of a shared simulated Falcon.
+class SimulatedFalconLink : public UsbLink {
+ public:
+  explicit SimulatedFalconLink(std::shared_ptr<SimulatedFalcon> device)
+      : device_(std::move(device)) {
+    device_->note_open();
+  }
+  int control(std::uint8_t request, std::uint16_t value, std::uint16_t index) override {
+    return device_->control(request, value, index);
+  }
+  int bulk_write(const std::uint8_t* data, int n, int timeout_ms) override {
+    return device_->bulk_write(data, n, timeout_ms);
+  }
+  int bulk_read(std::uint8_t* data, int capacity, int timeout_ms) override {
+    return device_->bulk_read(data, capacity, timeout_ms);
+  }
+  std::string name() const override { return device_->name(); }
+
+ private:
+  std::shared_ptr<SimulatedFalcon> device_;
+};
+
+}  // namespace
+
+LinkOpener simulated_falcon_opener(std::shared_ptr<SimulatedFalcon> device) {
+  return [device] { return std::make_unique<SimulatedFalconLink>(device); };
+}
+
 namespace {
 
 // Linear 0 -> 1 between t0 and t1.
@@ -162,11 +232,11 @@ double ramp(double t, double t0, double t1) {
 }  // namespace
 
 SimulatedHand pull_spike_hand() {
-  // The timeline of scenarios/pull-spike.yaml, by hand. Device-frame heights for the default
-  // mapping (scale 0.25, offset z 0.03 m): device z -0.006 is scene z 0.0285, the flame 1 mm above
-  // the body's top face at 0.0275; -0.016 is 0.026, where the scripted tweezers grip; 0.016 is
-  // 0.034, where its pull ends.
-  constexpr double kHeatZ = -0.006, kGripZ = -0.016, kPullZ = 0.016;
+  // The timeline of scenarios/pull-spike.yaml, by hand. Device-frame heights (y is up) for the
+  // default mapping (scale 0.25, rotation 90 degrees about x, offset z 0.03 m): device y -0.006 is
+  // scene z 0.0285, the flame 1 mm above the body's top face at 0.0275; -0.016 is 0.026, where the
+  // scripted tweezers grip; 0.016 is 0.034, where its pull ends.
+  constexpr double kHeatY = -0.006, kGripY = -0.016, kPullY = 0.016;
   // [s] The hand's flame heats the spot, then dips to the grip point just before the switch; the
   // scene's bench torch keeps the neck hot into the pull (scenarios/falcon/pull-spike-falcon.yaml).
   constexpr double kHeatEnd = 0.20, kDip = 0.02;
@@ -175,9 +245,9 @@ SimulatedHand pull_spike_hand() {
   constexpr double kPullEnd = 0.80;
   SimulatedHand hand;
   hand.position = [=](double t) {
-    const double z = kHeatZ + (kGripZ - kHeatZ) * ramp(t, kHeatEnd - kDip, kHeatEnd) +
-                     (kPullZ - kGripZ) * ramp(t, kHeatEnd, kPullEnd);
-    return Vec3d{0, 0, z};
+    const double y = kHeatY + (kGripY - kHeatY) * ramp(t, kHeatEnd - kDip, kHeatEnd) +
+                     (kPullY - kGripY) * ramp(t, kHeatEnd, kPullEnd);
+    return Vec3d{0, y, 0};
   };
   hand.buttons = [=](double t) {
     std::uint8_t b = 0;

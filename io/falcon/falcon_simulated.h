@@ -11,8 +11,10 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 
+#include "io/falcon/falcon_device.h"
 #include "io/falcon/falcon_firmware.h"
 #include "io/falcon/falcon_frame.h"
 #include "io/falcon/falcon_kinematics_stamper1997.h"
@@ -32,6 +34,7 @@ struct SimulatedFalconOptions {
   int unhomed_offset = 300;        // [ticks] encoder error until homed
   double unplug_after = -1;        // [s] after homing; < 0: never
   long long corrupt_echo_at = -1;  // firmware byte whose echo is wrong; < 0: none
+  int corrupt_uploads = 1 << 30;   // how many uploads (from the first) get that wrong echo
   bool firmware_loaded = false;    // already runs firmware (it stays until power-off)
 };
 
@@ -45,10 +48,13 @@ class SimulatedFalcon : public UsbLink {
   std::string name() const override { return "simulated Falcon"; }
 
   // What the host has sent, for tests (any thread).
-  long long firmware_bytes() const;
+  long long firmware_bytes() const;  // of the last upload
   long long frames_answered() const;
   HostFrame last_host_frame() const;
   bool running() const;
+  int opens() const;                        // times simulated_falcon_opener opened it
+  long long frames_without_homing() const;  // frames after homing that lacked the homing bit
+  void note_open();
 
  private:
   enum class Phase { kBootloader, kBootAnswered, kUploading, kRunning };
@@ -59,6 +65,7 @@ class SimulatedFalcon : public UsbLink {
 
   SimulatedFalconOptions options_;
   Geometry geometry_;
+  Vec3d theta_;  // [rad] arm angles, kept where the hand leaves the delta's reach
   mutable std::mutex mutex_;
   Phase phase_ = Phase::kBootloader;
   std::uint16_t divisor_ = kBaud9600;
@@ -71,9 +78,16 @@ class SimulatedFalcon : public UsbLink {
   long long firmware_bytes_ = 0;
   long long frames_answered_ = 0;
   int homing_seen_ = 0;
-  bool homed_ = false;
-  std::chrono::steady_clock::time_point homed_at_;
+  bool started_ = false;  // homed once: the hand's clock runs from then
+  bool homed_ = false;    // homed now: kept only while every frame asks for homing
+  int uploads_ = 0;
+  int opens_ = 0;
+  long long frames_without_homing_ = 0;
+  std::chrono::steady_clock::time_point started_at_;
 };
+
+// Opens `device` each call, as reopening a USB device reaches the same device (its state kept).
+LinkOpener simulated_falcon_opener(std::shared_ptr<SimulatedFalcon> device);
 
 // The hand of `--device simulated` and of the sample session: heats a spot on the top of the
 // pull-spike body, then grips it and pulls up (see tools/make-falcon-session).

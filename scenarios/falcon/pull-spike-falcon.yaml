@@ -11,8 +11,8 @@ name: pull-spike-falcon
 description: "pull-spike driven by a Novint Falcon (recorded session or live device)"
 falcon:
   scale: 0.25                  # scene metres per device metre: the 10 cm workspace spans 25 mm
-  offset: [0, 0, 0.03]         # [m] device origin (workspace middle) 2.5 mm above the body's top
-  rotation_deg: [0, 0, 0]      # device x right, y away from the user, z up, as the scene's
+  offset: [0, 0, 0.03]         # [m] device origin (libnifalcon's) 2.5 mm above the body's top
+  rotation_deg: [90, 0, 0]     # device y (up) -> scene z, device z (toward the user) -> scene -y
   grip_button: 0               # button bit 0: hold to close the tweezers (pull mode)
   mode_button: 1               # button bit 1: each press toggles pull <-> heat
   tweezers_radius: 2.0e-3      # [m] as the scripted tweezers of pull-spike.yaml

@@ -2,6 +2,7 @@
 add_executable(glasssim_app_tests
   cli_test.cpp
   frame_writer_test.cpp
+  live_pacing_test.cpp
   resume_test.cpp
   shipped_scenes_test.cpp
 )

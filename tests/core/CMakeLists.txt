@@ -2,6 +2,7 @@
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
   glass_viscosity_vft_test.cpp
+  grip_reaction_test.cpp
   heat_conduction_oda_test.cpp
   kernels_muller2003_test.cpp
   neighbor_grid_test.cpp

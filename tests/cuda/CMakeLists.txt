@@ -10,6 +10,7 @@ add_executable(glasssim_cuda_tests
   cuda_graph_test.cu
   parallel_reduce_test.cu
   cuda_device_test.cpp
+  grip_reaction_parity_test.cpp
   simulation_cuda_parity_test.cpp
   cuda_test_support.cpp
   cuda_volume_test.cpp

@@ -43,10 +43,19 @@ TEST(FalconMapping, ScalesRotatesAndOffsetsIntoTheScene) {
   expect_near(SceneMapping(spec).to_scene({0, 0.02, 0}), {1.01, 2, 3}, 1e-12);
 }
 
+TEST(FalconMapping, TheDefaultRotationTurnsLibnifalconsAxesIntoTheScenes) {
+  // Device y is up and z toward the user (libnifalcon); the scene has z up and its camera on -y.
+  const SceneMapping m{FalconSpec{}};
+  expect_near(m.to_scene({0, 0.04, 0}) - m.to_scene({0, 0, 0}), {0, 0, 0.01}, 1e-12);
+  expect_near(m.to_scene({0, 0, 0.04}) - m.to_scene({0, 0, 0}), {0, -0.01, 0}, 1e-12);
+  expect_near(m.to_scene({0.04, 0, 0}) - m.to_scene({0, 0, 0}), {0.01, 0, 0}, 1e-12);
+}
+
 TEST(FalconDriver, InterpolatesPositionsAndHoldsButtonsAndMode) {
   FalconSpec spec;
   spec.scale = 1;
   spec.offset = {0, 0, 0};
+  spec.rotation_deg = {0, 0, 0};
   const FalconDriver d(log_of({sample(0.0, {0, 0, 0}, 0, FalconMode::kPull),
                                sample(1.0, {0.01, 0, -0.02}, 1, FalconMode::kPull),
                                sample(2.0, {0.01, 0.01, 0}, 0, FalconMode::kHeat)}),

@@ -54,18 +54,38 @@ TEST(FalconFrame, EveryInt16RoundTripsBothWays) {
   }
 }
 
-TEST(FalconFrame, MalformedFramesAreRefused) {
-  const Frame good = encode_device(DeviceFrame{});
+TEST(FalconFrame, DeviceFramesAreReadAsLibnifalconReadsThem) {
+  DeviceFrame sent;
+  sent.encoder = {1447, -3, 0x1234};
+  sent.buttons = 0x5;
+  sent.homed = 7;
+  const Frame good = encode_device(sent);
   DeviceFrame d;
-  ASSERT_TRUE(decode_device(good, &d));
-  for (int i : {0, 3, 14, 15}) {
+  // Only '<' first and '>' last are required (FalconFirmwareNovintSDK::formatOutput).
+  for (int i : {0, 15}) {
     Frame bad = good;
     bad[i] = 0x30;
     EXPECT_FALSE(decode_device(bad, &d)) << "byte " << i;
   }
-  Frame nibble_too_big = good;
-  nibble_too_big[5] = 0x41 + 16;
-  EXPECT_FALSE(decode_device(nibble_too_big, &d));
+  // Byte 14 is unused: any value, the frame still counts.
+  for (const std::uint8_t b14 : {0x00, 0x40, 0x42, 0x50, 0xff}) {
+    Frame odd = good;
+    odd[14] = b14;
+    ASSERT_TRUE(decode_device(odd, &d)) << int(b14);
+    EXPECT_EQ(d.encoder, sent.encoder);
+    EXPECT_EQ(d.buttons, sent.buttons);
+    EXPECT_EQ(d.homed, sent.homed);
+  }
+  // A value byte out of 'A'..'P' gives its low nibble after 0x41 is taken off, as there.
+  Frame wide = good;
+  wide[1] = static_cast<std::uint8_t>(good[1] + 16);
+  ASSERT_TRUE(decode_device(wide, &d));
+  EXPECT_EQ(d.encoder, sent.encoder);
+  // Host frames (our own encoder's, read by the simulated device) stay strict.
+  HostFrame h;
+  Frame host = encode_host(HostFrame{});
+  host[14] = 0x42;
+  EXPECT_FALSE(decode_host(host, &h));
 }
 
 TEST(FalconFrame, ReaderReassemblesACutStreamAndDropsGarbage) {
@@ -86,6 +106,15 @@ TEST(FalconFrame, ReaderReassemblesACutStreamAndDropsGarbage) {
   EXPECT_EQ(got[0], fa);
   EXPECT_EQ(got[1], fb);
   EXPECT_EQ(reader.dropped(), 2 + 7);  // the two garbage bytes and the cut-off frame
+
+  // A '<' in the unused byte 14 is part of the frame, not the start of the next.
+  Frame odd = fa;
+  odd[14] = '<';
+  FrameReader tolerant;
+  const std::vector<Frame> one = tolerant.push(odd.data(), kFrameSize);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0], odd);
+  EXPECT_EQ(tolerant.dropped(), 0);
 }
 
 }  // namespace

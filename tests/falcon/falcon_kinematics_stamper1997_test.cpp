@@ -9,46 +9,74 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Every point of an n^3 grid over the workspace, in the kinematic frame.
+// Every point of an n^3 grid over the workspace that the delta reaches, in the kinematic frame.
 template <typename Fn>
 void for_workspace_grid(int n, Fn fn) {
   const Workspace box;
+  const Geometry g;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k) {
         const Vec3d d = {box.min.x + (box.max.x - box.min.x) * i / (n - 1),
                          box.min.y + (box.max.y - box.min.y) * j / (n - 1),
                          box.min.z + (box.max.z - box.min.z) * k / (n - 1)};
-        fn(device_to_kinematic(d));
+        Vec3d theta;
+        if (inverse_kinematics(g, device_to_kinematic(d), &theta)) fn(device_to_kinematic(d));
       }
 }
 
-TEST(FalconKinematics, InverseThenForwardRoundTripsOverTheWorkspace) {
+// Whether the delta reaches kinematic-frame point p.
+bool reachable(const Geometry& g, const Vec3d& p) {
+  Vec3d theta;
+  return inverse_kinematics(g, p, &theta);
+}
+
+TEST(FalconKinematics, InverseThenForwardRoundTripsWhereverTheWorkspaceIsReached) {
   const Geometry g;
   double worst = 0;
   int points = 0;
   for_workspace_grid(11, [&](const Vec3d& p) {
     Vec3d theta, back;
-    ASSERT_TRUE(inverse_kinematics(g, p, &theta)) << p.x << " " << p.y << " " << p.z;
-    // From the workspace middle, not a nearby guess: the solver must find its own way.
-    ASSERT_TRUE(forward_kinematics(g, theta, kKinematicCenter, &back))
+    ASSERT_TRUE(inverse_kinematics(g, p, &theta));
+    // From the axis at the same depth, not a nearby guess: the solver must find its own way.
+    ASSERT_TRUE(forward_kinematics(g, theta, {0, 0, p.z}, &back))
         << p.x << " " << p.y << " " << p.z;
     worst = std::fmax(worst, length(back - p));
     ++points;
   });
-  EXPECT_EQ(points, 1331);
+  // Most of the box; only its far corners lie beyond the delta's reach.
+  EXPECT_GT(points, 1000);
   EXPECT_LT(worst, 1e-6);
+}
+
+TEST(FalconKinematics, TheAxisIsReachedOverTheWholeTravelAndTheMiddleOverTheWholeWidth) {
+  const Geometry g;
+  const Workspace box;
+  // libnifalcon's origin and its examples' "all the way out" (z > 0.170 m) are inside the travel.
+  EXPECT_TRUE(box.contains(kinematic_to_device(kWorkspaceOrigin)));
+  EXPECT_TRUE(box.contains(kinematic_to_device({0, 0, 0.171})));
+  for (int k = 0; k <= 24; ++k) {
+    const double z = box.min.z + (box.max.z - box.min.z) * k / 24;
+    EXPECT_TRUE(reachable(g, device_to_kinematic({0, 0, z}))) << z;
+  }
+  // Kinematic z 0.065..0.150: the full +-5 cm in x and y.
+  for (const double z : {0.065, 0.1, 0.150})
+    for (const double x : {-0.05, 0.05})
+      for (const double y : {-0.05, 0.05}) EXPECT_TRUE(reachable(g, {x, y, z})) << x << y << z;
+  // Just beyond the travel the kinematics give out: the box is the regular range, no smaller.
+  EXPECT_FALSE(reachable(g, {0, 0, 0.055}));
+  EXPECT_FALSE(reachable(g, {0, 0, 0.190}));
 }
 
 TEST(FalconKinematics, ThreeFoldSymmetricOnTheAxis) {
   const Geometry g;
   Vec3d theta;
-  ASSERT_TRUE(inverse_kinematics(g, kKinematicCenter, &theta));
+  ASSERT_TRUE(inverse_kinematics(g, kWorkspaceOrigin, &theta));
   EXPECT_NEAR(theta.x, theta.y, 1e-12);
   EXPECT_NEAR(theta.x, theta.z, 1e-12);
-  // Lifting the effector raises all three arms.
+  // Pulling the effector out raises all three arms.
   Vec3d higher;
-  ASSERT_TRUE(inverse_kinematics(g, kKinematicCenter + Vec3d{0, 0, 0.01}, &higher));
+  ASSERT_TRUE(inverse_kinematics(g, kWorkspaceOrigin + Vec3d{0, 0, 0.01}, &higher));
   EXPECT_GT(higher.x, theta.x);
 }
 
@@ -70,7 +98,9 @@ TEST(FalconKinematics, JointJacobianMatchesFiniteDifferencesOfInverse) {
         worst = std::fmax(worst, std::abs(col[r] - j[r][c]) / (1 + std::abs(j[r][c])));
     }
   });
-  EXPECT_LT(worst, 1e-6);
+  // Near the ends of the travel (kinematic z 0.06 and 0.18) the inverse bends sharply, and the
+  // central difference's truncation error reaches ~2e-6 there.
+  EXPECT_LT(worst, 1e-5);
 }
 
 TEST(FalconKinematics, PositionJacobianMatchesFiniteDifferencesOfForward) {

@@ -37,14 +37,14 @@ SimulatedHand slow_hand() {
 }
 
 struct Rig {
-  SimulatedFalcon* device;  // owned by the session
+  std::shared_ptr<SimulatedFalcon> device;
   std::unique_ptr<LiveSession> session;
 };
 
 Rig rig(SimulatedFalconOptions device_options, LiveOptions options) {
-  auto device = std::make_unique<SimulatedFalcon>(std::move(device_options));
-  SimulatedFalcon* raw = device.get();
-  return {raw, std::make_unique<LiveSession>(std::move(device), std::move(options))};
+  auto device = std::make_shared<SimulatedFalcon>(std::move(device_options));
+  return {device,
+          std::make_unique<LiveSession>(simulated_falcon_opener(device), std::move(options))};
 }
 
 void wait_for(const LiveSession& s, double seconds) {
@@ -91,8 +91,11 @@ TEST(FalconLive, UploadsFirmwareHomesLoopsAndRecords) {
   EXPECT_LT(worst, 2e-4);
   EXPECT_TRUE(saw_heat);
   EXPECT_TRUE(saw_grip_in_heat);
-  // Homing was honoured: the unhomed encoder offset never reached the log.
-  EXPECT_FALSE(r.device->last_host_frame().homing);
+  // Homing was honoured (the unhomed encoder offset never reached the log) and asked for in every
+  // frame, as libnifalcon says the firmware needs to stay homed.
+  EXPECT_TRUE(r.device->last_host_frame().homing);
+  EXPECT_EQ(r.device->frames_without_homing(), 0);
+  EXPECT_EQ(r.device->opens(), 1);
   EXPECT_EQ(r.device->last_host_frame().motor, (std::array<std::int16_t, 3>{0, 0, 0}));
 }
 
@@ -171,8 +174,9 @@ TEST(FalconLive, ForceFeedbackSendsJacobianTransposeTorques) {
   const HostFrame sent = r.device->last_host_frame();
   const FalconSample at = r.session->latest_sample();
   r.session->stop();
+  // The glass pulls the tweezers down the scene's z: the hand is pulled down the device's y.
   const Vec3d force = feedback_force(SceneMapping(opt.spec), {-0.001, -0.002, -0.01});
-  EXPECT_NEAR(force.z, -1.0, 1e-12);
+  EXPECT_NEAR(force.y, -1.0, 1e-12);
   Vec3d torque;
   ASSERT_TRUE(arm_torques(Geometry{}, device_to_kinematic(at.position), force, &torque));
   const auto expected = motor_commands(torque);
@@ -183,10 +187,10 @@ TEST(FalconLive, ForceFeedbackSendsJacobianTransposeTorques) {
   // The log records the force sent.
   const FalconLog log = read_falcon_log(opt.record_path);
   ASSERT_TRUE(log.has_force);
-  EXPECT_NEAR(log.samples.back().force.z, -1.0, 1e-6);
+  EXPECT_NEAR(log.samples.back().force.y, -1.0, 1e-6);
 }
 
-TEST(FalconLive, CorruptFirmwareEchoIsARunErrorNamingTheByte) {
+TEST(FalconLive, CorruptFirmwareEchoIsRetriedAfterAReopenThenARunErrorNamingTheByte) {
   SimulatedFalconOptions dev;
   dev.hand = slow_hand();
   dev.corrupt_echo_at = 130;
@@ -198,8 +202,50 @@ TEST(FalconLive, CorruptFirmwareEchoIsARunErrorNamingTheByte) {
     FAIL();
   } catch (const RunError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "Falcon firmware upload on simulated Falcon: echo mismatch at byte 130 of 1000");
+              "Falcon firmware upload on simulated Falcon: echo mismatch at byte 130 of 1000 (10 "
+              "attempts, the device reopened between them)");
   }
+  EXPECT_EQ(r.device->opens(), kFirmwareAttempts);
+
+  // Two bad uploads, then a good one: the session runs on the third, after two reopens.
+  dev.corrupt_uploads = 2;
+  Rig again = rig(dev, opt);
+  again.session->start();
+  EXPECT_TRUE(again.device->running());
+  EXPECT_EQ(again.device->firmware_bytes(), 1000);
+  EXPECT_EQ(again.device->opens(), 3);
+  again.session->stop();
+}
+
+TEST(FalconLive, AFrameWithoutTheHomingBitLosesTheHomingOfTheSimulatedFalcon) {
+  // The simulated device models what libnifalcon documents, so that the session's frames can be
+  // checked against it: one frame without the bit, and the encoders lose their origin.
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.firmware_loaded = true;
+  dev.homing_frames = 3;
+  SimulatedFalcon falcon(dev);
+  FtdiPort port(falcon);
+  enter_normal_mode(port);
+  auto exchange = [&](bool homing) {
+    HostFrame out;
+    out.homing = homing;
+    const Frame bytes = encode_host(out);
+    port.write(bytes.data(), kFrameSize);
+    std::uint8_t buf[kUsbPacketSize];
+    FrameReader reader;
+    DeviceFrame in;
+    for (int i = 0; i < 4; ++i)
+      for (const Frame& f : reader.push(buf, port.read(buf, kUsbPacketSize, 5)))
+        if (decode_device(f, &in)) return in;
+    ADD_FAILURE() << "no answer";
+    return in;
+  };
+  for (int i = 0; i < 3; ++i) exchange(true);
+  EXPECT_EQ(exchange(true).homed, 7);
+  const DeviceFrame lost = exchange(false);
+  EXPECT_EQ(lost.homed, 0);
+  EXPECT_EQ(falcon.frames_without_homing(), 1);
 }
 
 TEST(FalconLive, WithoutFirmwareTheUserIsToldToGiveIt) {

@@ -10,7 +10,7 @@
 namespace gs::falcon {
 namespace {
 
-const std::string kHead = "# glasssim-falcon-log 1\ntime,x,y,z,buttons,mode\n";
+const std::string kHead = "# glasssim-falcon-log 2\ntime,x,y,z,buttons,mode\n";
 
 // The InputError text of parsing `text` as "s.csv"; "" when it parses.
 std::string error_of(const std::string& text) {
@@ -32,7 +32,7 @@ TEST(FalconLog, ReadsSamplesWithAndWithoutForce) {
   EXPECT_EQ(plain.samples[1].mode, FalconMode::kHeat);
 
   const FalconLog forced = parse_falcon_log(
-      "# glasssim-falcon-log 1\ntime,x,y,z,buttons,mode,fx,fy,fz\n0.5,0,0,0,0,pull,1.5,-2,0.25\n",
+      "# glasssim-falcon-log 2\ntime,x,y,z,buttons,mode,fx,fy,fz\n0.5,0,0,0,0,pull,1.5,-2,0.25\n",
       "b.csv");
   ASSERT_TRUE(forced.has_force);
   EXPECT_DOUBLE_EQ(forced.samples[0].force.x, 1.5);
@@ -40,13 +40,17 @@ TEST(FalconLog, ReadsSamplesWithAndWithoutForce) {
 }
 
 TEST(FalconLog, WrongVersionLine) {
-  EXPECT_EQ(error_of("# glasssim-falcon-log 2\n"),
-            "s.csv:1: first line '# glasssim-falcon-log 2' is not the log version (allowed: "
-            "'# glasssim-falcon-log 1')");
+  EXPECT_EQ(error_of("# glasssim-falcon-log 3\n"),
+            "s.csv:1: first line '# glasssim-falcon-log 3' is not the log version (allowed: "
+            "'# glasssim-falcon-log 2')");
+  EXPECT_EQ(error_of("# glasssim-falcon-log 1\ntime,x,y,z,buttons,mode\n0,0,0,0,0,pull\n"),
+            "s.csv:1: a version 1 log, whose device frame had z up and its origin at 0.1125 m "
+            "(allowed: '# glasssim-falcon-log 2', libnifalcon's frame: y up, z toward the user, "
+            "origin 0.150 m; record or generate the session again)");
 }
 
 TEST(FalconLog, UnknownColumnHeader) {
-  EXPECT_EQ(error_of("# glasssim-falcon-log 1\nt,x,y,z\n"),
+  EXPECT_EQ(error_of("# glasssim-falcon-log 2\nt,x,y,z\n"),
             "s.csv:2: column header 't,x,y,z' is not known (allowed: 'time,x,y,z,buttons,mode' or "
             "'time,x,y,z,buttons,mode,fx,fy,fz')");
 }
@@ -74,7 +78,7 @@ TEST(FalconLog, TimeThatDoesNotIncrease) {
 TEST(FalconLog, PositionOutsideTheWorkspace) {
   EXPECT_EQ(error_of(kHead + "0,0,0,0.2,0,pull\n"),
             "s.csv:3: position (0, 0, 0.2) m is outside the device workspace (allowed: x "
-            "-0.05..0.05, y -0.05..0.05, z -0.0375..0.0375)");
+            "-0.05..0.05, y -0.05..0.05, z -0.09..0.03)");
 }
 
 TEST(FalconLog, ButtonsThatAreNotAMask) {
@@ -90,14 +94,14 @@ TEST(FalconLog, UnknownMode) {
 }
 
 TEST(FalconLog, ForceBeyondTheDevice) {
-  EXPECT_EQ(error_of("# glasssim-falcon-log 1\ntime,x,y,z,buttons,mode,fx,fy,fz\n"
+  EXPECT_EQ(error_of("# glasssim-falcon-log 2\ntime,x,y,z,buttons,mode,fx,fy,fz\n"
                      "0,0,0,0,0,pull,0,-12,0\n"),
             "s.csv:3: fy -12 N is beyond the device's force (allowed: -9..9 N)");
 }
 
 TEST(FalconLog, EmptyLogsAndBlankLines) {
   EXPECT_EQ(error_of(""),
-            "s.csv:1: the log is empty (allowed: starts with '# glasssim-falcon-log 1')");
+            "s.csv:1: the log is empty (allowed: starts with '# glasssim-falcon-log 2')");
   EXPECT_EQ(error_of(kHead), "s.csv:2: the log has no samples (allowed: at least one sample line)");
   EXPECT_EQ(error_of(kHead + "0,0,0,0,0,pull\n\n0.1,0,0,0,0,pull\n"),
             "s.csv:4: empty line (allowed: a sample line or a '#' comment)");
@@ -113,7 +117,7 @@ TEST(FalconLog, EveryBadLineIsReportedBeforeAnythingRuns) {
   EXPECT_EQ(e,
             "s.csv:4: mode 'heet' is not a mode (allowed: pull, heat)\n"
             "s.csv:5: position (0.5, 0, 0) m is outside the device workspace (allowed: x "
-            "-0.05..0.05, y -0.05..0.05, z -0.0375..0.0375)\n"
+            "-0.05..0.05, y -0.05..0.05, z -0.09..0.03)\n"
             "s.csv:7: time 0.25 s does not increase (allowed: > 0.3 s, the time on line 6)");
 }
 

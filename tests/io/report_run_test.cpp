@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "tests/io/scratch_dir.h"
 #include "io/run_report.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
@@ -28,6 +28,8 @@ RunReport sample_report() {
   r.wall_time_s = 2.5;
   r.steps_per_s = 400;
   r.particle_steps_per_s = 1638400;
+  r.time_scale = 0.125;
+  r.realtime_ratio = 0.12;
   r.warnings = {"12 particles had their VFT viscosity clamped"};
   r.min_temperature = 40.5;
   r.max_temperature = 1500;
@@ -54,6 +56,8 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "wall_time_s": 2.5,
   "steps_per_s": 400,
   "particle_steps_per_s": 1638400,
+  "time_scale": 0.125,
+  "realtime_ratio": 0.12,
   "warnings": [
     "12 particles had their VFT viscosity clamped"
   ],

@@ -1,0 +1,119 @@
+// `live --device simulated` and `replay` keep real time where the backend can and otherwise a
+// stated slow motion (io/falcon/falcon_clock.h), and say which in stderr and the report.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "io/falcon/falcon_log.h"
+#include "tests/app/run_glasssim.h"
+
+namespace gs::test {
+namespace {
+
+const std::string kScene = std::string(GS_SOURCE_DIR) + "/scenarios/falcon/pull-spike-falcon.yaml";
+const std::string kSession =
+    std::string(GS_SOURCE_DIR) + "/scenarios/falcon/pull-spike-session.csv";
+
+double report_number(const std::filesystem::path& dir, const std::string& key) {
+  std::ifstream in(dir / "report.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::smatch m;
+  const std::string s = text.str();
+  if (!std::regex_search(s, m, std::regex("\"" + key + "\": ([-0-9.e+]+)"))) return -1;
+  return std::stod(m[1]);
+}
+
+// A scene small enough for any backend to run faster than real time: 27 particles 4 mm apart, no
+// viscosity, dt 0.5 ms, 0.2 s of glass.
+std::string tiny(const std::filesystem::path& out) {
+  return " --scenario " + kScene + " --out " + out.string() +
+         " --set body.particles_per_side=3 --set body.spacing=4e-3 --set "
+         "physics.viscosity.enabled=false"
+         " --set solver.dt=5e-4 --set solver.steps=400 --set outputs.frame_every=0"
+         " --set outputs.dump_every=0 --quiet";
+}
+
+TEST(LivePacing, ASmallSceneRunsInRealTime) {
+  const auto out = scratch_dir("live-real-time");
+  const Result r = run_glasssim("live --device simulated" + tiny(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("live: real time"), std::string::npos) << r.output;
+  EXPECT_EQ(report_number(out, "time_scale"), 1.0);
+  // 0.2 s of glass in about 0.2 s of wall time: waits keep it from running ahead.
+  const double ratio = report_number(out, "realtime_ratio");
+  EXPECT_GT(ratio, 0.8) << r.output;
+  EXPECT_LT(ratio, 1.02) << r.output;
+  EXPECT_GE(report_number(out, "wall_time_s"), 0.2);
+
+  const auto replay_out = scratch_dir("replay-real-time");
+  const Result replay = run_glasssim("replay " + kSession + tiny(replay_out));
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("replay: real time"), std::string::npos) << replay.output;
+  EXPECT_LT(report_number(replay_out, "realtime_ratio"), 1.02);
+}
+
+TEST(LivePacing, TheFullSceneOnTheCpuRunsInAStatedSlowMotion) {
+  // 4096 particles at dt 20 us: no CPU makes 50,000 steps per second.
+  const auto out = scratch_dir("live-slow-motion");
+  const Result r =
+      run_glasssim("live --device simulated --scenario " + kScene + " --out " + out.string() +
+                   " --set solver.backend=cpu --set solver.steps=300"
+                   " --set outputs.frame_every=0 --set outputs.dump_every=0 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("live: slow motion 1:([0-9]+)")))
+      << r.output;
+  const double n = std::stod(m[1]);
+  EXPECT_GT(n, 1);
+  EXPECT_NE(r.output.find("device time is scaled by the same factor"), std::string::npos);
+  const double scale = report_number(out, "time_scale");
+  EXPECT_NEAR(scale, 1 / n, 1e-9);
+  // Paced: never ahead of the stated rate; behind it only by what the machine's load takes.
+  const double ratio = report_number(out, "realtime_ratio");
+  EXPECT_LT(ratio, 1.05 * scale) << r.output;
+  EXPECT_GT(ratio, 0.3 * scale) << r.output;
+}
+
+TEST(LiveForceFeedback, TheGlassPullingOnTheTweezersReachesTheDevice) {
+  // 27 particles 4 mm apart held by their lowest layer, the top middle one near where the
+  // simulated hand grips (scene z 0.026 m, radius 3.5 mm for the sag) at 0.2 s; it then pulls up
+  // at 13 mm/s through 25 Pa s glass.
+  const auto out = scratch_dir("live-force");
+  const std::string log = (out / "session.csv").string();
+  const Result r = run_glasssim(
+      "live --device simulated --force-feedback --record " + log + " --scenario " + kScene +
+      " --out " + out.string() +
+      " --set body.particles_per_side=3 --set body.spacing=4e-3 --set body.center=[0,0,0.022]"
+      " --set body.holder.kind=bottom_layer --set solver.dt=2.5e-4 --set solver.steps=1600"
+      " --set falcon.force_scale=100 --set falcon.tweezers_radius=3.5e-3"
+      " --set outputs.frame_every=0 --set outputs.dump_every=0"
+      " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const falcon::FalconLog session = falcon::read_falcon_log(log);
+  ASSERT_TRUE(session.has_force);
+  int before = 0, pulled = 0, down = 0;
+  double fy = 0;
+  for (const falcon::FalconSample& s : session.samples) {
+    if (s.time < 0.19) {
+      ++before;
+      EXPECT_EQ(length(s.force), 0.0) << s.time;  // nothing gripped yet
+    } else if (s.time > 0.25 && (s.buttons & 1)) {
+      ++pulled;
+      // Against the pull: the grip is pulled down (device -y under the default rotation).
+      if (s.force.y < 0) ++down;
+      fy += s.force.y;
+    }
+  }
+  EXPECT_GT(before, 100);
+  ASSERT_GT(pulled, 50);
+  // 27 coarse particles push the gripped ones about (pressure noise): on the whole, and mostly.
+  EXPECT_LT(fy / pulled, -0.5);
+  EXPECT_GT(down, pulled * 2 / 3) << down << " of " << pulled;
+}
+
+}  // namespace
+}  // namespace gs::test
