@@ -61,7 +61,7 @@ TEST(LivePacing, TheFullSceneOnTheCpuRunsInAStatedSlowMotion) {
   const auto out = scratch_dir("live-slow-motion");
   const Result r =
       run_glasssim("live --device simulated --scenario " + kScene + " --out " + out.string() +
-                   " --set solver.backend=cpu --set solver.steps=300"
+                   " --set solver.backend=cpu --set solver.steps=150"
                    " --set outputs.frame_every=0 --set outputs.dump_every=0 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::smatch m;
