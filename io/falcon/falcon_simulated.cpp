@@ -251,8 +251,10 @@ SimulatedHand pull_spike_hand() {
   };
   hand.buttons = [=](double t) {
     std::uint8_t b = 0;
-    if (t < 0.01 || (t >= kHeatEnd && t < kHeatEnd + 0.01)) b |= 0x2;  // mode: heat, then pull
-    if (t >= kHeatEnd) b |= 0x1;                                       // grip to the end
+    // Mode presses of 40 ms (heat, then pull): a live session's first samples may come a few
+    // milliseconds after homing on a loaded machine, and a missed press swaps the modes.
+    if (t < 0.04 || (t >= kHeatEnd && t < kHeatEnd + 0.04)) b |= 0x2;
+    if (t >= kHeatEnd) b |= 0x1;  // grip to the end
     return b;
   };
   return hand;

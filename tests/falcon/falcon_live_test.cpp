@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "core/simulation.h"
 #include "io/falcon/falcon_force_feedback.h"
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_simulated.h"
@@ -188,6 +189,57 @@ TEST(FalconLive, ForceFeedbackSendsJacobianTransposeTorques) {
   const FalconLog log = read_falcon_log(opt.record_path);
   ASSERT_TRUE(log.has_force);
   EXPECT_NEAR(log.samples.back().force.y, -1.0, 1e-6);
+}
+
+TEST(FalconLive, TheSimulatedGlassPullReachesTheMotors) {
+  // The grip reaction of a simulation (core/grip_reaction.h), handed to the session after every
+  // step as `live` does, drives the simulated Falcon's motors: a 10^3 block held by its two
+  // lowest layers, gripped 1 mm under its top and pulled up at 15 mm/s through 25 Pa s.
+  SimulationSetup s;
+  s.body.particles_per_side = 10;
+  s.body.center = {0, 0, 0.0105};
+  s.body.temperature = 1000;
+  s.body.holder = {HolderKind::kBottomLayer, 2, 0, 0};
+  s.physics.heat = false;
+  s.physics.surface_tension = false;
+  s.physics.viscosity_min = s.physics.viscosity_max = 25;
+  s.solver.dt = 1e-5;
+  s.solver.backend = BackendKind::kCpu;
+  auto sim = make_simulation(s);
+
+  SimulatedFalconOptions dev;
+  const Vec3d hand = {0.01, -0.01, 0.005};
+  dev.hand.position = [hand](double) { return hand; };
+  dev.hand.buttons = [](double) -> std::uint8_t { return 1; };
+  dev.firmware_loaded = true;
+  LiveOptions opt;
+  opt.force_feedback = true;
+  opt.spec.force_scale = 100;
+  Rig r = rig(dev, opt);
+  r.session->start();
+  const Vec3d m0 = {0, 0, 0.014};
+  for (int k = 1; k <= 1000; ++k) {
+    ToolCommands c;
+    c.tweezers.push_back({m0 + Vec3d{0, 0, 0.015 * k * s.solver.dt}, 2e-3, true});
+    sim->step(c);
+    r.session->set_grip_reaction(sim->grip_reactions().at(0));
+  }
+  const Vec3d reaction = sim->grip_reactions().at(0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // a few I/O loops with it
+  const HostFrame sent = r.device->last_host_frame();
+  const FalconSample at = r.session->latest_sample();
+  r.session->stop();
+  // The glass holds the tweezers back: the grip is pulled down (device -y).
+  const Vec3d force = feedback_force(SceneMapping(opt.spec), reaction);
+  EXPECT_LT(reaction.z, -1e-3);
+  EXPECT_LT(force.y, -0.1);
+  Vec3d torque;
+  ASSERT_TRUE(arm_torques(Geometry{}, device_to_kinematic(at.position), force, &torque));
+  const auto expected = motor_commands(torque);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NE(expected[i], 0);
+    EXPECT_NEAR(sent.motor[i], expected[i], 3) << i;
+  }
 }
 
 TEST(FalconLive, CorruptFirmwareEchoIsRetriedAfterAReopenThenARunErrorNamingTheByte) {
