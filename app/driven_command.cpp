@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "core/bench.h"
+#include "backends/bench.h"
 #include "io/falcon/falcon_clock.h"
 #include "io/scenario_yaml.h"
 
@@ -27,7 +27,7 @@ namespace {
 // Simulated seconds per wall second of the scenario's setup on its backend, from about a quarter
 // of a second of bench steps (after a few untimed ones: a GPU captures its graph then).
 double measured_capacity(const Scenario& s) {
-  const SimulationSetup setup{s.body, s.material, s.physics, s.solver};
+  const SimulationSetup& setup = s;
   BenchResult r = run_bench(setup, 3, 10);
   const int steps = static_cast<int>(std::clamp(0.25 * r.steps_per_s, 10.0, 20000.0));
   if (steps > 10) r = run_bench(setup, 3, steps);

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <thread>
 
-#include "core/simulation.h"
+#include "backends/backends.h"
 #include "io/falcon/falcon_force_feedback.h"
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_simulated.h"
