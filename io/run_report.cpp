@@ -125,6 +125,8 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.wall_time_s = record.wall_time_s;
   r.steps_per_s = record.wall_time_s > 0 ? r.steps / record.wall_time_s : 0;
   r.particle_steps_per_s = r.steps_per_s * sim.count();
+  r.time_scale = record.time_scale;
+  r.realtime_ratio = record.realtime_ratio;
   r.warnings = record.warnings;
   if (!record.failure.empty()) {
     r.status = "failed: " + record.failure;
@@ -161,6 +163,8 @@ std::string run_report_json(const RunReport& report) {
   json.value("wall_time_s", report.wall_time_s);
   json.value("steps_per_s", report.steps_per_s);
   json.value("particle_steps_per_s", report.particle_steps_per_s);
+  json.value("time_scale", report.time_scale);
+  json.value("realtime_ratio", report.realtime_ratio);
   json.begin_array("warnings");
   for (const auto& warning : report.warnings) json.value(nullptr, warning);
   json.end_array();

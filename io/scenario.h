@@ -26,7 +26,9 @@ struct OutputSpec {
 struct FalconSpec {
   double scale = 0.25;                      // [-] scene metres per device metre
   Vec3d offset = {0.0, 0.0, 0.03};          // [m]
-  std::array<double, 3> rotation_deg = {0, 0, 0};  // [deg] about x, then y, then z
+  // [deg] about x, then y, then z; 90 about x turns the device's y (up) into the scene's z (up)
+  // and its z (toward the user) into the scene's -y (toward the camera of the shipped scenes)
+  std::array<double, 3> rotation_deg = {90, 0, 0};
   int grip_button = 0;                      // [bit] held = tweezers closed
   int mode_button = 1;                      // [bit] press toggles pull <-> heat
   double tweezers_radius = 1.5e-3;          // [m]
