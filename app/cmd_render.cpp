@@ -72,8 +72,9 @@ int render_dump(const RenderArgs& args) {
   FrameMaker maker(scenario);
   FrameWriter writer;
   for (int frame : frames) {
-    render::Image image = maker.render(read_dump_frame(args.dump, frame));
-    writer.write((out / frame_filename(frame)).string(), image.width, image.height,
+    const Snapshot snapshot = read_dump_frame(args.dump, frame);
+    render::Image image = maker.render(snapshot);
+    writer.write((out / frame_filename(snapshot.step)).string(), image.width, image.height,
                  std::move(image.rgba));
   }
   writer.finish();

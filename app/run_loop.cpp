@@ -92,7 +92,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       dump->write_frame(sim->snapshot());
     if (frames && step % outs.frame_every == 0) {
       write_frame(frames->submit(*sim));
-      pending_frame = (out_dir / "frames" / frame_filename(step / outs.frame_every)).string();
+      pending_frame = (out_dir / "frames" / frame_filename(step)).string();
     }
   };
 

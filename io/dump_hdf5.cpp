@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -157,9 +159,12 @@ std::string frame_group(int frame) {
 }
 
 // Metadata stays in memory until the per-frame flush, so a kill mid-frame leaves the file as of the
-// last flush instead of with half-updated group indexes.
+// last flush instead of with half-updated group indexes. No file lock: HDF5's lock would keep
+// every reader (ParaView, h5py, `glasssim render`) out until the run ends, and a reader's lock
+// would fail the run; readers see the file as of the last flush (docs/dump-format.md).
 Handle file_access() {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
+  check(H5Pset_file_locking(fapl.get(), false, true), "file locking");
   H5AC_cache_config_t config;
   config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
   check(H5Pget_mdc_config(fapl.get(), &config), "metadata cache");
@@ -256,6 +261,26 @@ void write_dataset(hid_t group, const std::string& name, hid_t file_type, hid_t 
   if (count > 0)
     check(H5Dwrite(dataset.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
           "dataset '" + name + "'");
+}
+
+// The 0..count-1 vertex list the sidecar's Polyvertex topologies point to, written once per count.
+void ensure_connectivity(hid_t file, int count) {
+  const std::string name = xdmf_connectivity_dataset(count);
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) > 0) return;
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose, "link creation list");
+  check(H5Pset_create_intermediate_group(lcpl.get(), 1), "link creation list");
+  std::vector<std::uint32_t> vertices(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i)
+    vertices[static_cast<std::size_t>(i)] = static_cast<std::uint32_t>(i);
+  const hsize_t dims[1] = {static_cast<hsize_t>(count)};
+  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, name);
+  Handle dataset(H5Dcreate2(file, name.c_str(), H5T_STD_U32LE, space.get(), lcpl.get(), H5P_DEFAULT,
+                            H5P_DEFAULT),
+                 H5Dclose, "dataset '" + name + "'");
+  if (count > 0)
+    check(
+        H5Dwrite(dataset.get(), H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, vertices.data()),
+        "dataset '" + name + "'");
 }
 
 // An empty field (no particles) carries no element type in the snapshot; it is stored as uint32.
@@ -442,7 +467,10 @@ DumpWriter DumpWriter::append(const std::string& path, int keep_frames) {
       if (std::sscanf(name.c_str(), "%d", &index) == 1 && index >= keep)
         check(H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT), "remove frame " + name);
     }
-    for (int frame = 0; frame < keep; ++frame) writer.frames_.push_back(frame_layout(file, frame));
+    for (int frame = 0; frame < keep; ++frame) {
+      writer.frames_.push_back(frame_layout(file, frame));
+      ensure_connectivity(file, writer.frames_.back().count);  // dumps written before it existed
+    }
     write_int(file, "frame_count", keep);
     check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush");
   } catch (const Hdf5Failure& e) {
@@ -489,6 +517,7 @@ void DumpWriter::write_frame(const Snapshot& s) {
   const QuietHdf5 quiet;
   const std::string name = frame_group(frame);
   try {
+    ensure_connectivity(file_, s.count);
     Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "group creation list");
     // Creation order keeps the snapshot's field order on read-back.
     check(H5Pset_link_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),

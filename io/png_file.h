@@ -21,7 +21,8 @@ void write_png(const std::string& path, int width, int height, const std::uint8_
 // naming the path and the reason.
 PngImage read_png(const std::string& path);
 
-// "frame_000123.png": six digits at least, so names sort in frame order.
-std::string frame_filename(long long frame_number);
+// "frame_000123.png" for the state after step 123: `run` and `render` name a frame by its step, so
+// one name is one state in either; six digits at least, so names sort in step order.
+std::string frame_filename(long long step);
 
 }  // namespace gs

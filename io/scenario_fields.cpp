@@ -78,7 +78,11 @@ Range inside(double lo, double hi) {
 std::string format_number(double v) {
   char buffer[64];
   auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, ptr);
+  std::string text(buffer, ptr);
+  // YAML 1.1 (PyYAML) reads an exponent as a float only after a '.': "2.0e-05", not "2e-05".
+  const std::size_t e = text.find('e');
+  if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
+  return text;
 }
 
 std::string format_short(double v) {

@@ -36,8 +36,9 @@ Range at_least(double lo);             // x >= lo
 Range above_to(double lo, double hi);  // lo < x <= hi
 Range inside(double lo, double hi);    // lo < x < hi
 
-std::string format_number(double v);  // shortest text that reads back to the same double
-std::string format_short(double v);   // 6 significant digits, for computed values in messages
+// Shortest text that reads back to the same double, in a form YAML 1.1 readers take for a float.
+std::string format_number(double v);
+std::string format_short(double v);  // 6 significant digits, for computed values in messages
 std::string join(const std::vector<std::string>& words, const std::string& separator);
 // " (did you mean 'x'?)" for the closest word within a small edit distance, else "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices);

@@ -53,18 +53,27 @@ std::string shortest(double value) {
   return std::string(buffer, result.ptr);
 }
 
-std::string data_item(const std::string& h5_name, const XdmfFrame& frame, const XdmfField& field) {
-  std::string dimensions = std::to_string(frame.count);
-  if (field.components != 1) {
+std::string data_item(const std::string& h5_name, const std::string& dataset, int count,
+                      int components, XdmfNumber number) {
+  std::string dimensions = std::to_string(count);
+  if (components != 1) {
     dimensions += ' ';
-    dimensions += std::to_string(field.components);
+    dimensions += std::to_string(components);
   }
-  return "<DataItem Dimensions=\"" + dimensions + "\" " + number_attributes(field.number) +
-         " Format=\"HDF\">" + escape_xml(h5_name + ":" + frame.group + "/" + field.name) +
-         "</DataItem>";
+  return "<DataItem Dimensions=\"" + dimensions + "\" " + number_attributes(number) +
+         " Format=\"HDF\">" + escape_xml(h5_name + ":" + dataset) + "</DataItem>";
+}
+
+std::string data_item(const std::string& h5_name, const XdmfFrame& frame, const XdmfField& field) {
+  return data_item(h5_name, frame.group + "/" + field.name, frame.count, field.components,
+                   field.number);
 }
 
 }  // namespace
+
+std::string xdmf_connectivity_dataset(int count) {
+  return "/polyvertex/" + std::to_string(count);
+}
 
 std::string xdmf_path(const std::string& dump_path) {
   return std::filesystem::path(dump_path).replace_extension(".xdmf").string();
@@ -81,7 +90,10 @@ std::string xdmf_document(const std::string& h5_name, const std::vector<XdmfFram
     xml += "      <Grid Name=\"" + escape_xml(frame.group) + "\" GridType=\"Uniform\">\n";
     xml += "        <Time Value=\"" + shortest(frame.time) + "\"/>\n";
     xml += "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" + n +
-           "\" NodesPerElement=\"1\"/>\n";
+           "\" NodesPerElement=\"1\">\n          " +
+           data_item(h5_name, xdmf_connectivity_dataset(frame.count), frame.count, 1,
+                     XdmfNumber::kUInt32) +
+           "\n        </Topology>\n";
     for (const XdmfField& field : frame.fields) {
       if (field.name != "position") continue;
       xml += "        <Geometry GeometryType=\"XYZ\">\n          " +

@@ -1,5 +1,7 @@
 // XDMF 3 sidecar of a dump: a temporal collection of Polyvertex grids whose data items point into
-// the .h5 file, so ParaView opens the whole series (File > Open > run.xdmf, Xdmf3 reader).
+// the .h5 file, so ParaView opens the whole series (File > Open > run.xdmf, Xdmf3 reader). Each
+// topology lists its vertices 0..n-1 (xdmf_connectivity_dataset): without that item ParaView's
+// Xdmf3 readers find no cells and meshio no topology.
 #pragma once
 
 #include <string>
@@ -22,6 +24,9 @@ struct XdmfFrame {
   int count = 0;      // particles
   std::vector<XdmfField> fields;
 };
+
+// The dump's dataset holding 0..count-1 (uint32), shared by every frame of `count` particles.
+std::string xdmf_connectivity_dataset(int count);
 
 // "run.h5" -> "run.xdmf", beside the dump.
 std::string xdmf_path(const std::string& dump_path);

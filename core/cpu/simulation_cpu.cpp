@@ -4,6 +4,7 @@
 
 #include <type_traits>
 
+#include "core/derived_fields.h"
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
 #include "core/state_io.h"
@@ -38,6 +39,7 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   params_ = make_step_params<Real>(setup, rho0_);
+  derive_fields(exec_, buffers_, params_);
 }
 
 template <typename Real>

@@ -3,6 +3,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/derived_fields.h"
 #include "core/error.h"
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
@@ -98,6 +99,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  derive_fields(exec_, buffers_, params_);
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
 }
 

@@ -95,7 +95,7 @@ TEST(Cli, RunWritesDumpXdmfFramesAndReport) {
   EXPECT_TRUE(fs::exists(dir / "tiny.xdmf"));
   EXPECT_TRUE(fs::exists(dir / "report.json"));
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000000.png"));
-  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000002.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000040.png"));  // named by step
   const DumpContents info = read_dump_info((dir / "tiny.h5").string());
   EXPECT_EQ(info.frames, 5);  // steps 0, 10, 20, 30, 40
   EXPECT_EQ(read_dump_frame((dir / "tiny.h5").string(), -1).step, 40);

@@ -90,6 +90,39 @@ TEST(SimulationCpu, SnapshotRestoreContinuesBitIdentically) {
   }
 }
 
+// The first step computes density, pressure, colour and the surface flag from the initial
+// positions (they move only at its end), so a fresh simulation's snapshot, dumped as frame 0, must
+// already hold those values, and a VFT viscosity within the clamp range.
+TEST(SimulationCpu, FrameZeroHoldsTheDerivedFields) {
+  const Scene sc = small_scene(Precision::kFloat, 1);
+  cpu::CpuSimulation<float> sim(sc.setup);
+  const Snapshot zero = sim.snapshot();
+  run(sim, sc, 1);
+  const Snapshot one = sim.snapshot();
+  for (const char* name : {"density", "pressure", "color"}) {
+    const SnapshotField *a = zero.find(name), *b = one.find(name);
+    ASSERT_TRUE(a && b) << name;
+    ASSERT_EQ(a->f32.size(), b->f32.size());
+    for (std::size_t i = 0; i < a->f32.size(); ++i)
+      ASSERT_NEAR(a->f32[i], b->f32[i], 1e-5 * std::abs(b->f32[i])) << name << " particle " << i;
+  }
+  const SnapshotField* density = zero.find("density");
+  EXPECT_GT(*std::min_element(density->f32.begin(), density->f32.end()), 0.0f);
+  const std::uint32_t surface = flag::kSurface;
+  int surface_count = 0;
+  for (std::size_t i = 0; i < zero.find("flags")->u32.size(); ++i) {
+    EXPECT_EQ(zero.find("flags")->u32[i] & surface, one.find("flags")->u32[i] & surface) << i;
+    surface_count += (zero.find("flags")->u32[i] & surface) != 0;
+  }
+  EXPECT_GT(surface_count, 0);
+  const SnapshotField* mu = zero.find("viscosity");
+  ASSERT_TRUE(mu);
+  for (float v : mu->f32) {
+    EXPECT_GE(v, sc.setup.physics.viscosity_min);
+    EXPECT_LE(v, sc.setup.physics.viscosity_max);
+  }
+}
+
 TEST(SimulationCpu, AllocatesOnlyWhatTheSceneRequires) {
   SimulationSetup s;
   s.physics.heat = false;

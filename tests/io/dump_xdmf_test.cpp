@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "io/dump_hdf5.h"
-#include "tests/io/scratch_dir.h"
 #include "io/xdmf.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
@@ -169,6 +169,17 @@ TEST(DumpXdmf, ReferencesEveryFrameWithCountsAndAttributes) {
     const Element& topology = grid.one("Topology");
     EXPECT_EQ(topology.attributes.at("TopologyType"), "Polyvertex");
     EXPECT_EQ(topology.attributes.at("NumberOfElements"), n);
+    // ParaView's Xdmf3 readers and meshio need the vertex list: 0..n-1, stored once per count.
+    const Element& vertices = topology.one("DataItem");
+    EXPECT_EQ(vertices.text, "run.h5:/polyvertex/" + n);
+    EXPECT_EQ(vertices.attributes.at("Dimensions"), n);
+    EXPECT_EQ(vertices.attributes.at("NumberType") + vertices.attributes.at("Precision"), "UInt4");
+    std::vector<std::uint32_t> ids(static_cast<std::size_t>(frames[f].first), 99);
+    const hid_t list = H5Dopen2(file, ("/polyvertex/" + n).c_str(), H5P_DEFAULT);
+    ASSERT_GE(list, 0);
+    H5Dread(list, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data());
+    H5Dclose(list);
+    for (std::size_t i = 0; i < ids.size(); ++i) EXPECT_EQ(ids[i], i) << "vertex " << i;
     const Element& geometry = grid.one("Geometry").one("DataItem");
     EXPECT_EQ(grid.one("Geometry").attributes.at("GeometryType"), "XYZ");
     EXPECT_EQ(geometry.text, std::string("run.h5:") + group + "/position");

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/material_presets.h"
+#include "io/scenario_fields.h"
 #include "io/scenario_yaml.h"
 
 namespace gs {
@@ -44,6 +45,17 @@ class Files {
  private:
   fs::path dir_;
 };
+
+// YAML 1.1 (PyYAML) takes "2e-05" for a string: an exponent needs a mantissa point there.
+TEST(ScenarioYaml, NumbersAreWrittenAsYaml11FloatsThatReadBackExactly) {
+  EXPECT_EQ(schema::format_number(2e-5), "2.0e-05");
+  EXPECT_EQ(schema::format_number(1e20), "1.0e+20");
+  EXPECT_EQ(schema::format_number(-3.5e-7), "-3.5e-07");
+  EXPECT_EQ(schema::format_number(0.1), "0.1");
+  EXPECT_EQ(schema::format_number(1300), "1300");
+  for (const double v : {2e-5, 1e20, 0.1, 1.0 / 3.0, 6.02214076e23, -1e-300})
+    EXPECT_EQ(std::stod(schema::format_number(v)), v) << schema::format_number(v);
+}
 
 TEST(ScenarioYaml, EmptyScenarioHasTheStructDefaultsAndTheFileStemAsName) {
   const Scenario s = load_scenario_text("", "runs/pull-spike.yaml");
