@@ -6,6 +6,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 
 # The app's pieces as a library, so tests drive the same run loop the executable does.
 add_library(glasssim_app STATIC
+  cli_suggest.cpp
   cmd_bench.cpp
   cmd_info.cpp
   cmd_live.cpp
@@ -14,6 +15,7 @@ add_library(glasssim_app STATIC
   cmd_run.cpp
   driven_command.cpp
   frame_writer.cpp
+  openmp_wait.cpp
   progress.cpp
   render_frame.cpp
   resume_check.cpp

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/version.h"
 #include "core/bench.h"
 #include "core/error.h"
 #include "render/render_bench.h"
@@ -60,7 +61,9 @@ void print_passes(const BenchResult& r) {
 }
 
 void print_json(const std::vector<Row>& rows, const std::string& backend) {
-  std::printf("{\"backend\": \"%s\", \"results\": [", backend.c_str());
+  std::printf(
+      "{\"glasssim_version\": \"%s\", \"build\": \"%s\", \"backend\": \"%s\", \"results\": [",
+      kVersion, build_description().c_str(), backend.c_str());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const BenchResult& r = rows[i].result;
     std::printf(
@@ -183,12 +186,14 @@ void add_bench_command(CLI::App& cli, Command& chosen) {
   CLI::App* b = cli.add_subcommand(
       "bench", "Benchmark the thesis scene: steps/s, particle-steps/s, pairs, time per pass");
   b->add_option("--backend", args->backend, "Simulation backend")
-      ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
+      ->check(CLI::IsMember({"auto", "cpu", "cuda"}))
+      ->capture_default_str();
   b->add_option("--particles", args->particles,
-                "Particle counts to time (rounded to cubes; default 4096 32768 262144)")
+                "Particle counts to time (rounded to cubes) [4096 32768 262144]")
       ->check(CLI::Range(8LL, 1LL << 28));
   b->add_option("--seconds", args->seconds, "Wall time to spend per measurement")
-      ->check(CLI::Range(0.05, 600.0));
+      ->check(CLI::Range(0.05, 600.0))
+      ->capture_default_str();
   b->add_flag("--json", args->json, "Print JSON instead of a table");
   b->add_flag("--render", args->render, "Also time rendering: ms per frame, splat/march/readback");
   b->callback([args, &chosen] { chosen = [args] { return bench(*args); }; });

@@ -77,9 +77,11 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
   add_driven_run_options(live, *args);
   live->add_option("--device", live_options.device,
                    "usb: a Falcon on USB; simulated: a simulated Falcon with a scripted hand")
-      ->check(CLI::IsMember({"usb", "simulated"}));
+      ->check(CLI::IsMember({"usb", "simulated"}))
+      ->capture_default_str();
   live->add_option("--index", live_options.index, "Which Falcon on the bus (0 = first)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   live->add_option("--firmware", live_options.firmware,
                    "Novint firmware file to upload (not shipped with glasssim)")
       ->check(CLI::ExistingFile);

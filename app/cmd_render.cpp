@@ -95,7 +95,7 @@ void add_render_command(CLI::App& cli, Command& chosen) {
   render->add_option("--frames", args->frames,
                      "Dump frames to render: e.g. 0,4,10-12,-1 (default: all)");
   render->add_option("--out", args->out, "Output directory (default: DUMP's folder/rendered)");
-  render->add_option("--gl", args->gl, "GL context")
+  render->add_option("--gl", args->gl, "GL context (default: the dump's render.gl)")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   render->add_option("--set", args->sets, "Override a scenario field, e.g. render.width=512");
   render->callback([args, &chosen] { chosen = [args] { return render_dump(*args); }; });

@@ -33,9 +33,9 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   run->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   run->add_option("--out", args->out,
                   "Output directory (default: the scenario's outputs.directory)");
-  run->add_option("--backend", args->backend, "Simulation backend")
+  run->add_option("--backend", args->backend, "Simulation backend (default: solver.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
-  run->add_option("--gl", args->gl, "GL context for frames")
+  run->add_option("--gl", args->gl, "GL context for frames (default: render.gl)")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   run->add_option("--steps", args->steps,
                   "Length of the whole run in steps (a --resume with the same N ends at step N)")

@@ -1,5 +1,5 @@
 // What `replay` and `live` share: a scenario whose tools a Falcon drives, run like `run` with
-// --scenario, --out, --set and --quiet.
+// --scenario, --out, --backend, --gl, --steps, --set and --quiet.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -15,12 +15,14 @@
 namespace gs::app {
 
 struct DrivenRunArgs {
-  std::string scenario, out;
+  std::string scenario, out, backend, gl;
+  long long steps = -1;  // -1: the scenario's solver.steps
   std::vector<std::string> sets;
   bool quiet = false;
 };
 
-// Adds --scenario (required), --out, --set and --quiet to `command`, filling `args`.
+// Adds --scenario (required), --out, --backend, --gl, --steps, --set and --quiet to `command`,
+// filling `args`.
 void add_driven_run_options(CLI::App* command, DrivenRunArgs& args);
 
 // Once parsing succeeded: loads the scenario (with its --set overrides), makes its driver and

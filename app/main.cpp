@@ -4,11 +4,14 @@
 #include <exception>
 #include <string>
 
+#include "app/cli_suggest.h"
 #include "app/commands.h"
+#include "app/openmp_wait.h"
 #include "app/version.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
+  gs::app::ensure_openmp_wait_policy(argv);
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
@@ -18,6 +21,11 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success, 1 failure at run time, 2 bad input."};
   cli.set_version_flag("--version", std::string("glasssim ") + gs::app::kVersion);
   cli.require_subcommand(1);
+  cli.footer(
+      "Environment:\n"
+      "  GLASSSIM_GL      egl | osmesa: the GL context where --gl and render.gl are auto\n"
+      "  OMP_NUM_THREADS  CPU backend threads where solver.threads is 0 (default: all cores)\n"
+      "  OMP_WAIT_POLICY  OpenMP barrier wait; glasssim sets passive unless it is set");
   gs::app::Command chosen;
   gs::app::add_run_commands(cli, chosen, command_line);
   gs::app::add_replay_command(cli, chosen, command_line);
@@ -29,6 +37,11 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    const std::string unknown = argc > 1 ? gs::app::unknown_subcommand_message(cli, argv[1]) : "";
+    if (!unknown.empty() && e.get_exit_code() != 0) {
+      std::fprintf(stderr, "glasssim: %s\n", unknown.c_str());
+      return 2;
+    }
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;
   }

@@ -77,6 +77,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
 
   RunReport report;
   report.scenario = scenario.name;
+  report.glasssim_version = kVersion;
+  report.build = build_description();
   report.backend = sim->backend_name();
   report.particles = sim->count();
   report.command_line = options.command_line;

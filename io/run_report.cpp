@@ -117,6 +117,8 @@ std::string run_report_json(const RunReport& report) {
   JsonWriter json;
   json.begin_object();
   json.value("scenario", report.scenario);
+  json.value("glasssim_version", report.glasssim_version);
+  json.value("build", report.build);
   json.value("backend", report.backend);
   json.value("command_line", report.command_line);
   json.value("status", report.status);

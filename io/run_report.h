@@ -10,6 +10,8 @@ namespace gs {
 
 struct RunReport {
   std::string scenario;               // scenario name
+  std::string glasssim_version;       // version of the glasssim that ran
+  std::string build;                  // build type, compiler, CUDA built in or not
   std::string backend;                // Simulation::backend_name()
   std::string command_line;           // how glasssim was invoked
   int particles = 0;                  // [-]

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "app/version.h"
 #include "io/dump_hdf5.h"
 #include "tests/app/run_glasssim.h"
 
@@ -27,6 +30,54 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_glasssim("run").exit_code, 2);
   EXPECT_EQ(run_glasssim("run " + kTiny + " --backend gpu").exit_code, 2);
   EXPECT_EQ(run_glasssim("run " + kTiny + " --steps -3").exit_code, 2);
+}
+
+TEST(Cli, MistypedSubcommandGetsASuggestion) {
+  Result r = run_glasssim("rn " + kTiny);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown subcommand 'rn'; did you mean 'run'?"), std::string::npos)
+      << r.output;
+  r = run_glasssim("renderr out.h5");
+  EXPECT_NE(r.output.find("did you mean 'render'?"), std::string::npos) << r.output;
+  r = run_glasssim("frobnicate");
+  EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(subcommands: run, validate, replay, live, render, bench, info)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, HelpShowsDefaultsAndTheEnvironment) {
+  const Result live = run_glasssim("live --help");
+  EXPECT_NE(live.output.find("GLASSSIM_GL"), std::string::npos) << live.output;
+  EXPECT_NE(live.output.find("}=usb"), std::string::npos) << live.output;
+  EXPECT_NE(run_glasssim("bench --help").output.find("]=2\n"), std::string::npos);
+  for (const char* sub : {"run", "replay", "live"}) {
+    const Result h = run_glasssim(std::string(sub) + " --help");
+    for (const char* option : {"--backend", "--gl", "--steps"})
+      EXPECT_NE(h.output.find(option), std::string::npos) << sub << " " << option;
+  }
+}
+
+TEST(Cli, ReplayTakesBackendAndSteps) {
+  const fs::path dir = scratch_dir("cli-replay");
+  const std::string falcon = std::string(GS_SOURCE_DIR) + "/scenarios/falcon/";
+  const Result r = run_glasssim("replay " + falcon + "pull-spike-session.csv --scenario " + falcon +
+                                "pull-spike-falcon.yaml --backend cpu --gl osmesa --steps 3 "
+                                "--set outputs.frame_every=0 --quiet --out " +
+                                dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("\"total_steps\": 3,"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"backend\": \"cpu"), std::string::npos) << report;
+}
+
+TEST(Cli, BenchJsonCarriesTheVersion) {
+  const Result r = run_glasssim("bench --backend cpu --particles 8 --seconds 0.05 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::string("{\"glasssim_version\": \"") + app::kVersion + "\""),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, MissingScenarioNamesTheFile) {
@@ -94,6 +145,11 @@ TEST(Cli, RunWritesDumpXdmfFramesAndReport) {
   EXPECT_TRUE(fs::exists(dir / "tiny.h5"));
   EXPECT_TRUE(fs::exists(dir / "tiny.xdmf"));
   EXPECT_TRUE(fs::exists(dir / "report.json"));
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find(std::string("\"glasssim_version\": \"") + app::kVersion + "\""),
+            std::string::npos)
+      << report;
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000000.png"));
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000040.png"));  // named by step
   const DumpContents info = read_dump_info((dir / "tiny.h5").string());

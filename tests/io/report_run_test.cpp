@@ -19,6 +19,8 @@ namespace fs = std::filesystem;
 RunReport sample_report() {
   RunReport r;
   r.scenario = "pull";
+  r.glasssim_version = "0.1.0";
+  r.build = "Release build, GNU 12.2.0, no CUDA";
   r.backend = "cpu (2 threads)";
   r.command_line = "glasssim run scenarios/pull.yaml";
   r.particles = 4096;
@@ -44,6 +46,8 @@ RunReport sample_report() {
 TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   EXPECT_EQ(run_report_json(sample_report()), R"report({
   "scenario": "pull",
+  "glasssim_version": "0.1.0",
+  "build": "Release build, GNU 12.2.0, no CUDA",
   "backend": "cpu (2 threads)",
   "command_line": "glasssim run scenarios/pull.yaml",
   "status": "completed",
