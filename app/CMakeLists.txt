@@ -15,6 +15,7 @@ add_library(glasssim_app STATIC
   cmd_run.cpp
   driven_command.cpp
   frame_writer.cpp
+  interrupt.cpp
   openmp_wait.cpp
   progress.cpp
   render_frame.cpp

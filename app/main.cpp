@@ -1,5 +1,6 @@
 // glasssim: a headless batch simulator of lampworking. Exit codes: 0 success, 1 failure at run
-// time, 2 bad input (command line, scenario, log, dump).
+// time, 2 bad input (command line, scenario, log, dump), 128 + signal for a run interrupted by
+// SIGINT or SIGTERM (app/interrupt.h).
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   CLI::App cli{
       "glasssim: hot glass, heated by a burner and pulled with tweezers, simulated by SPH "
       "and rendered by volume ray-marching.\n"
-      "Exit codes: 0 success, 1 failure at run time, 2 bad input."};
+      "Exit codes: 0 success, 1 failure at run time, 2 bad input, 130 / 143 interrupted (SIGINT / "
+      "SIGTERM: the last state dumped, --resume continues)."};
   cli.set_version_flag("--version", std::string("glasssim ") + gs::app::kVersion);
   cli.require_subcommand(1);
   cli.footer(

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "app/frame_writer.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
 #include "app/render_frame.h"
 #include "app/resume_check.h"
@@ -87,21 +88,37 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const long long first = sim->step_index();
   const long long last = scenario.solver.steps;
   Progress progress(first, last, options.quiet);
+  // A run that ends early emits its final state at a step whose outputs may be written already.
+  long long dumped_step = -1, drawn_step = -1;
   auto emit_outputs = [&](bool final_state) {
     const long long step = sim->step_index();
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
-    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0)))
+    if (!resumed_frame && step != dumped_step &&
+        (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
       dump->write_frame(sim->snapshot());
-    if (frames && step % outs.frame_every == 0) {
+      dumped_step = step;
+    }
+    if (frames && step != drawn_step && step % outs.frame_every == 0) {
+      drawn_step = step;
       write_frame(frames->submit(*sim));
       pending_frame = (out_dir / "frames" / frame_filename(step)).string();
     }
   };
 
   int exit_code = 0;
+  const InterruptGuard interrupt;
   try {
     if (first == 0) emit_outputs(last == 0);
     while (sim->step_index() < last) {
+      if (interrupt.signal() != 0) {
+        report.status = "interrupted";
+        report.warnings.push_back(
+            std::string("interrupted by ") + (interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM") +
+            " at step " + std::to_string(sim->step_index()) + "; --resume continues from there");
+        exit_code = 128 + interrupt.signal();
+        emit_outputs(true);
+        break;
+      }
       if (driver.keep_going && !driver.keep_going()) {
         report.warnings.push_back("run ended early by its driver at step " +
                                   std::to_string(sim->step_index()));
@@ -172,7 +189,10 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
-  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
+  if (interrupt.signal() != 0 && report.status == "interrupted")
+    std::fprintf(stderr, "glasssim: %s\n", report.warnings.back().c_str());
+  else if (exit_code != 0)
+    std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
   return exit_code;
 }
 

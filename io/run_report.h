@@ -31,7 +31,7 @@ struct RunReport {
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump
   int frames_written = 0;                                    // [-] PNG frames
-  std::string status = "completed";                          // or "failed: <error>"
+  std::string status = "completed";  // "interrupted" (SIGINT, SIGTERM), or "failed: <error>"
 };
 
 // The report as JSON text: UTF-8, two-space indent, keys in a fixed order, units in the key names,
