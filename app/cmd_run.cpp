@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/run_loop.h"
+#include "io/scenario_checks.h"
 #include "io/scenario_yaml.h"
 
 namespace gs::app {
@@ -64,7 +65,7 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   validate->callback([vargs, &chosen] {
     chosen = [vargs] {
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);
-      check_setup({s.body, s.material, s.physics, s.solver});
+      check_setup_located(s);
       std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
                   s.body.particles_per_side * s.body.particles_per_side * s.body.particles_per_side,
                   s.solver.steps, s.solver.dt);

@@ -16,6 +16,7 @@
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
 #include "io/run_report.h"
+#include "io/scenario_checks.h"
 
 namespace gs::app {
 namespace fs = std::filesystem;
@@ -47,6 +48,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path out_dir =
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
+  check_setup_located(scenario);  // make_simulation checks it too, without the location
   std::unique_ptr<Simulation> sim = make_simulation(setup_of(scenario));
 
   std::optional<DumpWriter> dump;

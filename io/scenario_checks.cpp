@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "core/error.h"
+#include "core/simulation.h"
 #include "io/scenario_fields.h"
 
 namespace gs {
@@ -143,6 +145,27 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
 }
 
 }  // namespace
+
+std::vector<std::pair<std::string, std::string>> setup_origins(const TreeNode& root) {
+  std::vector<std::pair<std::string, std::string>> origins;
+  for (const char* key : {"solver.dt", "body.particles_per_side", "body.spacing", "body.center"})
+    origins.emplace_back(key, locate(root, key).str());
+  return origins;
+}
+
+void check_setup_located(const Scenario& s) {
+  try {
+    check_setup({s.body, s.material, s.physics, s.solver});
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    // "solver.dt = ...", "body.spacing = ...", or "the body (...) does not fit the domain".
+    const std::string key =
+        message.rfind("the body", 0) == 0 ? "body.center" : message.substr(0, message.find(' '));
+    for (const auto& [name, where] : s.setup_origins)
+      if (name == key && !where.empty()) throw InputError(where + ": " + message);
+    throw;
+  }
+}
 
 void check_scenario(const Scenario& s, const TreeNode& root, Problems& problems) {
   check_run_length(root, problems);

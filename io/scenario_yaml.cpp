@@ -126,6 +126,7 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& display_
   schema::read_table(schema::scenario_fields(), root, "", s, problems);
   check_scenario(s, root, problems);
   if (!problems.empty()) throw InputError(problems.text());
+  s.setup_origins = setup_origins(root);
   s.resolved_yaml = emit_yaml(write_table(schema::scenario_fields(), s),
                               "glasssim scenario '" + s.name +
                                   "' resolved: base files, preset, defaults and --set applied");

@@ -116,7 +116,17 @@ TEST(Cli, ValidateWritesNothing) {
 TEST(Cli, UnstableTimeStepIsRejectedByValidate) {
   Result r = run_glasssim("validate " + kTiny + " --set solver.dt=0.01");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("dt"), std::string::npos) << r.output;
+  // Located like every other problem: at the override, or at the file's line.
+  EXPECT_NE(r.output.find("error: --set solver.dt=0.01: solver.dt = 0.01 s exceeds the"),
+            std::string::npos)
+      << r.output;
+  const fs::path dir = scratch_dir("cli-unstable");
+  const std::string scene =
+      write_file(dir / "unstable.yaml", "base: " + kTiny + "\nsolver:\n  steps: 4\n  dt: 1.0e-3\n");
+  r = run_glasssim("run " + scene + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(scene + ":4:7: solver.dt = 0.001 s exceeds the"), std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, UnwritableOutputDirectoryExitsOne) {
