@@ -20,6 +20,7 @@ add_library(glasssim_app STATIC
   progress.cpp
   render_frame.cpp
   resume_check.cpp
+  scene_warnings.cpp
   run_loop.cpp
 )
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 #include "app/progress.h"
 #include "app/render_frame.h"
 #include "app/resume_check.h"
+#include "app/scene_warnings.h"
 #include "app/version.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -41,6 +42,7 @@ ToolDriver scripted_driver(const Scenario& scenario) {
   driver.commands = [&scenario](double t) {
     return evaluate_tool_paths(scenario.tools, scenario.heat_passes, t);
   };
+  driver.scripted = true;
   return driver;
 }
 
@@ -86,6 +88,12 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   report.particles = sim->count();
   report.command_line = options.command_line;
   report.dump_path = dump_path;
+  auto warn = [&](const std::string& warning) {
+    report.warnings.push_back(warning);
+    std::fprintf(stderr, "glasssim: warning: %s\n", warning.c_str());
+  };
+  for (const std::string& warning : scene_warnings(scenario, driver.scripted)) warn(warning);
+  GripWatch grip_watch;
 
   const long long first = sim->step_index();
   const long long last = scenario.solver.steps;
@@ -128,10 +136,17 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         break;
       }
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
-      sim->step(driver.commands(sim->time() + scenario.solver.dt));
+      const ToolCommands commands = driver.commands(sim->time() + scenario.solver.dt);
+      const bool closing = grip_watch.closes(commands);
+      sim->step(commands);
       const bool progress_due = progress.due(sim->step_index());
       StepStats stats;
-      if (driver.after_step || progress_due) stats = sim->stats();
+      if (driver.after_step || progress_due || closing) stats = sim->stats();
+      if (closing) {
+        const std::string warning =
+            grip_watch.after_closing(stats, sim->time(), scenario.physics.grip_temperature);
+        if (!warning.empty()) warn(warning);
+      }
       if (driver.after_step) driver.after_step(stats);
       const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();

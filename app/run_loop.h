@@ -24,6 +24,7 @@ struct ToolDriver {
   std::function<void(const StepStats&)> after_step;
   // Asked before each step; returning false ends the run early (live: device unplugged, Ctrl-C).
   std::function<bool()> keep_going;
+  bool scripted = false;  // the tools follow the scenario's keyframes
 };
 
 ToolDriver scripted_driver(const Scenario& scenario);

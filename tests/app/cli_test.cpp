@@ -80,6 +80,36 @@ TEST(Cli, BenchJsonCarriesTheVersion) {
       << r.output;
 }
 
+// Scenes that will do nothing say so, on stderr and in the report; the tiny scene says nothing.
+TEST(Cli, ScenesThatDoNothingAreWarned) {
+  const fs::path dir = scratch_dir("cli-warn");
+  const std::string run =
+      "run " + kTiny + " --backend cpu --set outputs.frame_every=0 --out " + dir.string() + " ";
+  Result r = run_glasssim(run);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  r = run_glasssim(run + "--set body.temperature=500 --set physics.heat.enabled=false");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: body.temperature = 500 degC is not above "
+                          "physics.tweezers.grip_temperature = 900 degC and nothing heats"),
+            std::string::npos)
+      << r.output;
+  r = run_glasssim(run + "--set tools.1.keyframes.0.position=[0.03,0,0.012]");
+  EXPECT_NE(r.output.find("warning: burner 'burner' never comes within its radius 4 mm of the "
+                          "glass (nearest 27.5 mm"),
+            std::string::npos)
+      << r.output;
+  r = run_glasssim(run + "--set tools.0.keyframes.0.position=[0.03,0,0.0125] " +
+                   "--set tools.0.keyframes.1.position=[0.03,0,0.0135]");
+  EXPECT_NE(r.output.find("warning: tweezers closed at t = 2e-05 s and gripped no glass"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("tweezers closed at t = 2e-05 s and gripped no glass"), std::string::npos)
+      << report;
+}
+
 TEST(Cli, MissingScenarioNamesTheFile) {
   Result r = run_glasssim("validate /nonexistent/scene.yaml");
   EXPECT_EQ(r.exit_code, 2);
