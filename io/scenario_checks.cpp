@@ -155,7 +155,7 @@ std::vector<std::pair<std::string, std::string>> setup_origins(const TreeNode& r
 
 void check_setup_located(const Scenario& s) {
   try {
-    check_setup({s.body, s.material, s.physics, s.solver});
+    check_setup(s);
   } catch (const InputError& e) {
     const std::string message = e.what();
     // "solver.dt = ...", "body.spacing = ...", or "the body (...) does not fit the domain".
