@@ -13,6 +13,7 @@
 #include "backends/backends.h"
 #include "backends/bench.h"
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "render/device_volume.h"
 #include "render/render_bench.h"
 #include "render/snapshot_particles.h"
@@ -186,7 +187,8 @@ void add_bench_command(CLI::App& cli, Command& chosen) {
       ->capture_default_str();
   b->add_option("--particles", args->particles,
                 "Particle counts to time (rounded to cubes) [4096 32768 262144]")
-      ->check(CLI::Range(8LL, 1LL << 28));
+      ->check(CLI::Range(8LL, static_cast<long long>(kMaxParticlesPerSide) * kMaxParticlesPerSide *
+                                  kMaxParticlesPerSide));
   b->add_option("--seconds", args->seconds, "Wall time to spend per measurement")
       ->check(CLI::Range(0.05, 600.0))
       ->capture_default_str();
