@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "app/run_loop.h"
 #include "core/initial_state.h"
+#include "io/scenario_checks.h"
 #include "io/scenario_yaml.h"
 
 namespace gs::app {
@@ -34,9 +35,9 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   run->add_option("scenario", args->scenario, "Scenario YAML file")->required();
   run->add_option("--out", args->out,
                   "Output directory (default: the scenario's outputs.directory)");
-  run->add_option("--backend", args->backend, "Simulation backend")
+  run->add_option("--backend", args->backend, "Simulation backend (default: solver.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
-  run->add_option("--gl", args->gl, "GL context for frames")
+  run->add_option("--gl", args->gl, "GL context for frames (default: render.gl)")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   run->add_option("--steps", args->steps,
                   "Length of the whole run in steps (a --resume with the same N ends at step N)")
@@ -65,7 +66,7 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   validate->callback([vargs, &chosen] {
     chosen = [vargs] {
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);
-      check_setup(s);
+      check_setup_located(s);
       std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
                   particle_count(s.body), s.solver.steps, s.solver.dt);
       return 0;

@@ -6,7 +6,9 @@
 #include <optional>
 
 #include "app/frame_writer.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
+#include "app/scene_warnings.h"
 #include "app/version.h"
 #include "backends/backends.h"
 #include "core/error.h"
@@ -15,6 +17,7 @@
 #include "io/png_file.h"
 #include "io/resume_check.h"
 #include "io/run_report.h"
+#include "io/scenario_checks.h"
 #include "render/frame_maker.h"
 
 namespace gs::app {
@@ -36,6 +39,7 @@ ToolDriver scripted_driver(const Scenario& scenario) {
   driver.commands = [&scenario](double t) {
     return evaluate_tool_paths(scenario.tools, scenario.heat_passes, t);
   };
+  driver.scripted = true;
   return driver;
 }
 
@@ -43,6 +47,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path out_dir =
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
+  check_setup_located(scenario);  // make_simulation checks it too, without the location
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
 
   std::optional<DumpWriter> dump;
@@ -78,18 +83,32 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   record.command_line = options.command_line;
   record.dump_path = dump_path;
   record.first_step = sim->step_index();
+  record.glasssim_version = kVersion;
+  record.build = build_description(cuda_built());
+  auto warn = [&](const std::string& warning) {
+    record.warnings.push_back(warning);
+    std::fprintf(stderr, "glasssim: warning: %s\n", warning.c_str());
+  };
+  for (const std::string& warning : scene_warnings(scenario, driver.scripted)) warn(warning);
+  GripWatch grip_watch;
 
   const long long first = record.first_step;
   const long long last = scenario.solver.steps;
   Progress progress(first, last, options.quiet);
+  // A run that ends early emits its final state at a step whose outputs may be written already.
+  long long dumped_step = -1, drawn_step = -1;
   auto emit_outputs = [&](bool final_state) {
     const long long step = sim->step_index();
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
-    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0)))
+    if (!resumed_frame && step != dumped_step &&
+        (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
       dump->write_frame(sim->snapshot());
-    if (frames && step % outs.frame_every == 0) {
+      dumped_step = step;
+    }
+    if (frames && step != drawn_step && step % outs.frame_every == 0) {
+      drawn_step = step;
       write_frame(frames->submit(*sim));
-      pending_frame = (out_dir / "frames" / frame_filename(step / outs.frame_every)).string();
+      pending_frame = (out_dir / "frames" / frame_filename(step)).string();
     }
   };
 
@@ -98,9 +117,21 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   // one's end, as the driver paces them.
   const double first_time = sim->time();
   std::chrono::steady_clock::time_point steps_start, steps_end;
+  const InterruptGuard interrupt;
+  std::string interruption;  // the warning of an interrupted run
   try {
     if (first == 0) emit_outputs(last == 0);
     while (sim->step_index() < last) {
+      if (interrupt.signal() != 0) {
+        record.interrupted = true;
+        interruption = std::string("interrupted by ") +
+                       (interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM") + " at step " +
+                       std::to_string(sim->step_index()) + "; --resume continues from there";
+        record.warnings.push_back(interruption);
+        exit_code = 128 + interrupt.signal();
+        emit_outputs(true);
+        break;
+      }
       if (driver.keep_going && !driver.keep_going()) {
         record.warnings.push_back("run ended early by its driver at step " +
                                   std::to_string(sim->step_index()));
@@ -109,12 +140,19 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       }
       if (sim->step_index() == first) steps_start = std::chrono::steady_clock::now();
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
-      sim->step(driver.commands(sim->time() + scenario.solver.dt));
+      const ToolCommands commands = driver.commands(sim->time() + scenario.solver.dt);
+      const bool closing = grip_watch.closes(commands);
+      sim->step(commands);
       steps_end = std::chrono::steady_clock::now();
       if (driver.after_step) driver.after_step(*sim);
       const bool progress_due = progress.due(sim->step_index());
       StepStats stats;
-      if (progress_due) stats = sim->stats();
+      if (progress_due || closing) stats = sim->stats();
+      if (closing) {
+        const std::string warning =
+            grip_watch.after_closing(stats, sim->time(), scenario.physics.grip_temperature);
+        if (!warning.empty()) warn(warning);
+      }
       const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();
       if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
@@ -165,7 +203,10 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
-  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
+  if (report.status == "interrupted")
+    std::fprintf(stderr, "glasssim: %s\n", interruption.c_str());
+  else if (exit_code != 0)
+    std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
   return exit_code;
 }
 

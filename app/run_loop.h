@@ -28,6 +28,7 @@ struct ToolDriver {
   // Simulated seconds per wall second the commands pace the run to (falcon::GlassClock); 0: as fast
   // as it goes (run).
   double time_scale = 0;
+  bool scripted = false;  // the tools follow the scenario's keyframes
 };
 
 ToolDriver scripted_driver(const Scenario& scenario);

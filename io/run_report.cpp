@@ -116,6 +116,8 @@ class JsonWriter {
 RunReport report_run(const Simulation& sim, const RunRecord& record) {
   RunReport r;
   r.scenario = record.scenario;
+  r.glasssim_version = record.glasssim_version;
+  r.build = record.build;
   r.backend = sim.backend_name();
   r.command_line = record.command_line;
   r.particles = sim.count();
@@ -128,6 +130,7 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.time_scale = record.time_scale;
   r.realtime_ratio = record.realtime_ratio;
   r.warnings = record.warnings;
+  if (record.interrupted) r.status = "interrupted";
   if (!record.failure.empty()) {
     r.status = "failed: " + record.failure;
     r.warnings.push_back(record.failure);
@@ -153,6 +156,8 @@ std::string run_report_json(const RunReport& report) {
   JsonWriter json;
   json.begin_object();
   json.value("scenario", report.scenario);
+  json.value("glasssim_version", report.glasssim_version);
+  json.value("build", report.build);
   json.value("backend", report.backend);
   json.value("command_line", report.command_line);
   json.value("status", report.status);

@@ -12,6 +12,8 @@ namespace gs {
 
 struct RunReport {
   std::string scenario;               // scenario name
+  std::string glasssim_version;       // version of the glasssim that ran
+  std::string build;                  // build type, compiler, CUDA built in or not
   std::string backend;                // Simulation::backend_name()
   std::string command_line;           // how glasssim was invoked
   int particles = 0;                  // [-]
@@ -33,7 +35,7 @@ struct RunReport {
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump
   int frames_written = 0;                                    // [-] PNG frames
-  std::string status = "completed";                          // or "failed: <error>"
+  std::string status = "completed";  // "interrupted" (SIGINT, SIGTERM), or "failed: <error>"
 };
 
 // What only the run loop knows about a run; report_run() adds what the simulation tells.
@@ -49,6 +51,9 @@ struct RunRecord {
   double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
   std::vector<std::string> warnings;  // raised by the loop, in order
   std::string failure;                // the error that ended the run; "" when it completed
+  bool interrupted = false;           // stopped by SIGINT / SIGTERM (status "interrupted")
+  std::string glasssim_version;       // version of the glasssim that ran
+  std::string build;                  // build type, compiler, CUDA built in or not
 };
 
 // The report of a run that has ended with `sim` in its final state: counts, rates, extremes and

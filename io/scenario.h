@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/render_spec.h"
@@ -52,6 +53,9 @@ struct Scenario : SimulationSetup {
   OutputSpec outputs;
   FalconSpec falcon;
   std::string resolved_yaml;  // the full scenario after base:, defaults and --set, as YAML text
+  // Where the keys core's setup checks name were given: {"solver.dt", "FILE:LINE:COLUMN"} or
+  // {"solver.dt", "--set solver.dt=1e-3"} (io/scenario_checks.h, check_setup_located).
+  std::vector<std::pair<std::string, std::string>> setup_origins;
 };
 
 }  // namespace gs
