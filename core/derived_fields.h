@@ -14,10 +14,10 @@ void derive_fields(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp)
   const NeighborView<Real> nb = b.neighbors;
   neighbors_density_pass(exec, b.particles, nb, sp);
   const ParticleView<Real> p = b.particles;
-  if (!sp.surface_tension && !sp.viscosity) return;
+  if (!sp.surface_tension && !sp.vft_viscosity) return;
   exec.parallel_for("derived fields", p.n, [=] GS_HD(int i) {
     if (sp.surface_tension) p.color[i] = color_field(nb, p, sp, i);
-    if (sp.viscosity) glass_viscosity_vft(p, sp, i);
+    if (sp.vft_viscosity) glass_viscosity_vft(p, sp, i);
   });
 }
 

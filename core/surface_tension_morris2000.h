@@ -21,6 +21,18 @@ GS_HD GS_INLINE V color_field_pair(V w, V rhoj) {
   return w / rhoj;
 }
 
+// (2.21) C_i = sum_j m / rho_j W_poly6(r_ij) of one particle, outside the step's fused colour loop
+// (derive_fields: frame 0's colour); the same sum in the same order, so the same bits.
+template <typename Real>
+GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
+                                 const StepParams<Real>& sp, int i) {
+  Real sum = 0;
+  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
+    sum += color_field_pair(poly6(sp.kernel, r2), p.density[j]);
+  });
+  return sp.mass * sum;
+}
+
 // Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m. V: Real, or a CPU
 // lane vector (one particle per lane).
 template <typename V>
