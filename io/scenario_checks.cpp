@@ -1,7 +1,10 @@
 #include "io/scenario_checks.h"
 
 #include <charconv>
+#include <cmath>
 
+#include "io/file_name.h"
+#include "io/input_file.h"
 #include "io/scenario_fields.h"
 
 namespace gs {
@@ -107,7 +110,7 @@ void check_tools(const Scenario& s, const TreeNode& root, Problems& p) {
     const std::string path = "tools." + std::to_string(i);
     for (std::size_t j = 0; j < i; ++j) {
       if (s.tools[j].name != s.tools[i].name) continue;
-      p.add(locate(root, path + ".name"), path + ".name: '" + s.tools[i].name +
+      p.add(locate(root, path + ".name"), path + ".name: '" + excerpt(s.tools[i].name) +
                                               "' is already the name of tools." +
                                               std::to_string(j) + " (allowed: unique names)");
       break;
@@ -126,6 +129,10 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
     if (length_squared(view) == 0) {
       p.add(locate(root, path + ".target"),
             path + ".target: equals the position (allowed: a target away from the eye)");
+    } else if (!std::isfinite(length_squared(view))) {
+      p.add(locate(root, path + ".position"),
+            path + ".position: so far from the target that the view distance overflows " +
+                "(allowed: |target - position| below 1e150 m)");
     } else if (length_squared(cross(view, s.camera.up)) <=
                1e-12 * length_squared(view) * length_squared(s.camera.up)) {
       p.add(locate(root, "camera.up"), "camera.up: is zero or along the view direction of " + path +
@@ -145,6 +152,11 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
 }  // namespace
 
 void check_scenario(const Scenario& s, const TreeNode& root, Problems& problems) {
+  const std::string name_problem = file_name_problem(s.name);
+  if (!name_problem.empty())
+    problems.add(locate(root, "name"), std::string("name") +
+                                           (root.find("name") ? "" : " (the file's stem)") + ": " +
+                                           name_problem);
   check_run_length(root, problems);
   check_domain_and_body(s, root, problems);
   check_viscosity_and_holder(s, root, problems);

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/input_file.h"
+
 namespace gs::schema {
 namespace {
 
@@ -94,6 +96,7 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
 }
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices) {
+  if (word.size() > 64) return "";  // no key is that long; spare the edit distance
   std::size_t best = std::string::npos;
   const std::string* best_word = nullptr;
   for (const std::string& c : choices) {
@@ -113,7 +116,8 @@ std::string describe(const TreeNode& node) {
     case TreeNode::Kind::kNull:
       return "no value";
     case TreeNode::Kind::kScalar:
-      return node.quoted ? "the string \"" + node.scalar + "\"" : "'" + node.scalar + "'";
+      return node.quoted ? std::string("the string \"") + excerpt(node.scalar) + "\""
+                         : std::string("'") + excerpt(node.scalar) + "'";
     case TreeNode::Kind::kSequence:
       return "a list of " + std::to_string(node.items.size());
     case TreeNode::Kind::kMap:
@@ -131,8 +135,8 @@ bool read_number(const TreeNode& node, const std::string& path, const Range& ran
     return false;
   }
   if (!range.contains(v)) {
-    problems.add(node.where,
-                 path + ": " + node.scalar + " is out of range (allowed: " + range.text() + ")");
+    problems.add(node.where, path + ": " + excerpt(node.scalar) +
+                                 " is out of range (allowed: " + range.text() + ")");
     return false;
   }
   out = v;
@@ -151,8 +155,8 @@ bool read_integer(const TreeNode& node, const std::string& path, const Range& ra
     return false;
   }
   if (!range.contains(v)) {
-    problems.add(node.where,
-                 path + ": " + node.scalar + " is out of range (allowed: " + range.text() + ")");
+    problems.add(node.where, path + ": " + excerpt(node.scalar) +
+                                 " is out of range (allowed: " + range.text() + ")");
     return false;
   }
   out = static_cast<long long>(v);
@@ -275,7 +279,7 @@ void check_section(const std::vector<std::string>& keys, const TreeNode& map,
     if (std::find(keys.begin(), keys.end(), path) != keys.end()) continue;
     if (!is_section(keys, path)) {
       const std::vector<std::string> allowed = children(keys, sub);
-      problems.add(entry.key_where, "unknown key '" + prefix + path + "'" +
+      problems.add(entry.key_where, std::string("unknown key '") + excerpt(prefix + path) + "'" +
                                         did_you_mean(entry.key, allowed) +
                                         " (allowed: " + join(allowed, ", ") + ")");
     } else if (entry.value.kind == TreeNode::Kind::kMap) {

@@ -1,9 +1,12 @@
 #include "io/scenario_tree.h"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <charconv>
+
+#include "io/input_file.h"
 
 namespace gs {
 namespace {
@@ -16,57 +19,115 @@ SourceLocation location_of(const YAML::Mark& mark, const std::string& origin, bo
   return {origin, mark.line + 1, mark.column + 1};
 }
 
-TreeNode convert(const YAML::Node& node, const std::string& origin, bool has_lines,
-                 const SourceLocation& fallback, Problems& problems) {
-  TreeNode out;
-  out.where = location_of(node.Mark(), origin, has_lines, fallback);
-  switch (node.Type()) {
-    case YAML::NodeType::Scalar:
-      out.kind = TreeNode::Kind::kScalar;
-      out.scalar = node.Scalar();
-      // Plain scalars carry the non-specific tag "?"; quoted ones "!", explicit tags their own.
-      out.quoted = node.Tag() != "?";
-      break;
-    case YAML::NodeType::Sequence:
-      out.kind = TreeNode::Kind::kSequence;
-      for (const YAML::Node& item : node)
-        out.items.push_back(convert(item, origin, has_lines, out.where, problems));
-      break;
-    case YAML::NodeType::Map:
-      out.kind = TreeNode::Kind::kMap;
-      for (auto it = node.begin(); it != node.end(); ++it) {
-        const SourceLocation key_where =
-            location_of(it->first.Mark(), origin, has_lines, out.where);
-        if (!it->first.IsScalar()) {
-          problems.add(key_where, "a map key must be a name, not a list or a map");
-          continue;
-        }
-        const std::string key = it->first.Scalar();
-        const auto same = std::find_if(out.entries.begin(), out.entries.end(),
-                                       [&](const TreeEntry& e) { return e.key == key; });
-        if (same != out.entries.end()) {
-          problems.add(key_where, "duplicate key '" + key + "' (first given at " +
-                                      same->key_where.str() + ")");
-          continue;
-        }
-        TreeNode value = convert(it->second, origin, has_lines, key_where, problems);
-        // A value left empty ("key:") has no mark of its own; point at its key.
-        if (value.kind == TreeNode::Kind::kNull) value.where = key_where;
-        out.entries.push_back({key, key_where, std::move(value)});
-      }
-      break;
-    case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      break;
-  }
-  return out;
+std::string nesting_message() {
+  return "lists and maps nest deeper than " + std::to_string(kMaxTreeDepth) +
+         " levels (allowed: at most " + std::to_string(kMaxTreeDepth) + ")";
 }
+
+// YAML text to our tree, within limits: yaml-cpp keeps an alias as a second reference to its
+// anchor's node, so "&a [*a]" is a cycle and nested aliases ("billion laughs") expand
+// exponentially; both would otherwise overflow the stack or exhaust memory here.
+class Converter {
+ public:
+  Converter(const std::string& origin, bool has_lines, std::size_t text_bytes, Problems& problems)
+      : origin_(origin),
+        has_lines_(has_lines),
+        // Without aliases a tree has fewer nodes than its text has bytes.
+        nodes_left_(kMaxTreeNodesBeyondText + text_bytes),
+        node_limit_(nodes_left_),
+        problems_(problems) {}
+
+  TreeNode convert(const YAML::Node& node, const SourceLocation& fallback) {
+    TreeNode out;
+    out.where = location_of(node.Mark(), origin_, has_lines_, fallback);
+    if (stopped_) return out;
+    if (std::any_of(path_.begin(), path_.end(), [&](const YAML::Node& n) { return n.is(node); }))
+      return stop(out.where,
+                  "an alias refers to a node that contains it, so it never ends "
+                  "(allowed: aliases to nodes outside their own anchor)");
+    if (path_.size() >= kMaxTreeDepth) return stop(out.where, nesting_message());
+    if (nodes_left_ == 0)
+      return stop(out.where, "aliases expand this YAML to more than " +
+                                 std::to_string(node_limit_) +
+                                 " nodes (allowed: at most 10000 plus one per byte of text)");
+    --nodes_left_;
+    path_.push_back(node);
+    fill(node, out);
+    path_.pop_back();
+    return out;
+  }
+
+ private:
+  TreeNode& stop(const SourceLocation& where, const std::string& message) {
+    problems_.add(where, message);
+    stopped_ = true;
+    stopped_node_.where = where;
+    return stopped_node_;
+  }
+
+  void fill(const YAML::Node& node, TreeNode& out) {
+    switch (node.Type()) {
+      case YAML::NodeType::Scalar:
+        out.kind = TreeNode::Kind::kScalar;
+        out.scalar = node.Scalar();
+        // Plain scalars carry the non-specific tag "?"; quoted ones "!", explicit tags their own.
+        out.quoted = node.Tag() != "?";
+        break;
+      case YAML::NodeType::Sequence:
+        out.kind = TreeNode::Kind::kSequence;
+        for (const YAML::Node& item : node) out.items.push_back(convert(item, out.where));
+        break;
+      case YAML::NodeType::Map:
+        out.kind = TreeNode::Kind::kMap;
+        for (auto it = node.begin(); it != node.end() && !stopped_; ++it) add_entry(*it, out);
+        break;
+      case YAML::NodeType::Null:
+      case YAML::NodeType::Undefined:
+        break;
+    }
+  }
+
+  void add_entry(const std::pair<YAML::Node, YAML::Node>& entry, TreeNode& out) {
+    const SourceLocation key_where =
+        location_of(entry.first.Mark(), origin_, has_lines_, out.where);
+    if (!entry.first.IsScalar()) {
+      problems_.add(key_where, "a map key must be a name, not a list or a map");
+      return;
+    }
+    const std::string key = entry.first.Scalar();
+    const auto same = std::find_if(out.entries.begin(), out.entries.end(),
+                                   [&](const TreeEntry& e) { return e.key == key; });
+    if (same != out.entries.end()) {
+      problems_.add(key_where, std::string("duplicate key '") + excerpt(key) +
+                                   "' (first given at " + same->key_where.str() + ")");
+      return;
+    }
+    TreeNode value = convert(entry.second, key_where);
+    // A value left empty ("key:") has no mark of its own; point at its key.
+    if (value.kind == TreeNode::Kind::kNull) value.where = key_where;
+    out.entries.push_back({key, key_where, std::move(value)});
+  }
+
+  const std::string& origin_;
+  bool has_lines_;
+  std::size_t nodes_left_;
+  std::size_t node_limit_;
+  Problems& problems_;
+  std::vector<YAML::Node> path_;  // the nodes from the root down to the one being converted
+  bool stopped_ = false;          // a limit was hit: the tree is cut short, one problem reported
+  TreeNode stopped_node_;
+};
 
 TreeNode parse(const std::string& text, const std::string& origin, bool has_lines,
                Problems& problems) {
   const SourceLocation start = has_lines ? SourceLocation{origin, 1, 1} : SourceLocation{origin};
   try {
-    return convert(YAML::Load(text), origin, has_lines, start, problems);
+    const YAML::Node root = YAML::Load(text);
+    Converter converter(origin, has_lines, text.size(), problems);
+    return converter.convert(root, start);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own guard (500 levels) says only "bad file".
+    problems.add(location_of(e.mark, origin, has_lines, start), nesting_message());
   } catch (const YAML::Exception& e) {
     problems.add(location_of(e.mark, origin, has_lines, start), "YAML syntax error: " + e.msg);
   }
@@ -214,7 +275,7 @@ void merge_tree(TreeNode& base, const TreeNode& overlay) {
 }
 
 std::string apply_override(TreeNode& root, const std::string& override_text, Problems& problems) {
-  const SourceLocation where{"--set " + override_text};
+  const SourceLocation where{std::string("--set ") + excerpt(override_text, 100)};
   problems.note_origin(where.origin);
   const std::size_t eq = override_text.find('=');
   if (eq == std::string::npos || eq == 0) {
@@ -223,6 +284,11 @@ std::string apply_override(TreeNode& root, const std::string& override_text, Pro
     return "";
   }
   const std::string path = override_text.substr(0, eq);
+  if (static_cast<std::size_t>(std::count(path.begin(), path.end(), '.')) >= kMaxTreeDepth) {
+    problems.add(where, "the key path has more than " + std::to_string(kMaxTreeDepth) +
+                            " parts (allowed: at most " + std::to_string(kMaxTreeDepth) + ")");
+    return "";
+  }
   const std::size_t known = problems.size();
   TreeNode value = parse(override_text.substr(eq + 1), where.origin, false, problems);
   if (problems.size() != known) return "";
@@ -238,7 +304,8 @@ std::string apply_override(TreeNode& root, const std::string& override_text, Pro
     const std::string segment = path.substr(start, dot == std::string::npos ? dot : dot - start);
     const bool last = dot == std::string::npos;
     if (segment.empty()) {
-      problems.add(where, "empty key in '" + path + "' (allowed: keys joined by '.')");
+      problems.add(
+          where, std::string("empty key in '") + excerpt(path) + "' (allowed: keys joined by '.')");
       return "";
     }
     const std::string here = done.empty() ? segment : done + "." + segment;
@@ -248,7 +315,8 @@ std::string apply_override(TreeNode& root, const std::string& override_text, Pro
       std::size_t index = 0;
       if (!parse_index(segment, index) || index >= node->items.size()) {
         problems.add(where,
-                     "'" + done + "' has no entry " + segment + " (allowed: " +
+                     std::string("'") + excerpt(done) + "' has no entry " + excerpt(segment) +
+                         " (allowed: " +
                          (node->items.empty() ? std::string("none, the list is empty")
                                               : "0.." + std::to_string(node->items.size() - 1)) +
                          ")");
@@ -259,7 +327,8 @@ std::string apply_override(TreeNode& root, const std::string& override_text, Pro
       next = node->find(segment);
       std::size_t index = 0;
       if (next == nullptr && parse_index(segment, index)) {
-        problems.add(where, "'" + done + "' has no entry " + segment +
+        problems.add(where, std::string("'") + excerpt(done) + "' has no entry " +
+                                excerpt(segment) +
                                 " (allowed: indices into a list the scenario gives)");
         return "";
       }
@@ -271,7 +340,8 @@ std::string apply_override(TreeNode& root, const std::string& override_text, Pro
         next = &node->entries.back().value;
       }
     } else {
-      problems.add(where, "'" + done + "' is a single value, so '" + here + "' does not exist");
+      problems.add(where, std::string("'") + excerpt(done) + "' is a single value, so '" +
+                              excerpt(here) + "' does not exist");
       return "";
     }
     if (last) {

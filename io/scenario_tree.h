@@ -3,11 +3,17 @@
 // yaml-cpp nodes carry a line and column but not a file, hence this small tree of our own.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace gs {
+
+// Limits on YAML input (a scenario, a base, a --set value, a dump's stored scenario).
+inline constexpr std::size_t kMaxTreeDepth = 64;  // nested lists and maps
+// Nodes allowed beyond one per byte of text: only aliases can exceed it.
+inline constexpr std::size_t kMaxTreeNodesBeyondText = 10000;
 
 struct SourceLocation {
   std::string origin;  // a file path, or the override text "--set key=value"
@@ -61,7 +67,8 @@ class Problems {
   std::vector<Problem> problems_;
 };
 
-// Parses YAML text; a syntax error becomes a problem at its location and a null tree.
+// Parses YAML text; a syntax error, a self-referencing alias or a limit exceeded (nesting, alias
+// expansion) becomes one problem at its location, and the tree is cut short there.
 TreeNode parse_yaml(const std::string& text, const std::string& origin, Problems& problems);
 
 // Maps merge key by key (the overlay wins); any other node of the overlay replaces the base's.

@@ -1,13 +1,10 @@
 #include "io/scenario_yaml.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
+#include "io/input_file.h"
 #include "io/scenario_checks.h"
 #include "io/scenario_schema.h"
 
@@ -15,18 +12,6 @@ namespace gs {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool read_text_file(const fs::path& path, std::string& text, std::string& reason) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    reason = std::strerror(errno);
-    return false;
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  text = buffer.str();
-  return true;
-}
 
 std::string canonical_name(const fs::path& path) {
   std::error_code ec;
@@ -60,15 +45,18 @@ TreeNode resolve_base(TreeNode root, const std::string& origin, std::vector<std:
   if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
     std::vector<std::string> cycle = chain;
     cycle.push_back(canonical);
-    problems.add(base.where, "base: '" + relative +
+    problems.add(base.where, std::string("base: '") + excerpt(relative) +
                                  "' makes a cycle: " + schema::join(cycle, " -> ") +
                                  " (allowed: a chain of bases that never repeats a file)");
     return root;
   }
-  std::string text, reason;
-  if (!read_text_file(file, text, reason)) {
-    problems.add(base.where, "base: cannot read '" + file.string() + "': " + reason +
-                                 " (allowed: a path relative to this file)");
+  std::string text;
+  const std::string reason = read_input_file(file.string(), kMaxScenarioBytes, text);
+  if (!reason.empty()) {
+    const bool has_allowed = reason.find("(allowed:") != std::string::npos;
+    problems.add(base.where, std::string("base: cannot read '") + excerpt(file.string()) +
+                                 "': " + reason +
+                                 (has_allowed ? "" : " (allowed: a path relative to this file)"));
     return root;
   }
   problems.note_origin(file.string());
@@ -101,9 +89,9 @@ void apply_overrides(TreeNode& root, const std::vector<std::string>& overrides,
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::string text, reason;
-  if (!read_text_file(path, text, reason))
-    throw InputError(path + ": cannot read scenario file: " + reason);
+  std::string text;
+  const std::string reason = read_input_file(path, kMaxScenarioBytes, text);
+  if (!reason.empty()) throw InputError(path + ": cannot read scenario file: " + reason);
   return load_scenario_text(text, path, overrides);
 }
 

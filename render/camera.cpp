@@ -13,7 +13,9 @@ template <typename Keyframe>
 Keyframe interpolate(const std::vector<Keyframe>& keys, double t, Vec3d Keyframe::*field,
                      Vec3d Keyframe::*second_field) {
   if (keys.empty()) return Keyframe{};
-  if (t <= keys.front().time) return keys.front();
+  // !(t > ...): a NaN time takes the first keyframe instead of running the search below off the
+  // end.
+  if (!(t > keys.front().time)) return keys.front();
   if (t >= keys.back().time) return keys.back();
   std::size_t i = 0;
   while (keys[i + 1].time < t) ++i;

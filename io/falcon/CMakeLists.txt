@@ -17,7 +17,7 @@ add_library(glasssim_falcon STATIC
   falcon_simulated.cpp
 )
 target_link_libraries(glasssim_falcon PUBLIC glasssim_core PkgConfig::LIBUSB Threads::Threads
-  PRIVATE glasssim_warnings)
+  PRIVATE glasssim_io glasssim_warnings)
 
 # Writes the sample session scenarios/falcon/pull-spike-session.csv (tools/make-falcon-session).
 add_executable(glasssim_make_falcon_session make_falcon_session_main.cpp)

@@ -4,11 +4,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"
 #include "io/falcon/falcon_kinematics_stamper1997.h"
+#include "io/input_file.h"
 
 namespace gs::falcon {
 namespace {
@@ -194,11 +194,10 @@ FalconLog parse_falcon_log(const std::string& text, const std::string& display_n
 }
 
 FalconLog read_falcon_log(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the Falcon log: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_falcon_log(text.str(), path);
+  std::string text;
+  const std::string reason = read_input_file(path, kMaxFalconLogBytes, text);
+  if (!reason.empty()) throw InputError(path + ": cannot open the Falcon log: " + reason);
+  return parse_falcon_log(text, path);
 }
 
 std::string format_sample(const FalconSample& s, bool with_force) {

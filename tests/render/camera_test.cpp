@@ -1,6 +1,8 @@
 // Keyframe interpolation of camera and light (render/camera.cpp).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "render/renderer.h"
 
 namespace gs::render {
@@ -24,6 +26,17 @@ TEST(Camera, LightFollowsItsKeyframes) {
   EXPECT_NEAR(light_at(spec, 0.25).position.x, 0.25, 1e-15);
   EXPECT_NEAR(light_at(spec, 1.5).position.x, 1.0, 1e-15);
   EXPECT_NEAR(light_at(spec, 1.5).position.y, 0.5, 1e-15);
+}
+
+// A damaged dump can carry a NaN frame time; the search between keyframes must not run off the end.
+TEST(Camera, NanTimeTakesTheFirstKeyframe) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CameraSpec one;
+  one.keyframes = {{1.0, {0, -0.1, 0}, {0, 0, 0}}};
+  EXPECT_DOUBLE_EQ(camera_at(one, nan).position.y, -0.1);
+  LightSpec two;
+  two.keyframes = {{0.0, {0.5, 0, 0}}, {1.0, {1, 0, 0}}};
+  EXPECT_DOUBLE_EQ(light_at(two, nan).position.x, 0.5);
 }
 
 }  // namespace

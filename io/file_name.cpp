@@ -1,0 +1,33 @@
+#include "io/file_name.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "io/input_file.h"
+
+namespace gs {
+
+std::string file_name_problem(std::string_view name) {
+  const std::string allowed = " (allowed: 1.." + std::to_string(kMaxFileNameStem) +
+                              " bytes, no '/' or '\\', not starting with '.', no control "
+                              "characters; it names the output files)";
+  if (name.empty()) return "the name is empty" + allowed;
+  if (name.size() > kMaxFileNameStem)
+    return std::string("the name has ") + std::to_string(name.size()) + " bytes" + allowed;
+  if (name.find_first_of("/\\") != std::string_view::npos)
+    return std::string("'") + excerpt(name) + "' contains a path separator" + allowed;
+  if (name.front() == '.') return std::string("'") + excerpt(name) + "' starts with '.'" + allowed;
+  const bool control = std::any_of(name.begin(), name.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7F;
+  });
+  if (control) return std::string("'") + excerpt(name) + "' contains a control character" + allowed;
+  return "";
+}
+
+std::string output_file_name(const std::string& name, const std::string& extension) {
+  const std::string problem = file_name_problem(name);
+  if (!problem.empty()) throw InputError("name: " + problem);
+  return name + extension;
+}
+
+}  // namespace gs
