@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/driven_command.h"
 #include "app/run_loop.h"
@@ -79,7 +80,7 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
                    "usb: a Falcon on USB; simulated: a simulated Falcon with a scripted hand")
       ->check(CLI::IsMember({"usb", "simulated"}));
   live->add_option("--index", live_options.index, "Which Falcon on the bus (0 = first)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(255));
   live->add_option("--firmware", live_options.firmware,
                    "Novint firmware file to upload (not shipped with glasssim)")
       ->check(CLI::ExistingFile);

@@ -9,6 +9,7 @@
 #include "app/render_frame.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/dump_checks.h"
 #include "io/dump_hdf5.h"
 #include "io/png_file.h"
 #include "io/scenario_yaml.h"
@@ -60,6 +61,7 @@ std::set<int> parse_frame_list(const std::string& list, int count) {
 }
 
 int render_dump(const RenderArgs& args) {
+  check_dump_in_child(args.dump);
   const DumpContents info = read_dump_info(args.dump);
   std::vector<std::string> overrides = args.sets;
   if (!args.gl.empty()) overrides.push_back("render.gl=" + args.gl);

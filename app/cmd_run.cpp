@@ -2,12 +2,15 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/run_loop.h"
 #include "io/scenario_yaml.h"
 
 namespace gs::app {
 namespace {
+
+constexpr long long kMaxSteps = 1'000'000'000'000;  // solver.steps' range (0..1e12)
 
 struct RunArgs {
   std::string scenario, out, backend, gl, resume;
@@ -39,7 +42,7 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   run->add_option("--steps", args->steps,
                   "Length of the whole run in steps (a --resume with the same N ends at step N)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(whole_number(kMaxSteps));
   run->add_option("--set", args->sets, "Override a scenario field: key.path=value (repeatable)");
   run->add_option("--resume", args->resume, "Continue from the last frame of this HDF5 dump")
       ->check(CLI::ExistingFile);

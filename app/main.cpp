@@ -29,6 +29,14 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 answers an unknown first option with "A subcommand is required"; name the option.
+    if (argc > 1 && argv[1][0] == '-' && cli.get_subcommands().empty() && e.get_exit_code() != 0) {
+      std::fprintf(stderr,
+                   "glasssim: unknown option '%.60s' (allowed: --help, --version, or a subcommand "
+                   "first; see glasssim --help)\n",
+                   argv[1]);
+      return 2;
+    }
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;
   }

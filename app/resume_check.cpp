@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/dump_hdf5.h"
+#include "io/scenario_yaml.h"
 
 namespace gs::app {
 namespace {
@@ -25,8 +26,11 @@ YAML::Node trajectory_relevant(const std::string& resolved_yaml) {
 
 void check_resume_compatible(const Scenario& scenario, const std::string& dump) {
   const DumpContents info = read_dump_info(dump);
+  // Through the scenario loader first: the stored text is input like any other (it may not be
+  // YAML, or hold a self-referencing alias) and must be refused as such, with exit 2.
+  const Scenario stored = load_scenario_text(info.scenario_yaml, dump + " (its stored scenario)");
   const YAML::Node ours = trajectory_relevant(scenario.resolved_yaml);
-  const YAML::Node theirs = trajectory_relevant(info.scenario_yaml);
+  const YAML::Node theirs = trajectory_relevant(stored.resolved_yaml);
   for (const char* key : {"body", "material", "physics", "tools", "heat_passes", "solver"}) {
     const std::string a = YAML::Dump(ours[key]);
     const std::string b = YAML::Dump(theirs[key]);

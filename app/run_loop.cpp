@@ -12,7 +12,9 @@
 #include "app/version.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/dump_checks.h"
 #include "io/dump_hdf5.h"
+#include "io/file_name.h"
 #include "io/png_file.h"
 #include "io/run_report.h"
 
@@ -51,12 +53,18 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::optional<DumpWriter> dump;
   std::string dump_path;
   if (!options.resume_dump.empty()) {
+    check_dump_in_child(options.resume_dump);
     check_resume_compatible(scenario, options.resume_dump);
-    sim->restore(read_dump_frame(options.resume_dump, -1));
+    const Snapshot restart = read_dump_frame(options.resume_dump, -1);
+    const std::string problem = restart_problem(restart);
+    if (!problem.empty())
+      throw InputError("--resume " + options.resume_dump + ": its last frame (step " +
+                       std::to_string(restart.step) + "): " + problem);
+    sim->restore(restart);
     dump.emplace(DumpWriter::append(options.resume_dump));
     dump_path = options.resume_dump;
   } else {
-    dump_path = (out_dir / (scenario.name + ".h5")).string();
+    dump_path = (out_dir / output_file_name(scenario.name, ".h5")).string();
     dump.emplace(dump_path, scenario.resolved_yaml, kVersion);
   }
 
@@ -85,11 +93,19 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const long long first = sim->step_index();
   const long long last = scenario.solver.steps;
   Progress progress(first, last, options.quiet);
+  // Every PNG of a step before a dump frame is on disk when that frame is: a run killed after it
+  // and resumed from it (which redraws the frame of the resumed step) loses no frame.
+  auto drain_frames = [&] {
+    if (frames) write_frame(frames->finish());
+    png_writer.finish();
+  };
   auto emit_outputs = [&](bool final_state) {
     const long long step = sim->step_index();
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
-    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0)))
+    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
+      drain_frames();
       dump->write_frame(sim->snapshot());
+    }
     if (frames && step % outs.frame_every == 0) {
       write_frame(frames->submit(*sim));
       pending_frame = (out_dir / "frames" / frame_filename(step / outs.frame_every)).string();
@@ -97,8 +113,9 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   };
 
   int exit_code = 0;
+  std::string failure;  // the first error; later ones (a full disk fails every write) follow it
   try {
-    if (first == 0) emit_outputs(last == 0);
+    if (first == 0 || !options.resume_dump.empty()) emit_outputs(first == last);
     while (sim->step_index() < last) {
       if (driver.keep_going && !driver.keep_going()) {
         report.warnings.push_back("run ended early by its driver at step " +
@@ -119,17 +136,16 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(final_state);
       if (progress_due) progress.update(step, sim->time(), stats);
     }
-    if (frames) write_frame(frames->finish());
-    png_writer.finish();
+    drain_frames();
   } catch (const std::exception& e) {
     report.status = std::string("failed: ") + e.what();
     report.warnings.push_back(e.what());
+    failure = e.what();
     exit_code = 1;
     // The frames drawn before the failure are still written, as they were without pipelining;
     // the first error is the one reported.
     try {
-      if (frames) write_frame(frames->finish());
-      png_writer.finish();
+      drain_frames();
     } catch (const std::exception&) {
     }
   }
@@ -156,7 +172,15 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                               " particles had their VFT viscosity clamped to the explicit step's "
                               "working range [physics.viscosity.min, max]");
   report.dump_frames = dump->frames();
-  if (outs.report) write_run_report((out_dir / "report.json").string(), report);
+  // The first error is printed before anything else can fail.
+  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", failure.c_str());
+  try {
+    dump->close();
+    if (outs.report) write_run_report((out_dir / "report.json").string(), report);
+  } catch (const std::exception& e) {
+    if (exit_code == 0) throw;
+    std::fprintf(stderr, "glasssim: then: %s\n", e.what());
+  }
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
                  wall, report.steps_per_s, report.backend.c_str());
@@ -170,7 +194,6 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
-  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
   return exit_code;
 }
 

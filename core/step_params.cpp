@@ -1,6 +1,7 @@
 #include "core/step_params.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -98,9 +99,15 @@ std::vector<double> ToolState::save() const {
 
 void ToolState::load(const std::vector<double>& v) {
   const std::size_t expected = 1 + kMaxTweezers * kValuesPerPull;
-  if (v.size() != expected || v[0] != kToolStateVersion)
-    throw InputError("snapshot tool_state: expected " + std::to_string(expected) +
-                     " values of version 1, got " + std::to_string(v.size()));
+  if (v.size() != expected)
+    throw InputError("snapshot tool_state: expected " + std::to_string(expected) + " values, got " +
+                     std::to_string(v.size()));
+  if (v[0] != kToolStateVersion) {
+    char version[32];
+    std::snprintf(version, sizeof version, "%g", v[0]);
+    throw InputError(std::string("snapshot tool_state: version ") + version +
+                     " is not supported (allowed: 1)");
+  }
   for (int t = 0; t < kMaxTweezers; ++t) {
     const double* q = v.data() + 1 + t * kValuesPerPull;
     pull[t].gripping = q[0] != 0;

@@ -5,11 +5,13 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/dump_checks.h"
 
 namespace gs {
 
@@ -315,9 +317,13 @@ SnapshotField read_field(hid_t group, const std::string& name, const std::string
                       std::to_string(count) + " particles");
   SnapshotField field;
   field.name = name;
-  field.unit = read_string(dataset.get(), "unit");
+  try {
+    field.unit = read_string(dataset.get(), "unit");
+    field.restart = read_int(dataset.get(), "restart") != 0;
+  } catch (const Hdf5Failure& e) {
+    throw Hdf5Failure(what + ": " + e.what());
+  }
   field.components = shape.components;
-  field.restart = read_int(dataset.get(), "restart") != 0;
   const std::size_t size = static_cast<std::size_t>(count) * shape.components;
   switch (shape.number) {
     case XdmfNumber::kFloat32:
@@ -339,7 +345,11 @@ Snapshot read_frame(hid_t file, int frame) {
   Snapshot s;
   s.step = read_int(group.get(), "step");
   s.time = read_double(group.get(), "time");
-  s.count = static_cast<int>(read_int(group.get(), "count"));
+  const long long count = read_int(group.get(), "count");
+  if (count < 0 || count > std::numeric_limits<int>::max())
+    throw Hdf5Failure(name + " count " + std::to_string(count) + " is out of range (allowed: 0.." +
+                      std::to_string(std::numeric_limits<int>::max()) + ")");
+  s.count = static_cast<int>(count);
   const std::string precision = read_string(group.get(), "precision");
   if (precision != "float" && precision != "double")
     throw Hdf5Failure(name + " precision '" + precision + "' is neither 'float' nor 'double'");
@@ -356,24 +366,28 @@ Snapshot read_frame(hid_t file, int frame) {
       throw Hdf5Failure(what + " is not a float64 vector");
     read_values(tool.get(), H5T_NATIVE_DOUBLE, &s.tool_state, shape.count, what);
   }
+  const std::string problem = read_frame_problem(s);
+  if (!problem.empty()) throw Hdf5Failure(name + ": " + problem);
   return s;
 }
 
 // Opens a dump for reading or appending; every failure is the user's input being wrong.
 hid_t open_dump(const std::string& path, unsigned flags) {
-  std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (!probe) throw InputError("cannot read dump '" + path + "': " + std::strerror(errno));
-  std::fclose(probe);
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    throw InputError("cannot read dump '" + path + "': not an HDF5 file");
-  }
+  const std::string problem = dump_file_problem(path);
+  if (!problem.empty()) throw InputError("cannot read dump '" + path + "': " + problem);
   try {
     const hid_t file = check_id(H5Fopen(path.c_str(), flags, file_access().get()), "open");
     try {
       if (H5Aexists(file, "format") <= 0 || read_string(file, "format") != kFormat)
         throw Hdf5Failure("not a glasssim dump (no 'format' attribute '" + std::string(kFormat) +
                           "')");
+      const long long version =
+          H5Aexists(file, "format_version") > 0 ? read_int(file, "format_version") : -1;
+      if (version != kFormatVersion)
+        throw Hdf5Failure("format_version " + std::to_string(version) + " is not supported " +
+                          "(allowed: " + std::to_string(kFormatVersion) + ")");
+      if (H5Lexists(file, "/frames", H5P_DEFAULT) <= 0)
+        throw Hdf5Failure("no '/frames' group (allowed: a dump glasssim wrote)");
       return file;
     } catch (...) {
       H5Fclose(file);
