@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/dump_checks.h"
+#include "io/dump_space.h"
 
 namespace gs {
 
@@ -21,6 +22,10 @@ constexpr const char* kFormat = "glasssim-dump";
 constexpr long long kFormatVersion = 1;
 constexpr const char* kUnits =
     "SI: m, s, kg, Pa, J; temperatures in degC; each dataset carries its own 'unit' attribute";
+
+// HDF5's exit-time teardown flushes files still open, and crashes on one whose write failed part-way
+// (DumpWriter leaves such a file unclosed). It must be switched off before the library starts.
+[[maybe_unused]] const herr_t kNoExitTeardown = H5dont_atexit();
 
 // An HDF5 call failed; the public functions below turn it into RunError or InputError with context.
 struct Hdf5Failure : std::runtime_error {
@@ -56,6 +61,13 @@ std::string hdf5_reason() {
       },
       &reason);
   H5Eclear2(H5E_DEFAULT);
+  // A failed write says "file write failed: time = ..., errno = 28, error message = 'No space
+  // left on device', buf = ...": keep the OS message.
+  const std::size_t os = reason.find("error message = '");
+  if (os != std::string::npos) {
+    const std::size_t from = os + 17;
+    reason = "file write failed: " + reason.substr(from, reason.find('\'', from) - from);
+  }
   return reason.empty() ? "unknown HDF5 error" : reason;
 }
 
@@ -469,28 +481,32 @@ DumpWriter DumpWriter::append(const std::string& path, int keep_frames) {
 DumpWriter::DumpWriter(DumpWriter&& other) noexcept
     : path_(std::move(other.path_)),
       file_(std::exchange(other.file_, H5I_INVALID_HID)),
+      broken_(std::exchange(other.broken_, false)),
       frames_(std::move(other.frames_)) {}
 
 DumpWriter& DumpWriter::operator=(DumpWriter&& other) noexcept {
   if (this != &other) {
-    if (file_ >= 0) H5Fclose(file_);
+    if (file_ >= 0 && !broken_) H5Fclose(file_);
     path_ = std::move(other.path_);
     file_ = std::exchange(other.file_, H5I_INVALID_HID);
+    broken_ = std::exchange(other.broken_, false);
     frames_ = std::move(other.frames_);
   }
   return *this;
 }
 
 DumpWriter::~DumpWriter() {
-  if (file_ < 0) return;
+  if (file_ < 0 || broken_) return;
   const QuietHdf5 quiet;
-  H5Fclose(file_);
+  close_releasing_reserve(file_, path_);
 }
 
 void DumpWriter::close() {
-  if (file_ < 0) return;
+  // After a failed write HDF5's state for the file is not to be trusted (closing it can crash):
+  // the file stays as of its last flush, and the process exit closes the descriptor.
+  if (file_ < 0 || broken_) return;
   const QuietHdf5 quiet;
-  const herr_t status = H5Fclose(std::exchange(file_, H5I_INVALID_HID));
+  const herr_t status = close_releasing_reserve(std::exchange(file_, H5I_INVALID_HID), path_);
   if (status < 0) throw RunError("cannot close dump '" + path_ + "': " + hdf5_reason());
 }
 
@@ -498,9 +514,14 @@ void DumpWriter::write_frame(const Snapshot& s) {
   const int frame = frames();
   const std::string context = "cannot write dump '" + path_ + "' frame " + std::to_string(frame);
   if (file_ < 0) throw RunError(context + ": the dump is closed");
+  if (broken_) throw RunError(context + ": an earlier frame failed to write");
   const std::string problem = snapshot_problem(s);
   if (!problem.empty()) throw RunError(context + ": " + problem);
   const QuietHdf5 quiet;
+  // Disk space for the whole frame first: HDF5 failing half-way through a flush would leave the
+  // earlier frames' metadata half-updated, and every frame unreadable.
+  const std::string no_space = reserve_frame_space(file_, s);
+  if (!no_space.empty()) throw RunError(context + ": " + no_space);
   const std::string name = frame_group(frame);
   try {
     Handle gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "group creation list");
@@ -529,6 +550,7 @@ void DumpWriter::write_frame(const Snapshot& s) {
     if (H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0)
       H5Ldelete(file_, name.c_str(), H5P_DEFAULT);
     H5Eclear2(H5E_DEFAULT);
+    broken_ = true;
     throw RunError(context + ": " + e.what());
   }
   write_xdmf(path_, frames_);

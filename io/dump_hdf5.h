@@ -47,6 +47,7 @@ class DumpWriter {
 
   std::string path_;
   hid_t file_ = H5I_INVALID_HID;
+  bool broken_ = false;  // an HDF5 write failed: no more frames, and the file is never closed
   std::vector<XdmfFrame> frames_;  // complete frames, for the sidecar
 };
 

@@ -2,6 +2,7 @@
 add_executable(glasssim_app_tests
   cli_test.cpp
   damaged_dump_test.cpp
+  disk_full_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
   resume_test.cpp
