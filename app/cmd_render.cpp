@@ -71,6 +71,7 @@ int render_dump(const RenderArgs& args) {
       args.out.empty() ? std::filesystem::path(args.dump).parent_path() / "rendered"
                        : std::filesystem::path(args.out);
   ensure_output_directory(out.string());
+  remove_stale_temporaries(out.string());
   FrameMaker maker(scenario);
   FrameWriter writer;
   for (int frame : frames) {

@@ -31,6 +31,7 @@ SimulationSetup setup_of(const Scenario& s) {
 fs::path prepare_output_dir(const std::string& dir) {
   const fs::path path = dir.empty() ? fs::path(".") : fs::path(dir);
   ensure_output_directory(path.string());
+  remove_stale_temporaries(path.string());  // a killed run's half-written files
   return path;
 }
 
@@ -73,6 +74,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::unique_ptr<FrameMaker> frames;
   if (frames_on) {
     ensure_output_directory((out_dir / "frames").string());
+    remove_stale_temporaries((out_dir / "frames").string());
     frames = std::make_unique<FrameMaker>(scenario);
   }
   FrameWriter png_writer;

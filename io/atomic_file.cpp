@@ -1,5 +1,6 @@
 #include "io/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -42,6 +43,23 @@ std::string temporary_path(const std::string& path) {
   name += std::to_string(::getpid());
   name += ".tmp";
   return (p.parent_path() / name).string();
+}
+
+void remove_stale_temporaries(const std::string& directory) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() < 6 || name.front() != '.' || !name.ends_with(".tmp")) continue;
+    const std::string head = name.substr(0, name.size() - 4);
+    const std::size_t dot = head.rfind('.');
+    if (dot == std::string::npos || dot + 1 == head.size()) continue;
+    const std::string pid_text = head.substr(dot + 1);
+    if (pid_text.find_first_not_of("0123456789") != std::string::npos || pid_text.size() > 9)
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(pid_text));
+    if (pid <= 0 || (::kill(pid, 0) != 0 && errno == ESRCH))
+      std::filesystem::remove(entry.path(), ec);
+  }
 }
 
 AtomicFile::AtomicFile(const std::string& path) : path_(path), temporary_(temporary_path(path)) {

@@ -17,6 +17,10 @@ std::string parent_directory(const std::string& path);
 // The temporary sibling `path` is written under until it is complete: "<dir>/.<name>.<pid>.tmp".
 std::string temporary_path(const std::string& path);
 
+// Removes the temporaries (".<name>.<pid>.tmp") in `directory` that a process no longer running
+// left, killed while writing; those of live processes stay. Failures to remove are ignored.
+void remove_stale_temporaries(const std::string& directory);
+
 // A file being written under its temporary name. commit() renames it to the final name; a file that
 // is destroyed uncommitted (an error on the way) removes its temporary and leaves `path` untouched.
 class AtomicFile {

@@ -2,7 +2,6 @@
 add_executable(glasssim_app_tests
   cli_test.cpp
   damaged_dump_test.cpp
-  disk_full_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
   resume_test.cpp
@@ -14,3 +13,13 @@ target_compile_definitions(glasssim_app_tests PRIVATE
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(glasssim_app_tests glasssim)
 gtest_discover_tests(glasssim_app_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Runs of the executable under a full disk and kill -9 (issue 17): tens of seconds, labelled slow.
+add_executable(glasssim_app_slow_tests disk_full_test.cpp kill_resume_test.cpp)
+target_link_libraries(glasssim_app_slow_tests PRIVATE glasssim_app GTest::gtest_main
+  glasssim_warnings)
+target_compile_definitions(glasssim_app_slow_tests PRIVATE
+  GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
+  GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(glasssim_app_slow_tests glasssim)
+gtest_discover_tests(glasssim_app_slow_tests PROPERTIES LABELS "unit;slow" DISCOVERY_TIMEOUT 60)
