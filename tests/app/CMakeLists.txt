@@ -22,4 +22,4 @@ target_compile_definitions(glasssim_app_slow_tests PRIVATE
   GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(glasssim_app_slow_tests glasssim)
-gtest_discover_tests(glasssim_app_slow_tests PROPERTIES LABELS "unit;slow" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(glasssim_app_slow_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
