@@ -35,6 +35,23 @@ fs::path prepare_output_dir(const std::string& dir) {
   return path;
 }
 
+// Restores `sim` from the last frame of `dump`, after checking the whole dump in a child process
+// (libhdf5 may crash on a damaged one) and that it was written by the same scene.
+void restore_from_dump(const Scenario& scenario, const std::string& dump, Simulation& sim) {
+  check_dump_in_child(dump);
+  check_resume_compatible(scenario, dump);
+  const Snapshot restart = read_dump_frame(dump, -1);
+  const std::string frame =
+      "--resume " + dump + ": its last frame (step " + std::to_string(restart.step) + "): ";
+  const std::string problem = restart_problem(restart);
+  if (!problem.empty()) throw InputError(frame + problem);
+  try {
+    sim.restore(restart);
+  } catch (const InputError& e) {
+    throw InputError(frame + e.what());
+  }
+}
+
 }  // namespace
 
 ToolDriver scripted_driver(const Scenario& scenario) {
@@ -54,14 +71,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::optional<DumpWriter> dump;
   std::string dump_path;
   if (!options.resume_dump.empty()) {
-    check_dump_in_child(options.resume_dump);
-    check_resume_compatible(scenario, options.resume_dump);
-    const Snapshot restart = read_dump_frame(options.resume_dump, -1);
-    const std::string problem = restart_problem(restart);
-    if (!problem.empty())
-      throw InputError("--resume " + options.resume_dump + ": its last frame (step " +
-                       std::to_string(restart.step) + "): " + problem);
-    sim->restore(restart);
+    restore_from_dump(scenario, options.resume_dump, *sim);
     dump.emplace(DumpWriter::append(options.resume_dump));
     dump_path = options.resume_dump;
   } else {

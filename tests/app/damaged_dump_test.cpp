@@ -119,6 +119,22 @@ std::vector<Damage> damages() {
       {"no positions",
        [](hid_t f) { on_last_frame(f, [](hid_t g) { H5Ldelete(g, "position", H5P_DEFAULT); }); },
        "no 'position' dataset", true},
+      {"tool_state of another version",
+       [](hid_t f) {
+         on_last_frame(f, [](hid_t g) {
+           const hid_t d = H5Dopen2(g, "tool_state", H5P_DEFAULT);
+           const hid_t space = H5Dget_space(d);
+           const hsize_t start = 0, count = 1;
+           H5Sselect_hyperslab(space, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+           const hid_t memory = H5Screate_simple(1, &count, nullptr);
+           const double version = 2;
+           H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, space, H5P_DEFAULT, &version);
+           H5Sclose(memory);
+           H5Sclose(space);
+           H5Dclose(d);
+         });
+       },
+       "tool_state: version 2 is not supported (allowed: 1)", false},
       {"no unit attribute",
        [](hid_t f) {
          on_last_frame(f, [](hid_t g) {

@@ -151,5 +151,19 @@ TEST(FalconLog, WriterFlushesEachLineAndReadsBack) {
   EXPECT_THROW(FalconLogWriter("/nonexistent/dir/x.csv", false), RunError);
 }
 
+// Issue 17: a log that is not a regular file is refused at once instead of read forever.
+TEST(FalconLog, OnlyRegularFilesAreRead) {
+  for (const char* path : {"/dev/zero", "/tmp"}) {
+    try {
+      read_falcon_log(path);
+      ADD_FAILURE() << path << " was read";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("(allowed: a regular file of at most 256 MiB"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gs::falcon
