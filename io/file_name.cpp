@@ -1,6 +1,7 @@
 #include "io/file_name.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/error.h"
 #include "io/input_file.h"
@@ -21,6 +22,17 @@ std::string file_name_problem(std::string_view name) {
     return static_cast<unsigned char>(c) < 0x20 || c == 0x7F;
   });
   if (control) return std::string("'") + excerpt(name) + "' contains a control character" + allowed;
+  return "";
+}
+
+std::string output_directory_problem(std::string_view directory) {
+  const std::string allowed =
+      " (allowed: a folder below the working directory, without '..'; --out gives any other)";
+  const std::filesystem::path path{std::string(directory)};
+  if (path.is_absolute())
+    return std::string("'") + excerpt(directory) + "' is an absolute path" + allowed;
+  for (const std::filesystem::path& part : path)
+    if (part == "..") return std::string("'") + excerpt(directory) + "' has a '..' part" + allowed;
   return "";
 }
 

@@ -149,14 +149,21 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
               " is also the grip_button (allowed: two different buttons)");
 }
 
+// Names that become files and folders stay inside the output and working directories.
+void check_output_names(const Scenario& s, const TreeNode& root, Problems& p) {
+  const std::string name = file_name_problem(s.name);
+  if (!name.empty())
+    p.add(locate(root, "name"),
+          std::string("name") + (root.find("name") ? "" : " (the file's stem)") + ": " + name);
+  const std::string directory = output_directory_problem(s.outputs.directory);
+  if (!directory.empty())
+    p.add(locate(root, "outputs.directory"), "outputs.directory: " + directory);
+}
+
 }  // namespace
 
 void check_scenario(const Scenario& s, const TreeNode& root, Problems& problems) {
-  const std::string name_problem = file_name_problem(s.name);
-  if (!name_problem.empty())
-    problems.add(locate(root, "name"), std::string("name") +
-                                           (root.find("name") ? "" : " (the file's stem)") + ": " +
-                                           name_problem);
+  check_output_names(s, root, problems);
   check_run_length(root, problems);
   check_domain_and_body(s, root, problems);
   check_viscosity_and_holder(s, root, problems);

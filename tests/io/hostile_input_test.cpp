@@ -158,6 +158,13 @@ TEST(HostileInput, NamesThatWouldLeaveTheOutputDirectoryAreRefused) {
   EXPECT_EQ(output_file_name("run", ".h5"), "run.h5");
 }
 
+TEST(HostileInput, OutputsDirectoryStaysBelowTheWorkingDirectory) {
+  EXPECT_HAS(load_error("outputs: {directory: /etc}\n"),
+             "hostile.yaml:1:22: outputs.directory: '/etc' is an absolute path");
+  EXPECT_HAS(load_error("", {"outputs.directory=out/../../up"}), "has a '..' part");
+  EXPECT_EQ(output_directory_problem("out/run-1"), "");
+}
+
 TEST(HostileInput, CameraOverflowIsBlamedOnThePosition) {
   const std::string error = load_error(
       "camera:\n  keyframes:\n    - {t: 0, position: [1e308, 1e308, 0], target: [-1e308, 0, 0]}\n");
