@@ -40,11 +40,12 @@ TEST(HostileCli, NamesNeverWriteOutsideOut) {
 }
 
 TEST(HostileCli, HugeStepCountIsOutOfRangeNotGarbled) {
-  Result r = run_glasssim("validate " + kHostileTiny + " --steps 99999999999999999999");
+  Result r = run_glasssim("run " + kHostileTiny + " --steps 99999999999999999999");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_HAS(r.output, "--steps");
   EXPECT_EQ(r.output.find("9223372036854775807"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("not an integer"), std::string::npos) << r.output;
+  EXPECT_HAS(r.output, "is not a whole number in 0..1000000000000");
 }
 
 TEST(HostileCli, NegativeStepsMessageIsShort) {
