@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench clean format
+.PHONY: all deps configure build demo test sanitize fuzz bench clean format
 
 all: build
 
@@ -25,6 +25,30 @@ demo: build
 # their time waiting at barriers. Tests that need more threads ask for them (solver.threads).
 test: build
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS) $(CTEST_FLAGS)
+
+# The unit tests of core, io and the Falcon code built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (CUDA off, -O1), run through CTest (label unit); any finding fails the
+# test that made it. SAN_TARGETS may add glasssim_app_tests or glasssim_render_tests (minutes more).
+SAN_BUILD ?= build-sanitize
+SAN_TARGETS ?= glasssim_core_tests glasssim_io_tests glasssim_falcon_tests
+SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+sanitize: deps
+	cmake -S . -B $(SAN_BUILD) -G Ninja -DGLASSSIM_CUDA=OFF -DCMAKE_BUILD_TYPE=Sanitize \
+	  -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" -DCMAKE_C_FLAGS_SANITIZE="$(SAN_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" $(CMAKE_FLAGS)
+	cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TARGETS)
+	cd $(SAN_BUILD) && OMP_NUM_THREADS=1 \
+	  ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -L unit -E '_NOT_BUILT$$' $(CTEST_FLAGS)
+
+# libFuzzer harnesses (tests/fuzz/) built with clang, ASan and UBSan; each runs FUZZ_SECONDS from
+# the seed corpus in tests/fuzz/<harness>/. Findings (crash, leak, timeout) fail the target and
+# are left in $(FUZZ_BUILD)/findings/.
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	tools/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/app/glasssim bench

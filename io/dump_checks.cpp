@@ -87,7 +87,7 @@ std::string restart_problem(const Snapshot& s) {
   return "";
 }
 
-void check_dump_in_child(const std::string& path) {
+void check_dump_in_child(const std::string& path, int limit_s) {
   int channel[2];
   if (::pipe(channel) != 0)
     throw RunError("cannot check dump '" + path + "': pipe: " + std::strerror(errno));
@@ -118,7 +118,7 @@ void check_dump_in_child(const std::string& path) {
     ::_exit(code);  // no atexit handlers, no flushing of the parent's stdio buffers
   }
   ::close(channel[1]);
-  const int limit_s = read_time_limit(path);
+  if (limit_s <= 0) limit_s = read_time_limit(path);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limit_s);
   std::string message;
   bool timed_out = false;
@@ -151,8 +151,11 @@ void check_dump_in_child(const std::string& path) {
     throw InputError(context + "the file is damaged: libhdf5 crashed reading it (" +
                      strsignal(WTERMSIG(status)) + ")");
   if (WIFEXITED(status) && WEXITSTATUS(status) == 2) throw InputError(message);
-  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 3)
     throw InputError(context + "the file is damaged: " + message);
+  if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+    throw InputError(context + "the file is damaged: reading it failed (exit code " +
+                     std::to_string(WEXITSTATUS(status)) + ")");
 }
 
 }  // namespace gs

@@ -26,7 +26,8 @@ std::string restart_problem(const Snapshot& s);
 // Reads every complete frame of the dump (read_dump_info, then read_dump_frame for each) in a
 // forked child, so that a file damaged in a way that makes libhdf5 itself crash or hang costs the
 // child, not this process. Throws InputError naming the file: the child's own error, or that
-// reading it crashed (with the signal) or did not finish in time.
-void check_dump_in_child(const std::string& path);
+// reading it crashed (with the signal) or did not finish within `limit_s` seconds (0: 30 s plus
+// 1 s per 20 MB).
+void check_dump_in_child(const std::string& path, int limit_s = 0);
 
 }  // namespace gs

@@ -1,0 +1,15 @@
+# libFuzzer harnesses (issue 17), built only with -DGLASSSIM_FUZZ=ON and clang; tools/fuzz (make
+# fuzz) configures such a tree, builds these and runs each from its seed corpus in this folder.
+option(GLASSSIM_FUZZ "Build the libFuzzer harnesses (clang)" OFF)
+if(NOT GLASSSIM_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GLASSSIM_FUZZ needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}")
+endif()
+foreach(harness scenario falcon_log dump)
+  add_executable(fuzz_${harness} fuzz_${harness}.cpp)
+  target_link_libraries(fuzz_${harness} PRIVATE glasssim_io glasssim_falcon glasssim_warnings)
+  target_compile_definitions(fuzz_${harness} PRIVATE GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
+endforeach()
