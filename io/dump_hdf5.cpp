@@ -23,8 +23,9 @@ constexpr long long kFormatVersion = 1;
 constexpr const char* kUnits =
     "SI: m, s, kg, Pa, J; temperatures in degC; each dataset carries its own 'unit' attribute";
 
-// HDF5's exit-time teardown flushes files still open, and crashes on one whose write failed part-way
-// (DumpWriter leaves such a file unclosed). It must be switched off before the library starts.
+// HDF5's exit-time teardown flushes files still open, and crashes on one whose write failed
+// part-way (DumpWriter leaves such a file unclosed). It must be switched off before the library
+// starts.
 [[maybe_unused]] const herr_t kNoExitTeardown = H5dont_atexit();
 
 // An HDF5 call failed; the public functions below turn it into RunError or InputError with context.
@@ -316,6 +317,11 @@ std::string snapshot_problem(const Snapshot& s) {
 template <typename T>
 void read_values(hid_t dataset, hid_t memory_type, std::vector<T>* values, std::size_t size,
                  const std::string& what) {
+  // A damaged or hostile dump can declare a huge dataset with no data behind it.
+  const hsize_t stored = H5Dget_storage_size(dataset);
+  if (stored < size * sizeof(T))
+    throw Hdf5Failure(what + " declares " + std::to_string(size) + " values but stores " +
+                      std::to_string(stored) + " bytes");
   values->resize(size);
   if (size > 0)
     check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values->data()), what);
