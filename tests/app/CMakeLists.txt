@@ -7,7 +7,8 @@ add_executable(glasssim_app_tests
   resume_test.cpp
   shipped_scenes_test.cpp
 )
-target_link_libraries(glasssim_app_tests PRIVATE glasssim_app GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_app_tests PRIVATE glasssim_app glasssim_test_headers GTest::gtest_main
+  glasssim_warnings)
 target_compile_definitions(glasssim_app_tests PRIVATE
   GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -16,8 +17,8 @@ gtest_discover_tests(glasssim_app_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT
 
 # Runs of the executable under a full disk and kill -9 (issue 17): tens of seconds, labelled slow.
 add_executable(glasssim_app_slow_tests disk_full_test.cpp kill_resume_test.cpp)
-target_link_libraries(glasssim_app_slow_tests PRIVATE glasssim_app GTest::gtest_main
-  glasssim_warnings)
+target_link_libraries(glasssim_app_slow_tests PRIVATE glasssim_app glasssim_test_headers
+  GTest::gtest_main glasssim_warnings)
 target_compile_definitions(glasssim_app_slow_tests PRIVATE
   GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

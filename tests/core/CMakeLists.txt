@@ -5,6 +5,8 @@ add_executable(glasssim_core_tests
   heat_conduction_oda_test.cpp
   kernels_muller2003_test.cpp
   neighbor_grid_test.cpp
+  openmp_executor_test.cpp
+  particle_fields_test.cpp
   pressure_wcsph_test.cpp
   simulation_cpu_test.cpp
   stability_limits_test.cpp
@@ -13,7 +15,8 @@ add_executable(glasssim_core_tests
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp
 )
-target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
+  GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene CoolingCube PullSpike)
   add_test(NAME slow.ThesisScenes.${scene}

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "backends/backends.h"
 #include "core/cpu/openmp_executor.h"
 #include "core/error.h"
 
@@ -43,6 +44,28 @@ void cpu_sort_by_cell(int n, int cells, const int* cell, const std::int32_t* id,
                       int* order) {
   cpu::OpenMpExecutor exec(1);
   exec.sort_by_cell("sort", n, cells, cell, id, cell_start, order);
+}
+
+namespace {
+
+template <typename T, typename Combine>
+T cpu_reduce(const std::vector<T>& x, T identity, Combine combine) {
+  cpu::OpenMpExecutor exec(2);
+  const T* v = x.data();
+  return exec.parallel_reduce(
+      "reduce", static_cast<int>(x.size()), identity, [=](int i) { return v[i]; }, combine);
+}
+
+}  // namespace
+
+double cpu_sum(const std::vector<double>& x) {
+  return cpu_reduce(x, 0.0, [](double a, double b) { return a + b; });
+}
+float cpu_sum(const std::vector<float>& x) {
+  return cpu_reduce(x, 0.0f, [](float a, float b) { return a + b; });
+}
+float cpu_max(const std::vector<float>& x) {
+  return cpu_reduce(x, -1e30f, [](float a, float b) { return a > b ? a : b; });
 }
 
 namespace {
