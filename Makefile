@@ -28,7 +28,8 @@ test: build
 
 # The unit tests of core, io and the Falcon code built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (CUDA off, -O1), run through CTest (label unit); any finding fails the
-# test that made it. SAN_TARGETS may add glasssim_app_tests or glasssim_render_tests (minutes more).
+# test that made it (umockdev-run's LD_PRELOAD cannot come before ASan's runtime: that test is
+# left out). SAN_TARGETS may add glasssim_app_tests or glasssim_render_tests (minutes more).
 SAN_BUILD ?= build-sanitize
 SAN_TARGETS ?= glasssim_core_tests glasssim_io_tests glasssim_falcon_tests
 SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -40,7 +41,7 @@ sanitize: deps
 	cd $(SAN_BUILD) && OMP_NUM_THREADS=1 \
 	  ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS) -L unit -E '_NOT_BUILT$$' $(CTEST_FLAGS)
+	  ctest --output-on-failure -j $(JOBS) -L unit -E '_NOT_BUILT$$|UnderUmockdevRun' $(CTEST_FLAGS)
 
 # libFuzzer harnesses (tests/fuzz/) built with clang, ASan and UBSan; each runs FUZZ_SECONDS from
 # the seed corpus in tests/fuzz/<harness>/. Findings (crash, leak, timeout) fail the target and

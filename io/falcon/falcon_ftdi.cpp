@@ -53,7 +53,7 @@ int FtdiPort::read(std::uint8_t* data, int n, int timeout_ms) {
     if (rc > kFtdiStatusBytes) pending_.assign(packet + kFtdiStatusBytes, packet + rc);
   }
   const int take = std::min<int>(n, static_cast<int>(pending_.size()));
-  std::memcpy(data, pending_.data(), take);
+  if (take > 0) std::memcpy(data, pending_.data(), take);  // memcpy from null is UB, even of 0
   pending_.erase(pending_.begin(), pending_.begin() + take);
   return take;
 }

@@ -13,8 +13,8 @@
 #include <random>
 
 #include "core/error.h"
-#include "tests/io/scratch_dir.h"
 #include "io/dump_hdf5.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
@@ -75,7 +75,9 @@ Snapshot make_snapshot(Precision precision, int n, long long step) {
 
 template <typename T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  // memcmp of an empty vector's null data() is undefined (UBSan), even for 0 bytes.
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 void expect_identical(const Snapshot& a, const Snapshot& b) {
