@@ -44,12 +44,14 @@ void expect_bit_identical(const Snapshot& a, const Snapshot& b) {
     ASSERT_EQ(fa.f32.size(), fb.f32.size());
     ASSERT_EQ(fa.f64.size(), fb.f64.size());
     // memcmp of an empty vector's null data() is undefined (UBSan), even for 0 bytes.
-    if (!fa.f32.empty())
+    if (!fa.f32.empty()) {
       EXPECT_EQ(std::memcmp(fa.f32.data(), fb.f32.data(), fa.f32.size() * sizeof(float)), 0)
           << fa.name;
-    if (!fa.f64.empty())
+    }
+    if (!fa.f64.empty()) {
       EXPECT_EQ(std::memcmp(fa.f64.data(), fb.f64.data(), fa.f64.size() * sizeof(double)), 0)
           << fa.name;
+    }
     EXPECT_EQ(fa.u32, fb.u32) << fa.name;
   }
 }
