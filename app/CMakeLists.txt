@@ -2,6 +2,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 
 # The app's pieces as a library, so tests drive the same run loop the executable does.
 add_library(glasssim_app STATIC
+  cli_suggest.cpp
   cmd_bench.cpp
   cmd_info.cpp
   cmd_live.cpp
@@ -10,8 +11,11 @@ add_library(glasssim_app STATIC
   cmd_run.cpp
   driven_command.cpp
   frame_writer.cpp
+  interrupt.cpp
+  openmp_wait.cpp
   progress.cpp
   run_loop.cpp
+  scene_warnings.cpp
 )
 glasssim_export_headers(glasssim_app app)
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -6,7 +6,9 @@
 #include <optional>
 
 #include "app/frame_writer.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
+#include "app/scene_warnings.h"
 #include "app/version.h"
 #include "backends/backends.h"
 #include "core/error.h"
@@ -17,6 +19,7 @@
 #include "io/png_file.h"
 #include "io/resume_check.h"
 #include "io/run_report.h"
+#include "io/scenario_checks.h"
 #include "render/frame_maker.h"
 
 namespace gs::app {
@@ -56,6 +59,7 @@ ToolDriver scripted_driver(const Scenario& scenario) {
   driver.commands = [&scenario](double t) {
     return evaluate_tool_paths(scenario.tools, scenario.heat_passes, t);
   };
+  driver.scripted = true;
   return driver;
 }
 
@@ -63,6 +67,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const auto wall_start = std::chrono::steady_clock::now();
   const fs::path out_dir =
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
+  check_setup_located(scenario);  // make_simulation checks it too, without the location
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
 
   std::optional<DumpWriter> dump;
@@ -98,6 +103,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   record.command_line = options.command_line;
   record.dump_path = dump_path;
   record.first_step = sim->step_index();
+  record.glasssim_version = kVersion;
+  record.build = build_description(cuda_built());
+  auto warn = [&](const std::string& warning) {
+    record.warnings.push_back(warning);
+    std::fprintf(stderr, "glasssim: warning: %s\n", warning.c_str());
+  };
+  for (const std::string& warning : scene_warnings(scenario, driver.scripted)) warn(warning);
+  GripWatch grip_watch;
 
   const long long first = record.first_step;
   const long long last = scenario.solver.steps;
@@ -108,35 +121,65 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     if (frames) write_frame(frames->finish());
     png_writer.finish();
   };
+  // A run that ends early emits its final state at a step whose outputs may be written already.
+  long long dumped_step = -1, drawn_step = -1;
   auto emit_outputs = [&](bool final_state) {
     const long long step = sim->step_index();
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
-    if (!resumed_frame && (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
+    if (!resumed_frame && step != dumped_step &&
+        (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
       drain_frames();
       dump->write_frame(sim->snapshot());
+      dumped_step = step;
     }
-    if (frames && step % outs.frame_every == 0) {
+    if (frames && step != drawn_step && step % outs.frame_every == 0) {
+      drawn_step = step;
       write_frame(frames->submit(*sim));
-      pending_frame = (out_dir / "frames" / frame_filename(step / outs.frame_every)).string();
+      pending_frame = (out_dir / "frames" / frame_filename(step)).string();
     }
   };
 
   int exit_code = 0;
+  // The achieved pace is measured over the steps alone, from the first one's start to the last
+  // one's end, as the driver paces them.
+  const double first_time = sim->time();
+  std::chrono::steady_clock::time_point steps_start, steps_end;
+  const InterruptGuard interrupt;
+  std::string interruption;  // the warning of an interrupted run
   try {
     if (first == 0 || !options.resume_dump.empty()) emit_outputs(first == last);
     while (sim->step_index() < last) {
+      if (interrupt.signal() != 0) {
+        record.interrupted = true;
+        interruption = std::string("interrupted by ") +
+                       (interrupt.signal() == SIGINT ? "SIGINT" : "SIGTERM") + " at step " +
+                       std::to_string(sim->step_index()) + "; --resume continues from there";
+        record.warnings.push_back(interruption);
+        exit_code = 128 + interrupt.signal();
+        emit_outputs(true);
+        break;
+      }
       if (driver.keep_going && !driver.keep_going()) {
         record.warnings.push_back("run ended early by its driver at step " +
                                   std::to_string(sim->step_index()));
         emit_outputs(true);
         break;
       }
+      if (sim->step_index() == first) steps_start = std::chrono::steady_clock::now();
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
-      sim->step(driver.commands(sim->time() + scenario.solver.dt));
+      const ToolCommands commands = driver.commands(sim->time() + scenario.solver.dt);
+      const bool closing = grip_watch.closes(commands);
+      sim->step(commands);
+      steps_end = std::chrono::steady_clock::now();
+      if (driver.after_step) driver.after_step(*sim);
       const bool progress_due = progress.due(sim->step_index());
       StepStats stats;
-      if (driver.after_step || progress_due) stats = sim->stats();
-      if (driver.after_step) driver.after_step(stats);
+      if (progress_due || closing) stats = sim->stats();
+      if (closing) {
+        const std::string warning =
+            grip_watch.after_closing(stats, sim->time(), scenario.physics.grip_temperature);
+        if (!warning.empty()) warn(warning);
+      }
       const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();
       if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
@@ -156,24 +199,34 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     }
   }
   progress.done();
+  const double steps_wall = std::chrono::duration<double>(steps_end - steps_start).count();
 
   record.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   record.frames_written = png_writer.written();
+  record.time_scale = driver.time_scale;
+  record.realtime_ratio = steps_wall > 0 ? (sim->time() - first_time) / steps_wall : 0;
   record.dump_frames = dump->frames();
   const RunReport report = report_run(*sim, record);
   // The first error is printed before anything else can fail.
-  if (exit_code != 0) std::fprintf(stderr, "glasssim: error: %s\n", record.failure.c_str());
+  if (!record.failure.empty())
+    std::fprintf(stderr, "glasssim: error: %s\n", record.failure.c_str());
   try {
     dump->close();
     if (outs.report) write_run_report((out_dir / "report.json").string(), report);
   } catch (const std::exception& e) {
-    if (exit_code == 0) throw;
+    if (record.failure.empty()) throw;
     std::fprintf(stderr, "glasssim: then: %s\n", e.what());
   }
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
                  report.wall_time_s, report.steps_per_s, report.backend.c_str());
+    if (driver.time_scale > 0)
+      std::fprintf(stderr,
+                   "glasssim: paced to %.3g simulated s per wall s (%s); achieved %.3g over the "
+                   "steps\n",
+                   driver.time_scale, driver.time_scale == 1 ? "real time" : "slow motion",
+                   report.realtime_ratio);
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());
@@ -184,6 +237,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
+  if (report.status == "interrupted") std::fprintf(stderr, "glasssim: %s\n", interruption.c_str());
   return exit_code;
 }
 

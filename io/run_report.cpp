@@ -116,6 +116,8 @@ class JsonWriter {
 RunReport report_run(const Simulation& sim, const RunRecord& record) {
   RunReport r;
   r.scenario = record.scenario;
+  r.glasssim_version = record.glasssim_version;
+  r.build = record.build;
   r.backend = sim.backend_name();
   r.command_line = record.command_line;
   r.particles = sim.count();
@@ -125,7 +127,10 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.wall_time_s = record.wall_time_s;
   r.steps_per_s = record.wall_time_s > 0 ? r.steps / record.wall_time_s : 0;
   r.particle_steps_per_s = r.steps_per_s * sim.count();
+  r.time_scale = record.time_scale;
+  r.realtime_ratio = record.realtime_ratio;
   r.warnings = record.warnings;
+  if (record.interrupted) r.status = "interrupted";
   if (!record.failure.empty()) {
     r.status = "failed: " + record.failure;
     r.warnings.push_back(record.failure);
@@ -151,6 +156,8 @@ std::string run_report_json(const RunReport& report) {
   JsonWriter json;
   json.begin_object();
   json.value("scenario", report.scenario);
+  json.value("glasssim_version", report.glasssim_version);
+  json.value("build", report.build);
   json.value("backend", report.backend);
   json.value("command_line", report.command_line);
   json.value("status", report.status);
@@ -161,6 +168,8 @@ std::string run_report_json(const RunReport& report) {
   json.value("wall_time_s", report.wall_time_s);
   json.value("steps_per_s", report.steps_per_s);
   json.value("particle_steps_per_s", report.particle_steps_per_s);
+  json.value("time_scale", report.time_scale);
+  json.value("realtime_ratio", report.realtime_ratio);
   json.begin_array("warnings");
   for (const auto& warning : report.warnings) json.value(nullptr, warning);
   json.end_array();

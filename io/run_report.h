@@ -12,6 +12,8 @@ namespace gs {
 
 struct RunReport {
   std::string scenario;               // scenario name
+  std::string glasssim_version;       // version of the glasssim that ran
+  std::string build;                  // build type, compiler, CUDA built in or not
   std::string backend;                // Simulation::backend_name()
   std::string command_line;           // how glasssim was invoked
   int particles = 0;                  // [-]
@@ -21,6 +23,8 @@ struct RunReport {
   double wall_time_s = 0;             // [s] this invocation
   double steps_per_s = 0;             // [1/s] steps / wall_time_s
   double particle_steps_per_s = 0;    // [1/s] steps_per_s * particles
+  double time_scale = 0;              // [-] simulated s per wall s replay/live paced to; 0: unpaced
+  double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
   std::vector<std::string> warnings;  // in the order they were raised
   double min_temperature = 0;         // [degC] at the end of the run
   double max_temperature = 0;         // [degC]
@@ -31,7 +35,7 @@ struct RunReport {
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump
   int frames_written = 0;                                    // [-] PNG frames
-  std::string status = "completed";                          // or "failed: <error>"
+  std::string status = "completed";  // "interrupted" (SIGINT, SIGTERM), or "failed: <error>"
 };
 
 // What only the run loop knows about a run; report_run() adds what the simulation tells.
@@ -43,8 +47,13 @@ struct RunRecord {
   double wall_time_s = 0;             // [s] this invocation
   int dump_frames = 0;                // [-] complete frames in the dump
   int frames_written = 0;             // [-] PNG frames
+  double time_scale = 0;              // [-] simulated s per wall s the driver paced to; 0: unpaced
+  double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
   std::vector<std::string> warnings;  // raised by the loop, in order
   std::string failure;                // the error that ended the run; "" when it completed
+  bool interrupted = false;           // stopped by SIGINT / SIGTERM (status "interrupted")
+  std::string glasssim_version;       // version of the glasssim that ran
+  std::string build;                  // build type, compiler, CUDA built in or not
 };
 
 // The report of a run that has ended with `sim` in its final state: counts, rates, extremes and

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/render_spec.h"
@@ -26,7 +27,9 @@ struct OutputSpec {
 struct FalconSpec {
   double scale = 0.25;                      // [-] scene metres per device metre
   Vec3d offset = {0.0, 0.0, 0.03};          // [m]
-  std::array<double, 3> rotation_deg = {0, 0, 0};  // [deg] about x, then y, then z
+  // [deg] about x, then y, then z; 90 about x turns the device's y (up) into the scene's z (up)
+  // and its z (toward the user) into the scene's -y (toward the camera of the shipped scenes)
+  std::array<double, 3> rotation_deg = {90, 0, 0};
   int grip_button = 0;                      // [bit] held = tweezers closed
   int mode_button = 1;                      // [bit] press toggles pull <-> heat
   double tweezers_radius = 1.5e-3;          // [m]
@@ -50,6 +53,9 @@ struct Scenario : SimulationSetup {
   OutputSpec outputs;
   FalconSpec falcon;
   std::string resolved_yaml;  // the full scenario after base:, defaults and --set, as YAML text
+  // Where the keys core's setup checks name were given: {"solver.dt", "FILE:LINE:COLUMN"} or
+  // {"solver.dt", "--set solver.dt=1e-3"} (io/scenario_checks.h, check_setup_located).
+  std::vector<std::pair<std::string, std::string>> setup_origins;
 };
 
 }  // namespace gs

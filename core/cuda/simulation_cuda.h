@@ -24,7 +24,7 @@
 
 namespace gs::cuda {
 
-// Neighbour list entries per particle: room for the ~33 lattice neighbours within h = 2 spacings
+// Neighbour list entries per particle: room for the 27 lattice neighbours within h = 2 spacings
 // and compression; past it a particle falls back to the grid scan (same neighbours, same order).
 inline constexpr int kNeighborCapacity = 64;
 
@@ -38,6 +38,7 @@ class CudaSimulation final : public Simulation {
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
   StepStats stats() const override;
+  std::vector<Vec3d> grip_reactions() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
   std::string backend_name() const override;
   DeviceState device_state() const override;
@@ -45,7 +46,6 @@ class CudaSimulation final : public Simulation {
   // Device memory the setup needs, state, grid and sort scratch together.
   static std::size_t device_bytes(const SimulationSetup& setup);
   // Kernels in one captured step (0 before the first step or without graphs).
-  int graph_kernels() const { return graph_.kernel_count(); }
 
  private:
   // The state, in id order, into host_ (waits for the GPU); throws RunError on NaN/Inf.
@@ -73,7 +73,7 @@ class CudaSimulation final : public Simulation {
   bool check_pending_ = false;
   CellSort sort_;
   mutable PassTimer timer_;
-  CudaExecutor exec_;
+  mutable CudaExecutor exec_;  // const outputs run reductions too
   GraphStep graph_;
   StepBuffers<Real> buffers_;
   StepParams<Real> params_;

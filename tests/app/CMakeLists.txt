@@ -4,6 +4,7 @@ add_executable(glasssim_app_tests
   damaged_dump_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
+  live_pacing_test.cpp
   resume_test.cpp
   shipped_scenes_test.cpp
 )

@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
+#include "app/version.h"
 #include "io/dump_hdf5.h"
 #include "tests/app/run_glasssim.h"
 
@@ -27,6 +30,84 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_EQ(run_glasssim("run").exit_code, 2);
   EXPECT_EQ(run_glasssim("run " + kTiny + " --backend gpu").exit_code, 2);
   EXPECT_EQ(run_glasssim("run " + kTiny + " --steps -3").exit_code, 2);
+}
+
+TEST(Cli, MistypedSubcommandGetsASuggestion) {
+  Result r = run_glasssim("rn " + kTiny);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("unknown subcommand 'rn'; did you mean 'run'?"), std::string::npos)
+      << r.output;
+  r = run_glasssim("renderr out.h5");
+  EXPECT_NE(r.output.find("did you mean 'render'?"), std::string::npos) << r.output;
+  r = run_glasssim("frobnicate");
+  EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(subcommands: run, validate, replay, live, render, bench, info)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(Cli, HelpShowsDefaultsAndTheEnvironment) {
+  const Result live = run_glasssim("live --help");
+  EXPECT_NE(live.output.find("GLASSSIM_GL"), std::string::npos) << live.output;
+  EXPECT_NE(live.output.find("}=usb"), std::string::npos) << live.output;
+  EXPECT_NE(run_glasssim("bench --help").output.find("]=2\n"), std::string::npos);
+  for (const char* sub : {"run", "replay", "live"}) {
+    const Result h = run_glasssim(std::string(sub) + " --help");
+    for (const char* option : {"--backend", "--gl", "--steps"})
+      EXPECT_NE(h.output.find(option), std::string::npos) << sub << " " << option;
+  }
+}
+
+TEST(Cli, ReplayTakesBackendAndSteps) {
+  const fs::path dir = scratch_dir("cli-replay");
+  const std::string falcon = std::string(GS_SOURCE_DIR) + "/scenarios/falcon/";
+  const Result r = run_glasssim("replay " + falcon + "pull-spike-session.csv --scenario " + falcon +
+                                "pull-spike-falcon.yaml --backend cpu --gl osmesa --steps 3 "
+                                "--set outputs.frame_every=0 --quiet --out " +
+                                dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("\"total_steps\": 3,"), std::string::npos) << report;
+  EXPECT_NE(report.find("\"backend\": \"cpu"), std::string::npos) << report;
+}
+
+TEST(Cli, BenchJsonCarriesTheVersion) {
+  const Result r = run_glasssim("bench --backend cpu --particles 8 --seconds 0.05 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find(std::string("{\"glasssim_version\": \"") + app::kVersion + "\""),
+            std::string::npos)
+      << r.output;
+}
+
+// Scenes that will do nothing say so, on stderr and in the report; the tiny scene says nothing.
+TEST(Cli, ScenesThatDoNothingAreWarned) {
+  const fs::path dir = scratch_dir("cli-warn");
+  const std::string run =
+      "run " + kTiny + " --backend cpu --set outputs.frame_every=0 --out " + dir.string() + " ";
+  Result r = run_glasssim(run);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  r = run_glasssim(run + "--set body.temperature=500 --set physics.heat.enabled=false");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: body.temperature = 500 degC is not above "
+                          "physics.tweezers.grip_temperature = 900 degC and nothing heats"),
+            std::string::npos)
+      << r.output;
+  r = run_glasssim(run + "--set tools.1.keyframes.0.position=[0.03,0,0.012]");
+  EXPECT_NE(r.output.find("warning: burner 'burner' never comes within its radius 4 mm of the "
+                          "glass (nearest 27.5 mm"),
+            std::string::npos)
+      << r.output;
+  r = run_glasssim(run + "--set tools.0.keyframes.0.position=[0.03,0,0.0125] " +
+                   "--set tools.0.keyframes.1.position=[0.03,0,0.0135]");
+  EXPECT_NE(r.output.find("warning: tweezers closed at t = 2e-05 s and gripped no glass"),
+            std::string::npos)
+      << r.output;
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find("tweezers closed at t = 2e-05 s and gripped no glass"), std::string::npos)
+      << report;
 }
 
 TEST(Cli, MissingScenarioNamesTheFile) {
@@ -65,7 +146,17 @@ TEST(Cli, ValidateWritesNothing) {
 TEST(Cli, UnstableTimeStepIsRejectedByValidate) {
   Result r = run_glasssim("validate " + kTiny + " --set solver.dt=0.01");
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find("dt"), std::string::npos) << r.output;
+  // Located like every other problem: at the override, or at the file's line.
+  EXPECT_NE(r.output.find("error: --set solver.dt=0.01: solver.dt = 0.01 s exceeds the"),
+            std::string::npos)
+      << r.output;
+  const fs::path dir = scratch_dir("cli-unstable");
+  const std::string scene =
+      write_file(dir / "unstable.yaml", "base: " + kTiny + "\nsolver:\n  steps: 4\n  dt: 1.0e-3\n");
+  r = run_glasssim("run " + scene + " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(scene + ":4:7: solver.dt = 0.001 s exceeds the"), std::string::npos)
+      << r.output;
 }
 
 TEST(Cli, UnwritableOutputDirectoryExitsOne) {
@@ -94,8 +185,13 @@ TEST(Cli, RunWritesDumpXdmfFramesAndReport) {
   EXPECT_TRUE(fs::exists(dir / "tiny.h5"));
   EXPECT_TRUE(fs::exists(dir / "tiny.xdmf"));
   EXPECT_TRUE(fs::exists(dir / "report.json"));
+  std::ifstream in(dir / "report.json");
+  const std::string report((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(report.find(std::string("\"glasssim_version\": \"") + app::kVersion + "\""),
+            std::string::npos)
+      << report;
   EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000000.png"));
-  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000002.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "frame_000040.png"));  // named by step
   const DumpContents info = read_dump_info((dir / "tiny.h5").string());
   EXPECT_EQ(info.frames, 5);  // steps 0, 10, 20, 30, 40
   EXPECT_EQ(read_dump_frame((dir / "tiny.h5").string(), -1).step, 40);

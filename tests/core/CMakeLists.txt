@@ -2,15 +2,18 @@
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
   glass_viscosity_vft_test.cpp
+  grip_reaction_test.cpp
   heat_conduction_oda_test.cpp
   kernels_muller2003_test.cpp
   neighbor_grid_test.cpp
   openmp_executor_test.cpp
   particle_fields_test.cpp
   pressure_wcsph_test.cpp
+  radiation_stefan_boltzmann_test.cpp
   simulation_cpu_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
+  terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp

@@ -22,6 +22,8 @@ namespace fs = std::filesystem;
 RunReport sample_report() {
   RunReport r;
   r.scenario = "pull";
+  r.glasssim_version = "0.1.0";
+  r.build = "Release build, GNU 12.2.0, no CUDA";
   r.backend = "cpu (2 threads)";
   r.command_line = "glasssim run scenarios/pull.yaml";
   r.particles = 4096;
@@ -31,6 +33,8 @@ RunReport sample_report() {
   r.wall_time_s = 2.5;
   r.steps_per_s = 400;
   r.particle_steps_per_s = 1638400;
+  r.time_scale = 0.125;
+  r.realtime_ratio = 0.12;
   r.warnings = {"12 particles had their VFT viscosity clamped"};
   r.min_temperature = 40.5;
   r.max_temperature = 1500;
@@ -47,6 +51,8 @@ RunReport sample_report() {
 TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   EXPECT_EQ(run_report_json(sample_report()), R"report({
   "scenario": "pull",
+  "glasssim_version": "0.1.0",
+  "build": "Release build, GNU 12.2.0, no CUDA",
   "backend": "cpu (2 threads)",
   "command_line": "glasssim run scenarios/pull.yaml",
   "status": "completed",
@@ -57,6 +63,8 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "wall_time_s": 2.5,
   "steps_per_s": 400,
   "particle_steps_per_s": 1638400,
+  "time_scale": 0.125,
+  "realtime_ratio": 0.12,
   "warnings": [
     "12 particles had their VFT viscosity clamped"
   ],
