@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.h"
 #include "app/commands.h"
 #include "app/driven_command.h"
 #include "app/run_loop.h"
@@ -84,7 +85,7 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
                                                      std::end(falcon::kFalconDeviceNames))))
       ->capture_default_str();
   live->add_option("--index", live_options.index, "Which Falcon on the bus (0 = first)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(whole_number(255))
       ->capture_default_str();
   live->add_option("--firmware", live_options.firmware,
                    "Novint firmware file to upload (not shipped with glasssim)")

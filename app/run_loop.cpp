@@ -13,7 +13,9 @@
 #include "backends/backends.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/dump_checks.h"
 #include "io/dump_hdf5.h"
+#include "io/file_name.h"
 #include "io/png_file.h"
 #include "io/resume_check.h"
 #include "io/run_report.h"
@@ -29,7 +31,25 @@ namespace {
 fs::path prepare_output_dir(const std::string& dir) {
   const fs::path path = dir.empty() ? fs::path(".") : fs::path(dir);
   ensure_output_directory(path.string());
+  remove_stale_temporaries(path.string());  // a killed run's half-written files
   return path;
+}
+
+// Restores `sim` from the last frame of `dump`, after checking the whole dump in a child process
+// (libhdf5 may crash on a damaged one) and that it was written by the same scene.
+void restore_from_dump(const Scenario& scenario, const std::string& dump, Simulation& sim) {
+  check_dump_in_child(dump);
+  check_resume_compatible(scenario, dump);
+  const Snapshot restart = read_dump_frame(dump, -1);
+  const std::string frame =
+      "--resume " + dump + ": its last frame (step " + std::to_string(restart.step) + "): ";
+  const std::string problem = restart_problem(restart);
+  if (!problem.empty()) throw InputError(frame + problem);
+  try {
+    sim.restore(restart);
+  } catch (const InputError& e) {
+    throw InputError(frame + e.what());
+  }
 }
 
 }  // namespace
@@ -53,12 +73,11 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::optional<DumpWriter> dump;
   std::string dump_path;
   if (!options.resume_dump.empty()) {
-    check_resume_compatible(scenario, options.resume_dump);
-    sim->restore(read_dump_frame(options.resume_dump, -1));
+    restore_from_dump(scenario, options.resume_dump, *sim);
     dump.emplace(DumpWriter::append(options.resume_dump));
     dump_path = options.resume_dump;
   } else {
-    dump_path = (out_dir / (scenario.name + ".h5")).string();
+    dump_path = (out_dir / output_file_name(scenario.name, ".h5")).string();
     dump.emplace(dump_path, scenario.resolved_yaml, kVersion);
   }
 
@@ -67,6 +86,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::unique_ptr<render::FrameMaker> frames;
   if (frames_on) {
     ensure_output_directory((out_dir / "frames").string());
+    remove_stale_temporaries((out_dir / "frames").string());
     frames = std::make_unique<render::FrameMaker>(scenario, scenario.render, scenario.camera,
                                                   scenario.light);
   }
@@ -95,6 +115,12 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const long long first = record.first_step;
   const long long last = scenario.solver.steps;
   Progress progress(first, last, options.quiet);
+  // Every PNG of a step before a dump frame is on disk when that frame is: a run killed after it
+  // and resumed from it (which redraws the frame of the resumed step) loses no frame.
+  auto drain_frames = [&] {
+    if (frames) write_frame(frames->finish());
+    png_writer.finish();
+  };
   // A run that ends early emits its final state at a step whose outputs may be written already.
   long long dumped_step = -1, drawn_step = -1;
   auto emit_outputs = [&](bool final_state) {
@@ -102,6 +128,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
     if (!resumed_frame && step != dumped_step &&
         (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
+      drain_frames();
       dump->write_frame(sim->snapshot());
       dumped_step = step;
     }
@@ -120,7 +147,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const InterruptGuard interrupt;
   std::string interruption;  // the warning of an interrupted run
   try {
-    if (first == 0) emit_outputs(last == 0);
+    if (first == 0 || !options.resume_dump.empty()) emit_outputs(first == last);
     while (sim->step_index() < last) {
       if (interrupt.signal() != 0) {
         record.interrupted = true;
@@ -160,16 +187,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(final_state);
       if (progress_due) progress.update(step, sim->time(), stats);
     }
-    if (frames) write_frame(frames->finish());
-    png_writer.finish();
+    drain_frames();
   } catch (const std::exception& e) {
     record.failure = e.what();
     exit_code = 1;
     // The frames drawn before the failure are still written, as they were without pipelining;
     // the first error is the one reported.
     try {
-      if (frames) write_frame(frames->finish());
-      png_writer.finish();
+      drain_frames();
     } catch (const std::exception&) {
     }
   }
@@ -183,7 +208,16 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   record.realtime_ratio = steps_wall > 0 ? (sim->time() - first_time) / steps_wall : 0;
   record.dump_frames = dump->frames();
   const RunReport report = report_run(*sim, record);
-  if (outs.report) write_run_report((out_dir / "report.json").string(), report);
+  // The first error is printed before anything else can fail.
+  if (!record.failure.empty())
+    std::fprintf(stderr, "glasssim: error: %s\n", record.failure.c_str());
+  try {
+    dump->close();
+    if (outs.report) write_run_report((out_dir / "report.json").string(), report);
+  } catch (const std::exception& e) {
+    if (record.failure.empty()) throw;
+    std::fprintf(stderr, "glasssim: then: %s\n", e.what());
+  }
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
                  report.wall_time_s, report.steps_per_s, report.backend.c_str());
@@ -203,10 +237,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    frames->renderer().gl_provider().c_str(), frames->renderer().march_shader_name(),
                    png_writer.workers());
   }
-  if (report.status == "interrupted")
-    std::fprintf(stderr, "glasssim: %s\n", interruption.c_str());
-  else if (exit_code != 0)
-    std::fprintf(stderr, "glasssim: error: %s\n", report.status.c_str());
+  if (report.status == "interrupted") std::fprintf(stderr, "glasssim: %s\n", interruption.c_str());
   return exit_code;
 }
 

@@ -6,12 +6,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/dump_checks.h"
+#include "io/dump_space.h"
 
 namespace gs {
 
@@ -21,6 +24,11 @@ constexpr const char* kFormat = "glasssim-dump";
 constexpr long long kFormatVersion = 1;
 constexpr const char* kUnits =
     "SI: m, s, kg, Pa, J; temperatures in degC; each dataset carries its own 'unit' attribute";
+
+// HDF5's exit-time teardown flushes files still open, and crashes on one whose write failed
+// part-way (DumpWriter leaves such a file unclosed). It must be switched off before the library
+// starts.
+[[maybe_unused]] const herr_t kNoExitTeardown = H5dont_atexit();
 
 // An HDF5 call failed; the public functions below turn it into RunError or InputError with context.
 struct Hdf5Failure : std::runtime_error {
@@ -56,6 +64,13 @@ std::string hdf5_reason() {
       },
       &reason);
   H5Eclear2(H5E_DEFAULT);
+  // A failed write says "file write failed: time = ..., errno = 28, error message = 'No space
+  // left on device', buf = ...": keep the OS message.
+  const std::size_t os = reason.find("error message = '");
+  if (os != std::string::npos) {
+    const std::size_t from = os + 17;
+    reason = "file write failed: " + reason.substr(from, reason.find('\'', from) - from);
+  }
   return reason.empty() ? "unknown HDF5 error" : reason;
 }
 
@@ -327,6 +342,11 @@ std::string snapshot_problem(const Snapshot& s) {
 template <typename T>
 void read_values(hid_t dataset, hid_t memory_type, std::vector<T>* values, std::size_t size,
                  const std::string& what) {
+  // A damaged or hostile dump can declare a huge dataset with no data behind it.
+  const hsize_t stored = H5Dget_storage_size(dataset);
+  if (stored < size * sizeof(T))
+    throw Hdf5Failure(what + " declares " + std::to_string(size) + " values but stores " +
+                      std::to_string(stored) + " bytes");
   values->resize(size);
   if (size > 0)
     check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values->data()), what);
@@ -340,9 +360,13 @@ SnapshotField read_field(hid_t group, const std::string& name, const std::string
                       std::to_string(count) + " particles");
   SnapshotField field;
   field.name = name;
-  field.unit = read_string(dataset.get(), "unit");
+  try {
+    field.unit = read_string(dataset.get(), "unit");
+    field.restart = read_int(dataset.get(), "restart") != 0;
+  } catch (const Hdf5Failure& e) {
+    throw Hdf5Failure(what + ": " + e.what());
+  }
   field.components = shape.components;
-  field.restart = read_int(dataset.get(), "restart") != 0;
   const std::size_t size = static_cast<std::size_t>(count) * shape.components;
   switch (shape.number) {
     case XdmfNumber::kFloat32:
@@ -364,7 +388,11 @@ Snapshot read_frame(hid_t file, int frame) {
   Snapshot s;
   s.step = read_int(group.get(), "step");
   s.time = read_double(group.get(), "time");
-  s.count = static_cast<int>(read_int(group.get(), "count"));
+  const long long count = read_int(group.get(), "count");
+  if (count < 0 || count > std::numeric_limits<int>::max())
+    throw Hdf5Failure(name + " count " + std::to_string(count) + " is out of range (allowed: 0.." +
+                      std::to_string(std::numeric_limits<int>::max()) + ")");
+  s.count = static_cast<int>(count);
   const std::string precision = read_string(group.get(), "precision");
   if (precision != "float" && precision != "double")
     throw Hdf5Failure(name + " precision '" + precision + "' is neither 'float' nor 'double'");
@@ -381,24 +409,28 @@ Snapshot read_frame(hid_t file, int frame) {
       throw Hdf5Failure(what + " is not a float64 vector");
     read_values(tool.get(), H5T_NATIVE_DOUBLE, &s.tool_state, shape.count, what);
   }
+  const std::string problem = read_frame_problem(s);
+  if (!problem.empty()) throw Hdf5Failure(name + ": " + problem);
   return s;
 }
 
 // Opens a dump for reading or appending; every failure is the user's input being wrong.
 hid_t open_dump(const std::string& path, unsigned flags) {
-  std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (!probe) throw InputError("cannot read dump '" + path + "': " + std::strerror(errno));
-  std::fclose(probe);
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    H5Eclear2(H5E_DEFAULT);
-    throw InputError("cannot read dump '" + path + "': not an HDF5 file");
-  }
+  const std::string problem = dump_file_problem(path);
+  if (!problem.empty()) throw InputError("cannot read dump '" + path + "': " + problem);
   try {
     const hid_t file = check_id(H5Fopen(path.c_str(), flags, file_access().get()), "open");
     try {
       if (H5Aexists(file, "format") <= 0 || read_string(file, "format") != kFormat)
         throw Hdf5Failure("not a glasssim dump (no 'format' attribute '" + std::string(kFormat) +
                           "')");
+      const long long version =
+          H5Aexists(file, "format_version") > 0 ? read_int(file, "format_version") : -1;
+      if (version != kFormatVersion)
+        throw Hdf5Failure("format_version " + std::to_string(version) + " is not supported " +
+                          "(allowed: " + std::to_string(kFormatVersion) + ")");
+      if (H5Lexists(file, "/frames", H5P_DEFAULT) <= 0)
+        throw Hdf5Failure("no '/frames' group (allowed: a dump glasssim wrote)");
       return file;
     } catch (...) {
       H5Fclose(file);
@@ -483,28 +515,32 @@ DumpWriter DumpWriter::append(const std::string& path, int keep_frames) {
 DumpWriter::DumpWriter(DumpWriter&& other) noexcept
     : path_(std::move(other.path_)),
       file_(std::exchange(other.file_, H5I_INVALID_HID)),
+      broken_(std::exchange(other.broken_, false)),
       frames_(std::move(other.frames_)) {}
 
 DumpWriter& DumpWriter::operator=(DumpWriter&& other) noexcept {
   if (this != &other) {
-    if (file_ >= 0) H5Fclose(file_);
+    if (file_ >= 0 && !broken_) H5Fclose(file_);
     path_ = std::move(other.path_);
     file_ = std::exchange(other.file_, H5I_INVALID_HID);
+    broken_ = std::exchange(other.broken_, false);
     frames_ = std::move(other.frames_);
   }
   return *this;
 }
 
 DumpWriter::~DumpWriter() {
-  if (file_ < 0) return;
+  if (file_ < 0 || broken_) return;
   const QuietHdf5 quiet;
-  H5Fclose(file_);
+  close_releasing_reserve(file_, path_);
 }
 
 void DumpWriter::close() {
-  if (file_ < 0) return;
+  // After a failed write HDF5's state for the file is not to be trusted (closing it can crash):
+  // the file stays as of its last flush, and the process exit closes the descriptor.
+  if (file_ < 0 || broken_) return;
   const QuietHdf5 quiet;
-  const herr_t status = H5Fclose(std::exchange(file_, H5I_INVALID_HID));
+  const herr_t status = close_releasing_reserve(std::exchange(file_, H5I_INVALID_HID), path_);
   if (status < 0) throw RunError("cannot close dump '" + path_ + "': " + hdf5_reason());
 }
 
@@ -512,9 +548,14 @@ void DumpWriter::write_frame(const Snapshot& s) {
   const int frame = frames();
   const std::string context = "cannot write dump '" + path_ + "' frame " + std::to_string(frame);
   if (file_ < 0) throw RunError(context + ": the dump is closed");
+  if (broken_) throw RunError(context + ": an earlier frame failed to write");
   const std::string problem = snapshot_problem(s);
   if (!problem.empty()) throw RunError(context + ": " + problem);
   const QuietHdf5 quiet;
+  // Disk space for the whole frame first: HDF5 failing half-way through a flush would leave the
+  // earlier frames' metadata half-updated, and every frame unreadable.
+  const std::string no_space = reserve_frame_space(file_, s);
+  if (!no_space.empty()) throw RunError(context + ": " + no_space);
   const std::string name = frame_group(frame);
   try {
     ensure_connectivity(file_, s.count);
@@ -544,6 +585,7 @@ void DumpWriter::write_frame(const Snapshot& s) {
     if (H5Lexists(file_, name.c_str(), H5P_DEFAULT) > 0)
       H5Ldelete(file_, name.c_str(), H5P_DEFAULT);
     H5Eclear2(H5E_DEFAULT);
+    broken_ = true;
     throw RunError(context + ": " + e.what());
   }
   write_xdmf(path_, frames_);

@@ -1,9 +1,12 @@
 #include "io/scenario_checks.h"
 
 #include <charconv>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/simulation.h"
+#include "io/file_name.h"
+#include "io/input_file.h"
 #include "io/scenario_fields.h"
 
 namespace gs {
@@ -109,7 +112,7 @@ void check_tools(const Scenario& s, const TreeNode& root, Problems& p) {
     const std::string path = "tools." + std::to_string(i);
     for (std::size_t j = 0; j < i; ++j) {
       if (s.tools[j].name != s.tools[i].name) continue;
-      p.add(locate(root, path + ".name"), path + ".name: '" + s.tools[i].name +
+      p.add(locate(root, path + ".name"), path + ".name: '" + excerpt(s.tools[i].name) +
                                               "' is already the name of tools." +
                                               std::to_string(j) + " (allowed: unique names)");
       break;
@@ -128,6 +131,10 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
     if (length_squared(view) == 0) {
       p.add(locate(root, path + ".target"),
             path + ".target: equals the position (allowed: a target away from the eye)");
+    } else if (!std::isfinite(length_squared(view))) {
+      p.add(locate(root, path + ".position"),
+            path + ".position: so far from the target that the view distance overflows " +
+                "(allowed: |target - position| below 1e150 m)");
     } else if (length_squared(cross(view, s.camera.up)) <=
                1e-12 * length_squared(view) * length_squared(s.camera.up)) {
       p.add(locate(root, "camera.up"), "camera.up: is zero or along the view direction of " + path +
@@ -142,6 +149,17 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
     p.add(locate(root, "falcon.mode_button"),
           "falcon.mode_button: " + std::to_string(s.falcon.mode_button) +
               " is also the grip_button (allowed: two different buttons)");
+}
+
+// Names that become files and folders stay inside the output and working directories.
+void check_output_names(const Scenario& s, const TreeNode& root, Problems& p) {
+  const std::string name = file_name_problem(s.name);
+  if (!name.empty())
+    p.add(locate(root, "name"),
+          std::string("name") + (root.find("name") ? "" : " (the file's stem)") + ": " + name);
+  const std::string directory = output_directory_problem(s.outputs.directory);
+  if (!directory.empty())
+    p.add(locate(root, "outputs.directory"), "outputs.directory: " + directory);
 }
 
 }  // namespace
@@ -168,6 +186,7 @@ void check_setup_located(const Scenario& s) {
 }
 
 void check_scenario(const Scenario& s, const TreeNode& root, Problems& problems) {
+  check_output_names(s, root, problems);
   check_run_length(root, problems);
   check_domain_and_body(s, root, problems);
   check_viscosity_and_holder(s, root, problems);
