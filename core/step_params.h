@@ -51,6 +51,8 @@ struct StepParams {
   Real vft_t0 = 0;              // [degC]
   Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
   Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+  Real weiler_scale = 10;       // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
+                                // rest lattice's value (weiler_lattice_scale)
 
   int heat = 0;              // conduction, air cooling, burner on
   Real conduction = 0;       // [m^3] per-step factor of sum_j (T_j - T_i) W_poly6 (2.18)

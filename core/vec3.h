@@ -53,6 +53,20 @@ GS_HD GS_INLINE Real length_squared(const Vec3<Real>& a) { return dot(a, a); }
 template <typename Real>
 GS_HD GS_INLINE Real length(const Vec3<Real>& a) { return std::sqrt(dot(a, a)); }
 
+// Three per-particle arrays, one per component.
+template <typename S>
+struct Vec3Field {
+  S* x = nullptr;  // (n)
+  S* y = nullptr;  // (n)
+  S* z = nullptr;  // (n)
+  GS_HD Vec3<S> get(int i) const { return {x[i], y[i], z[i]}; }
+  GS_HD void set(int i, const Vec3<S>& v) const {
+    x[i] = v.x;
+    y[i] = v.y;
+    z[i] = v.z;
+  }
+};
+
 using Vec3d = Vec3<double>;
 using Vec3f = Vec3<float>;
 

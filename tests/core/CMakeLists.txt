@@ -13,6 +13,8 @@ add_executable(glasssim_core_tests
   test_cloud.cpp
   thesis_scenes_test.cpp
   tweezers_constriction_test.cpp
+  viscosity_weiler2018_test.cpp
+  viscosity_weiler2018_shear_wave_test.cpp
 )
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

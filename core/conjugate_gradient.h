@@ -1,0 +1,91 @@
+// Preconditioned conjugate gradients (Hestenes and Stiefel 1952; the preconditioned form of Saad,
+// "Iterative Methods for Sparse Linear Systems", 2nd ed., algorithm 9.1) on vectors of one Vec3 per
+// particle, in double, matrix-free: the caller supplies A as apply(in, out) and the preconditioner
+// as a per-particle function. A must be symmetric positive definite in the plain inner product (the
+// mass-weighted one, when every particle has the same mass). The loops run on the executor; the dot
+// products are its parallel_reduce, so the CPU's iterates are the same bits for any thread count.
+#pragma once
+
+#include <cmath>
+
+#include "core/gs_hd.h"
+#include "core/vec3.h"
+
+namespace gs {
+
+struct CgSettings {
+  double tolerance = 1e-6;   // [-] stop at |b - A x| <= tolerance |b|
+  int max_iterations = 100;  // [-] at most this many iterations
+};
+
+struct CgResult {
+  int iterations = 0;      // iterations done
+  double residual = 0;     // [-] |r| / |b| of the recursively updated residual r
+  bool converged = false;  // residual <= tolerance within max_iterations
+};
+
+// The vectors of one solve, n entries each: x holds the initial guess and receives the solution.
+struct CgVectors {
+  Vec3Field<double> x, b, r, z, d, q;
+};
+
+// (r . r, r . z) in one reduction.
+struct CgDots {
+  double rr = 0, rz = 0;
+};
+
+// Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
+// executor; precondition(i, r_i) (GS_HD) returns z_i = M_i^-1 r_i.
+template <typename Exec, typename Apply, typename Precondition>
+CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& apply,
+                            const Precondition& precondition, const CgSettings& settings) {
+  const Vec3Field<double> x = v.x, b = v.b, r = v.r, z = v.z, d = v.d, q = v.q;
+  const auto add = [] GS_HD(double s, double t) { return s + t; };
+  const auto add_dots = [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; };
+  const auto residual_dots = [=] GS_HD(int i) {
+    const Vec3<double> ri = r.get(i);
+    return CgDots{dot(ri, ri), dot(ri, z.get(i))};
+  };
+  CgResult result;
+  const double bb = exec.parallel_reduce(
+      "cg dot", n, 0.0, [=] GS_HD(int i) { return length_squared(b.get(i)); }, add);
+  if (bb == 0) {
+    exec.parallel_for("cg update", n, [=] GS_HD(int i) { x.set(i, Vec3<double>{}); });
+    result.converged = true;
+    return result;
+  }
+  apply(x, q);
+  exec.parallel_for("cg update", n, [=] GS_HD(int i) {
+    const Vec3<double> ri = b.get(i) - q.get(i);
+    const Vec3<double> zi = precondition(i, ri);
+    r.set(i, ri);
+    z.set(i, zi);
+    d.set(i, zi);
+  });
+  CgDots dots = exec.parallel_reduce("cg dot", n, CgDots{}, residual_dots, add_dots);
+  const double threshold = settings.tolerance * settings.tolerance * bb;
+  while (dots.rr > threshold && result.iterations < settings.max_iterations) {
+    apply(d, q);
+    const double dq = exec.parallel_reduce(
+        "cg dot", n, 0.0, [=] GS_HD(int i) { return dot(d.get(i), q.get(i)); }, add);
+    if (!(dq > 0)) break;  // A is not positive definite on d (or NaN): stop, not converged
+    const double alpha = dots.rz / dq;
+    exec.parallel_for("cg update", n, [=] GS_HD(int i) {
+      x.set(i, x.get(i) + alpha * d.get(i));
+      const Vec3<double> ri = r.get(i) - alpha * q.get(i);
+      r.set(i, ri);
+      z.set(i, precondition(i, ri));
+    });
+    const CgDots next = exec.parallel_reduce("cg dot", n, CgDots{}, residual_dots, add_dots);
+    const double beta = next.rz / dots.rz;
+    dots = next;
+    ++result.iterations;
+    if (dots.rr <= threshold) break;
+    exec.parallel_for("cg update", n, [=] GS_HD(int i) { d.set(i, z.get(i) + beta * d.get(i)); });
+  }
+  result.residual = std::sqrt(dots.rr / bb);
+  result.converged = dots.rr <= threshold;
+  return result;
+}
+
+}  // namespace gs

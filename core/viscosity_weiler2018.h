@@ -1,0 +1,266 @@
+// Implicit viscosity of Weiler, Koschier, Brand and Bender 2018, "A Physically Consistent Implicit
+// Viscosity Solver for SPH Fluids", Computer Graphics Forum 37(2), doi:10.1111/cgf.13349.
+//
+// The viscous velocity update is backward Euler, (I - dt/rho_i mu lap) v(t+dt) = v*, with their
+// strain-rate based Laplacian (eq. 11 of the paper, d = 3):
+//   (L v)_i = 2 (d + 2) sum_j mu_ij m / (rho_i rho_j) (v_ij . x_ij) / (|x_ij|^2 + 0.01 h^2)
+//   gradW_ij
+// where v_ij = v_i - v_j, x_ij = x_i - x_j and gradW_ij = g(r) x_ij (spiky gradient, g < 0). Each
+// pair acts along x_ij with a factor symmetric in i and j, so pair forces are equal and opposite
+// and central: linear and angular momentum are conserved and rigid motions cost nothing. mu_ij is
+// the mean (mu_i + mu_j) / 2 of the per-particle viscosities, as in the explicit term; it is
+// symmetric, which is all that conservation needs. With equal particle masses the system matrix A =
+// I - dt L is symmetric and positive definite (I plus a graph Laplacian of 3x3 blocks -dt s_ij x_ij
+// x_ij^T >= 0), so conjugate gradients apply (core/conjugate_gradient.h).
+//
+// Particles whose velocity the step prescribes (held, frozen: 0; gripped: their tweezers' velocity)
+// are not unknowns: their rows are the identity and their coupling to free neighbours moves to the
+// right-hand side, which keeps A symmetric. After the solve the viscous acceleration is
+// a_i = (L v)_i of the solution: v* + dt a then conserves momentum to round-off whatever the
+// solver's tolerance (it differs from the solution by the final residual).
+//
+// The solve runs in double for every working precision: at 1e10 Pa s the entries of dt L reach
+// 1e8 and more, and float round-off in A v would hide any residual below about 10.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "core/conjugate_gradient.h"
+#include "core/kernels_muller2003.h"
+#include "core/neighbor_grid.h"
+#include "core/particle_state.h"
+#include "core/step_params.h"
+#include "core/vec3.h"
+
+namespace gs {
+
+// A symmetric 3x3 matrix: xx, yy, zz, xy, xz, yz.
+struct Sym3 {
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+};
+
+GS_HD GS_INLINE Vec3<double> operator*(const Sym3& m, const Vec3<double>& v) {
+  return {m.xx * v.x + m.xy * v.y + m.xz * v.z, m.xy * v.x + m.yy * v.y + m.yz * v.z,
+          m.xz * v.x + m.yz * v.y + m.zz * v.z};
+}
+
+// The inverse of a symmetric positive definite m, by cofactors.
+GS_HD GS_INLINE Sym3 inverse(const Sym3& m) {
+  Sym3 c;
+  c.xx = m.yy * m.zz - m.yz * m.yz;
+  c.yy = m.xx * m.zz - m.xz * m.xz;
+  c.zz = m.xx * m.yy - m.xy * m.xy;
+  c.xy = m.xz * m.yz - m.xy * m.zz;
+  c.xz = m.xy * m.yz - m.xz * m.yy;
+  c.yz = m.xy * m.xz - m.xx * m.yz;
+  const double inv_det = 1.0 / (m.xx * c.xx + m.xy * c.xy + m.xz * c.xz);
+  return {c.xx * inv_det, c.yy * inv_det, c.zz * inv_det,
+          c.xy * inv_det, c.xz * inv_det, c.yz * inv_det};
+}
+
+// The pairs of particle i as the solver visits them: the step's neighbour lists. A test may pass
+// another visitor with the same call (a periodic box).
+template <typename Real>
+struct ListPairs {
+  NeighborView<Real> nb;
+  ParticleView<Real> p;
+  template <typename Fn>
+  GS_HD GS_INLINE void operator()(int i, Fn&& fn) const {
+    for_each_neighbor(nb, p, i, fn);
+  }
+};
+
+// The factor 2 (d + 2) = 10 of eq. 11 holds where the neighbour sums approach integrals; with h =
+// 2 spacings a lattice particle has 26 neighbours and the sum gives about 0.64 of the continuum's
+// shear Laplacian. This returns the factor that makes it exact for a shear flow u_x(y) on the rest
+// lattice of `spacing` with SPH density sp.rho0 and mass density m / spacing^3 (second-order Taylor
+// expansion of v_ij: (L u)_x = -kappa/2 m / rho0^2 sum_j g_j x_j^2 y_j^2 / (r_j^2 + 0.01 h^2) u_x''
+// must equal u_x'' spacing^3 / m).
+template <typename Real>
+double weiler_lattice_scale(const StepParams<Real>& sp, double spacing) {
+  const KernelCoeffs<Real>& k = sp.kernel;
+  const int reach = static_cast<int>(std::ceil(double(k.h) / spacing));
+  double sum = 0;  // [m^2] sum_j g_j x_j^2 y_j^2 / (r_j^2 + 0.01 h^2), g in [1/m^5]
+  for (int a = -reach; a <= reach; ++a)
+    for (int b = -reach; b <= reach; ++b)
+      for (int c = -reach; c <= reach; ++c) {
+        const double x = a * spacing, y = b * spacing, z = c * spacing, r2 = x * x + y * y + z * z;
+        if (r2 == 0 || r2 >= double(k.h2)) continue;
+        const double g = spiky_grad_factor(k, static_cast<Real>(std::sqrt(r2)));
+        sum += g * x * x * y * y / (r2 + 0.01 * double(k.h2));
+      }
+  const double m = sp.mass, rho0 = sp.rho0, volume = spacing * spacing * spacing;
+  return -2.0 * rho0 * rho0 * volume / (m * m * sum);
+}
+
+// Whether the step prescribes particle i's velocity, and that velocity.
+GS_HD GS_INLINE bool weiler_prescribed(std::uint32_t f) {
+  return (f & (flag::kFixed | flag::kFrozen | flag::kGripped)) != 0;
+}
+template <typename Real>
+GS_HD GS_INLINE Vec3<double> weiler_prescribed_velocity(const StepParams<Real>& sp,
+                                                        std::uint32_t f) {
+  if (!(f & flag::kGripped)) return {};
+  const TweezersParams<Real>& t = sp.tool[tool_of(f)];
+  return {double(t.vx), double(t.vy), double(t.vz)};
+}
+
+// s_ij of (L v)_i = sum_j s_ij (v_ij . x_ij) x_ij (eq. 11 with gradW_ij = g x_ij), symmetric in
+// i and j; zero for j = i.
+template <typename Real>
+GS_HD GS_INLINE double weiler_pair(const StepParams<Real>& sp, Real mui, Real muj, Real rhoi,
+                                   Real rhoj, Real r2) {
+  const double r = std::sqrt(double(r2)), h2 = double(sp.kernel.h2);
+  const double mu = 0.5 * (double(mui) + double(muj));
+  const double g = spiky_grad_factor(sp.kernel, static_cast<Real>(r));
+  return double(sp.weiler_scale) * mu * double(sp.mass) / (double(rhoi) * double(rhoj)) * g /
+         (double(r2) + 0.01 * h2);
+}
+
+// (L v)_i over all neighbours, v given for every particle (the prescribed ones included).
+template <typename Real, typename Pairs>
+GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const ParticleView<Real>& p,
+                                              const StepParams<Real>& sp, Vec3Field<double> v,
+                                              int i) {
+  const Vec3<double> vi = v.get(i);
+  const Real mui = p.viscosity[i], rhoi = p.density[i];
+  Vec3<double> a;
+  pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    if (j == i) return;
+    const Vec3<double> xij{double(dx), double(dy), double(dz)};
+    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
+    a += (s * dot(vi - v.get(j), xij)) * xij;
+  });
+  return a;
+}
+
+// Row i of A u over the unknowns: prescribed entries of u do not couple (their values sit in b).
+template <typename Real, typename Pairs>
+GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView<Real>& p,
+                                          const StepParams<Real>& sp, Vec3Field<double> u, int i) {
+  const Vec3<double> ui = u.get(i);
+  if (weiler_prescribed(p.flags[i])) return ui;
+  const Real mui = p.viscosity[i], rhoi = p.density[i];
+  Vec3<double> lap;
+  pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    if (j == i) return;
+    const Vec3<double> xij{double(dx), double(dy), double(dz)};
+    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
+    const Vec3<double> uj = weiler_prescribed(p.flags[j]) ? Vec3<double>{} : u.get(j);
+    lap += (s * dot(ui - uj, xij)) * xij;
+  });
+  return ui - double(sp.dt) * lap;
+}
+
+// Row i of b: the prescribed velocity, or v*_i less the prescribed neighbours' coupling
+// (dt sum_j s_ij (v_j . x_ij) x_ij over prescribed j).
+template <typename Real, typename Pairs>
+GS_HD GS_INLINE Vec3<double> weiler_rhs(const Pairs& pairs, const ParticleView<Real>& p,
+                                        const StepParams<Real>& sp, const Vec3<double>& vstar,
+                                        int i) {
+  if (weiler_prescribed(p.flags[i])) return weiler_prescribed_velocity(sp, p.flags[i]);
+  const Real mui = p.viscosity[i], rhoi = p.density[i];
+  Vec3<double> known;
+  pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    if (j == i || !weiler_prescribed(p.flags[j])) return;
+    const Vec3<double> xij{double(dx), double(dy), double(dz)};
+    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
+    known += (s * dot(weiler_prescribed_velocity(sp, p.flags[j]), xij)) * xij;
+  });
+  return vstar - double(sp.dt) * known;
+}
+
+// The inverse of A's 3x3 diagonal block of row i (the block-Jacobi preconditioner):
+// I - dt sum_j s_ij x_ij x_ij^T, or I for a prescribed particle.
+template <typename Real, typename Pairs>
+GS_HD GS_INLINE Sym3 weiler_block_inverse(const Pairs& pairs, const ParticleView<Real>& p,
+                                          const StepParams<Real>& sp, int i) {
+  Sym3 d{1, 1, 1, 0, 0, 0};
+  if (weiler_prescribed(p.flags[i])) return d;
+  const Real mui = p.viscosity[i], rhoi = p.density[i];
+  const double dt = sp.dt;
+  pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    if (j == i) return;
+    const double c = -dt * weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
+    const double x = dx, y = dy, z = dz;
+    d.xx += c * x * x;
+    d.yy += c * y * y;
+    d.zz += c * z * z;
+    d.xy += c * x * y;
+    d.xz += c * x * z;
+    d.yz += c * y * z;
+  });
+  return inverse(d);
+}
+
+// The solver's scratch, allocated once by the backend: the CG vectors and the inverse diagonal
+// blocks, n entries each.
+struct WeilerBuffers {
+  CgVectors cg;
+  Sym3* block = nullptr;  // [-] (n) inverse 3x3 diagonal blocks of A
+};
+
+// out = A in on the executor (a named functor: nvcc allows device lambdas in member functions).
+template <typename Real, typename Exec, typename Pairs>
+struct WeilerApply {
+  Exec& exec;
+  Pairs pairs;
+  ParticleView<Real> p;
+  StepParams<Real> sp;
+  void operator()(Vec3Field<double> in, Vec3Field<double> out) const {
+    const Pairs pr = pairs;
+    const ParticleView<Real> pv = p;
+    const StepParams<Real> s = sp;
+    exec.parallel_for("viscosity cg", pv.n,
+                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, in, i)); });
+  }
+};
+
+// The implicit viscous step: with p.ax..az holding the other accelerations, v* = v + dt a, solve
+// A v = b, then add (L v)_i to the acceleration of every free particle (momentum exact; it is the
+// solution plus the final residual). A solve that did not converge adds (v - v*) / dt instead: its
+// residual may be large, its iterate is bounded. warm (null: none) holds
+// each particle's solution less its right-hand side from the previous step, the next initial guess,
+// and is rewritten with this step's.
+template <typename Real, typename Exec, typename Pairs>
+CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView<Real>& p,
+                              const StepParams<Real>& sp, const WeilerBuffers& w,
+                              Vec3Field<Real> warm, const CgSettings& settings) {
+  const Vec3Field<double> x = w.cg.x, b = w.cg.b;
+  Sym3* const block = w.block;
+  const double dt = sp.dt;
+  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
+    const Vec3<double> vstar{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i],
+                             p.vz[i] + dt * p.az[i]};
+    const Vec3<double> bi = weiler_rhs(pairs, p, sp, vstar, i);
+    b.set(i, bi);
+    block[i] = weiler_block_inverse(pairs, p, sp, i);
+    const bool guess = warm.x != nullptr && !weiler_prescribed(p.flags[i]);
+    x.set(i,
+          guess ? bi + Vec3<double>{double(warm.x[i]), double(warm.y[i]), double(warm.z[i])} : bi);
+  });
+  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp};
+  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
+  const CgResult result = conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings);
+  const bool converged = result.converged;
+  exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
+    if (warm.x) {
+      const Vec3<double> change = x.get(i) - b.get(i);
+      warm.x[i] = static_cast<Real>(change.x);
+      warm.y[i] = static_cast<Real>(change.y);
+      warm.z[i] = static_cast<Real>(change.z);
+    }
+    if (weiler_prescribed(p.flags[i])) return;
+    const Vec3<double> vstar{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i],
+                             p.vz[i] + dt * p.az[i]};
+    const Vec3<double> a =
+        converged ? weiler_laplacian(pairs, p, sp, x, i) : (1 / dt) * (x.get(i) - vstar);
+    p.ax[i] += static_cast<Real>(a.x);
+    p.ay[i] += static_cast<Real>(a.y);
+    p.az[i] += static_cast<Real>(a.z);
+  });
+  return result;
+}
+
+}  // namespace gs
