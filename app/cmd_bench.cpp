@@ -65,9 +65,12 @@ void print_json(const std::vector<Row>& rows, const std::string& backend) {
     const BenchResult& r = rows[i].result;
     std::printf(
         "%s\n  {\"label\": \"%s\", \"particles\": %d, \"steps_per_s\": %.6g, "
-        "\"particle_steps_per_s\": %.6g, \"neighbor_pairs\": %lld, \"pass_seconds\": {",
+        "\"particle_steps_per_s\": %.6g, \"neighbor_pairs\": %lld, "
+        "\"viscosity_iterations_mean\": %.6g, \"viscosity_iterations_max\": %d, "
+        "\"viscosity_residual\": %.6g, \"pass_seconds\": {",
         i ? "," : "", rows[i].label.c_str(), r.particles, r.steps_per_s, r.particle_steps_per_s,
-        r.neighbor_pairs);
+        r.neighbor_pairs, r.viscosity_solve.mean_iterations(), r.viscosity_solve.max_iterations,
+        r.viscosity_solve.last_residual);
     for (std::size_t k = 0; k < r.pass_seconds.size(); ++k)
       std::printf("%s\"%s\": %.6g", k ? ", " : "", r.pass_seconds[k].first.c_str(),
                   r.pass_seconds[k].second);
@@ -148,6 +151,14 @@ int bench(const BenchArgs& args) {
   lean.physics.surface_tension = false;
   rows.push_back({std::to_string(sides.front()) + "^3, heat + surface tension off",
                   timed(lean, args.seconds)});
+  const std::size_t lean_row = rows.size() - 1;
+  // The implicit viscosity over the VFT range up to 1e8 Pa s (the explicit step clamps at 25).
+  SimulationSetup implicit = bench_setup(sides.front(), backend);
+  implicit.physics.viscosity_solver = ViscositySolver::kImplicit;
+  implicit.physics.viscosity_max = 1e8;
+  implicit.physics.freeze_viscosity = 1e9;
+  rows.push_back({std::to_string(sides.front()) + "^3, implicit viscosity to 1e8",
+                  timed(implicit, args.seconds)});
 
   if (args.json) {
     print_json(rows, backend_name);
@@ -157,13 +168,15 @@ int bench(const BenchArgs& args) {
     std::printf("%-34s %9s %12s %14s %14s\n", "scene", "particles", "steps/s", "particle-steps/s",
                 "pairs/step");
     for (const Row& row : rows) print_row_text(row);
-    const double full = rows.front().result.steps_per_s, off = rows.back().result.steps_per_s;
+    const double full = rows.front().result.steps_per_s, off = rows[lean_row].result.steps_per_s;
     std::printf("heat + surface tension off: %.2fx the steps/s of all physics on\n", off / full);
     std::printf("thesis (GTX 470, 4096 particles, particles only): 163 steps/s\n");
     for (const Row& row : rows)
-      if (row.result.particles == 4096 && &row != &rows.back())
+      if (row.result.particles == 4096 && &row < &rows[lean_row])
         std::printf("ratio to the thesis at 4096 particles: %.1fx\n",
                     row.result.steps_per_s / 163.0);
+    std::printf("%s: %s\n", rows.back().label.c_str(),
+                describe(rows.back().result.viscosity_solve).c_str());
     print_passes(rows.front().result);
   }
   if (args.render) {

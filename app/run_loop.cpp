@@ -149,6 +149,17 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   report.min_viscosity = stats.min_viscosity;
   report.max_viscosity = stats.max_viscosity;
   report.kinetic_energy = stats.kinetic_energy;
+  const ViscositySolveStats& solve = stats.viscosity_solve;
+  report.viscosity_solves = solve.solves;
+  report.viscosity_iterations_mean = solve.mean_iterations();
+  report.viscosity_iterations_max = solve.max_iterations;
+  report.viscosity_residual = solve.last_residual;
+  report.viscosity_residual_max = solve.max_residual;
+  report.viscosity_unconverged = solve.unconverged;
+  if (solve.unconverged > 0)
+    report.warnings.push_back(std::to_string(solve.unconverged) +
+                              " implicit viscosity solves stopped at "
+                              "physics.viscosity.max_iterations without converging");
   report.pass_seconds = sim->pass_times();
   report.frames_written = png_writer.written();
   if (stats.clamped > 0)
@@ -160,6 +171,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   if (!options.quiet) {
     std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
                  wall, report.steps_per_s, report.backend.c_str());
+    if (solve.solves > 0) std::fprintf(stderr, "glasssim: %s\n", describe(solve).c_str());
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());

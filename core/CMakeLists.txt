@@ -12,6 +12,7 @@ add_library(glasssim_core STATIC
   step_params.cpp
   thesis_scenes.cpp
   tool_path.cpp
+  viscosity_solve_stats.cpp
 )
 target_include_directories(glasssim_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(glasssim_core PUBLIC OpenMP::OpenMP_CXX PRIVATE glasssim_warnings)

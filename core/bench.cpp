@@ -33,7 +33,9 @@ BenchResult run_bench(const Scene& scene, int warmup_steps, int steps) {
   r.particles = sim->count();
   r.steps_per_s = steps / wall;
   r.particle_steps_per_s = r.steps_per_s * r.particles;
-  r.neighbor_pairs = sim->stats().neighbor_pairs;
+  const StepStats stats = sim->stats();
+  r.neighbor_pairs = stats.neighbor_pairs;
+  r.viscosity_solve = stats.viscosity_solve;
   for (const auto& [name, seconds] : after) {
     double earlier = 0;
     for (const auto& [n0, s0] : before)

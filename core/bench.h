@@ -15,6 +15,7 @@ struct BenchResult {
   double steps_per_s = 0;
   double particle_steps_per_s = 0;
   long long neighbor_pairs = 0;                              // after the timed steps
+  ViscositySolveStats viscosity_solve;                       // implicit viscosity, all steps
   std::vector<std::pair<std::string, double>> pass_seconds;  // [s] per pass over the timed steps
 };
 

@@ -64,7 +64,7 @@ GS_HD GS_INLINE void force_pair_add(ForceSums<V>& f, const StepParams<Real>& sp,
   f.ap.x = keep ? f.ap.x - s * dx : f.ap.x;
   f.ap.y = keep ? f.ap.y - s * dy : f.ap.y;
   f.ap.z = keep ? f.ap.z - s * dz : f.ap.z;
-  if (sp.viscosity) {
+  if (explicit_viscosity(sp)) {
     const V sv = viscosity_pair(sp, a.viscosity, b.viscosity, b.density, r);
     f.av.x = keep ? f.av.x + sv * (b.vx - a.vx) : f.av.x;
     f.av.y = keep ? f.av.y + sv * (b.vy - a.vy) : f.av.y;
@@ -79,11 +79,11 @@ template <typename Real>
 GS_HD GS_INLINE ForceSums<Real> force_sums(const ParticleView<Real>& p,
                                            const NeighborView<Real>& nb, const StepParams<Real>& sp,
                                            bool surface, int i, LaneGroup g = {}) {
-  const ForceOperand<Real> a = force_operand(p, sp.viscosity != 0, surface, i);
+  const ForceOperand<Real> a = force_operand(p, explicit_viscosity(sp), surface, i);
   ForceSums<Real> f;
   for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    force_pair_add(f, sp, surface, true, a, force_operand(p, sp.viscosity != 0, surface, j), dx, dy,
-                   dz, r2, std::sqrt(r2));
+    force_pair_add(f, sp, surface, true, a, force_operand(p, explicit_viscosity(sp), surface, j),
+                   dx, dy, dz, r2, std::sqrt(r2));
   });
   return f;
 }
@@ -114,7 +114,7 @@ GS_HD GS_INLINE Vec3<Real> particle_acceleration(const ParticleView<Real>& p,
   const ForceSums<Real> s = sums(surface);
   const Real m_rho = sp.mass / rhoi;
   Vec3<Real> a = gravity_acceleration(sp) + s.ap * m_rho;
-  if (sp.viscosity) a += s.av * m_rho;
+  if (explicit_viscosity(sp)) a += s.av * m_rho;
   if (surface) a += surface_tension_from_sums(s.cs, sp, rhoi);
   if (sp.tweezers) a += tweezers_attraction(p, sp, i);
   return a;
@@ -134,7 +134,7 @@ template <typename Real, typename L, int W = L::width>
 void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, const Real* records,
                  const StepParams<Real>& sp, const LaneBlock<W>& b) {
   using V = typename L::value;
-  const bool visc = sp.viscosity != 0;
+  const bool visc = explicit_viscosity(sp);
   bool surface = false;
   for (int l = 0; l < W; ++l)
     surface = surface || (sp.surface_tension && is_surface_particle(sp, p.density[b.slot[l]]));
@@ -193,7 +193,7 @@ void force_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real
     parallel_for_groups(exec, "forces", p.n, [=] GS_HD(int i, LaneGroup g) {
       // Whether and which sums a particle needs depends on it alone: a group takes one branch.
       const Vec3<Real> a = particle_acceleration(p, sp, i, [&](bool surface) {
-        return group_sum(g, force_sums(p, nb, sp, surface, i, g), sp.viscosity != 0, surface);
+        return group_sum(g, force_sums(p, nb, sp, surface, i, g), explicit_viscosity(sp), surface);
       });
       if (g.rank == 0) store_acceleration(p, i, a);
     });

@@ -51,6 +51,10 @@ struct MaterialSpec {
 // coefficients, kThesisPerStep applies the thesis's own constants once per step.
 enum class HeatModel { kSi, kThesisPerStep };
 
+// How the viscous term is integrated: the explicit force of Mueller 2003 (dt bounded by
+// rho0 h^2 / (15 mu)) or the implicit solve of Weiler et al. 2018 (no viscous dt bound).
+enum class ViscositySolver { kExplicit, kImplicit };
+
 struct PhysicsSpec {
   bool gravity = true;
   Vec3d gravity_vector = {0, 0, -9.81};  // [m/s^2]
@@ -63,6 +67,11 @@ struct PhysicsSpec {
   double viscosity_max = 25.0;           // [Pa s] clamp above: explicit step's working range; the
                                          // viscous limit rho0 h^2/(15 mu) is 3.0e-5 s at 25 Pa s
   double freeze_viscosity = 1.0e6;       // [Pa s] particles above this VFT viscosity are rigid
+  ViscositySolver viscosity_solver = ViscositySolver::kExplicit;
+  double viscosity_tolerance = 1.0e-4;   // [-] implicit: CG stops at |r| <= tolerance |b|
+  int viscosity_max_iterations = 500;    // [-] implicit: CG iteration cap per step
+  bool viscosity_warm_start = true;      // implicit: start from the previous step's change
+  long long viscosity_unconverged_limit = 100;  // [-] implicit: capped solves before exit 1
 
   bool heat = true;                      // conduction + air cooling + burner (2.18-2.20)
   HeatModel heat_model = HeatModel::kSi;

@@ -11,6 +11,7 @@
 #include "core/sim_spec.h"
 #include "core/snapshot.h"
 #include "core/tool_command.h"
+#include "core/viscosity_solve_stats.h"
 
 namespace gs {
 
@@ -29,6 +30,7 @@ struct StepStats {
   double kinetic_energy = 0;                              // [J]
   long long neighbor_pairs = 0;                           // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
+  ViscositySolveStats viscosity_solve;  // implicit viscosity solves so far (backend's record)
   Vec3d grip_reaction = {
       0, 0,
       0};  // [N] minus the sum of tool + attraction forces on gripped particles (force feedback)

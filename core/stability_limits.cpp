@@ -30,7 +30,7 @@ std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, doubl
   out.push_back({"sound (CFL)", 0.4 * h / c,
                  "0.4 h / (c + v_max) with h = " + num(h) + " m, c = " + num(ph.speed_of_sound) +
                      " m/s, v_max = " + num(max_speed) + " m/s"});
-  if (ph.viscosity)
+  if (ph.viscosity && ph.viscosity_solver == ViscositySolver::kExplicit)
     out.push_back(
         {"viscous", rho0 * h * h / (15.0 * ph.viscosity_max),
          "rho0 h^2 / (15 mu) at mu = physics.viscosity.max = " + num(ph.viscosity_max) + " Pa s"});
@@ -109,6 +109,8 @@ std::string likely_instability_cause(const SimulationSetup& setup, double rho0, 
 
 namespace gs {
 
-void check_setup(const SimulationSetup& setup) { check_setup(setup, rest_density(setup)); }
+void check_setup(const SimulationSetup& setup) {
+  check_setup(setup, rest_density(setup));
+}
 
 }  // namespace gs

@@ -47,6 +47,7 @@
 #include "core/surface_particles.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/tweezers_constriction.h"
+#include "core/viscosity_weiler2018.h"
 
 namespace gs {
 
@@ -60,6 +61,12 @@ struct StepBuffers {
   int* cell = nullptr;        // [-] (n) cell of each particle before the reorder
   int* order = nullptr;       // [-] (n) sorted slot -> current slot
   int* cell_start = nullptr;  // [-] (grid.cells() + 1)
+  // The implicit viscosity solve (sp.viscosity_implicit): scratch, the warm start by particle id
+  // (3 x n, null: off), the CG settings, and the outcome of this step's solve.
+  WeilerBuffers viscosity_solver;
+  Vec3Field<Real> viscosity_warm_start;
+  CgSettings viscosity_settings;
+  CgResult viscosity_result;
 };
 
 // Grid: cell of each particle, counting sort by (cell, id), reorder of the state fields; sets the
@@ -241,9 +248,9 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
 }
 
 // One step: grid -> neighbour lists + density -> colour field + temperature -> viscosity from T +
-// tools -> forces -> integrate -> walls. Work is fused into one loop wherever no particle reads a
-// neighbour's result of that loop: each loop ends in a barrier, and on a loaded machine a barrier
-// waits for a descheduled thread.
+// tools -> forces -> implicit viscosity (when chosen) -> integrate -> walls. Work is fused into one
+// loop wherever no particle reads a neighbour's result of that loop: each loop ends in a barrier,
+// and on a loaded machine a barrier waits for a descheduled thread.
 template <typename Real, typename Exec>
 void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   sort_and_reorder(exec, b);
@@ -254,6 +261,10 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   if (!tools_done && (sp.viscosity || sp.tweezers))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { viscosity_tools(p, sp, i); });
   force_pass(exec, p, nb, sp);
+  if (sp.viscosity_implicit)
+    b.viscosity_result =
+        viscosity_weiler2018(exec, ListPairs<Real>{nb, p}, p, sp, b.viscosity_solver,
+                             b.viscosity_warm_start, b.viscosity_settings);
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {
     integrate_symplectic_euler(p, sp, i);
     domain_box(p, sp, i);

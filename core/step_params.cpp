@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/viscosity_weiler2018.h"
 
 namespace gs {
 
@@ -56,6 +57,8 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
                              : std::numeric_limits<Real>::max();
   p.mu_min = r(ph.viscosity_min);
   p.mu_max = r(ph.viscosity_max);
+  p.viscosity_implicit = ph.viscosity && ph.viscosity_solver == ViscositySolver::kImplicit ? 1 : 0;
+  p.weiler_scale = r(weiler_lattice_scale(p, s));
 
   p.heat = ph.heat ? 1 : 0;
   if (ph.heat_model == HeatModel::kSi) {

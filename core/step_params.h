@@ -51,6 +51,7 @@ struct StepParams {
   Real vft_t0 = 0;              // [degC]
   Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
   Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+  int viscosity_implicit = 0;   // Weiler 2018 solve (core/viscosity_weiler2018.h), no force
   Real weiler_scale = 10;       // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
                                 // rest lattice's value (weiler_lattice_scale)
 
@@ -73,6 +74,12 @@ struct StepParams {
   int burner_count = 0;
   BurnerParams<Real> burner[kMaxBurners];
 };
+
+// Whether the force pass adds the explicit viscous force (2.16).
+template <typename Real>
+GS_HD GS_INLINE bool explicit_viscosity(const StepParams<Real>& sp) {
+  return sp.viscosity && !sp.viscosity_implicit;
+}
 
 // Fields the enabled modules need.
 ParticleFields particle_fields(const PhysicsSpec& physics);

@@ -135,38 +135,39 @@ GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const Particle
   return a;
 }
 
-// Row i of A u over the unknowns: prescribed entries of u do not couple (their values sit in b).
+// Row i of A u over the unknowns: prescribed entries of u (fixed[j] != 0) do not couple (their
+// values sit in b).
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView<Real>& p,
-                                          const StepParams<Real>& sp, Vec3Field<double> u, int i) {
+                                          const StepParams<Real>& sp, const std::uint8_t* fixed,
+                                          Vec3Field<double> u, int i) {
   const Vec3<double> ui = u.get(i);
-  if (weiler_prescribed(p.flags[i])) return ui;
+  if (fixed[i]) return ui;
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   Vec3<double> lap;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     if (j == i) return;
     const Vec3<double> xij{double(dx), double(dy), double(dz)};
     const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
-    const Vec3<double> uj = weiler_prescribed(p.flags[j]) ? Vec3<double>{} : u.get(j);
+    const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
     lap += (s * dot(ui - uj, xij)) * xij;
   });
   return ui - double(sp.dt) * lap;
 }
 
-// Row i of b: the prescribed velocity, or v*_i less the prescribed neighbours' coupling
-// (dt sum_j s_ij (v_j . x_ij) x_ij over prescribed j).
+// Row i of b for a free particle: v*_i less the prescribed neighbours' coupling
+// (dt sum_j s_ij (v_j . x_ij) x_ij over prescribed j, whose velocities v holds).
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_rhs(const Pairs& pairs, const ParticleView<Real>& p,
-                                        const StepParams<Real>& sp, const Vec3<double>& vstar,
-                                        int i) {
-  if (weiler_prescribed(p.flags[i])) return weiler_prescribed_velocity(sp, p.flags[i]);
+                                        const StepParams<Real>& sp, const std::uint8_t* fixed,
+                                        Vec3Field<double> v, const Vec3<double>& vstar, int i) {
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   Vec3<double> known;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    if (j == i || !weiler_prescribed(p.flags[j])) return;
+    if (j == i || !fixed[j]) return;
     const Vec3<double> xij{double(dx), double(dy), double(dz)};
     const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
-    known += (s * dot(weiler_prescribed_velocity(sp, p.flags[j]), xij)) * xij;
+    known += (s * dot(v.get(j), xij)) * xij;
   });
   return vstar - double(sp.dt) * known;
 }
@@ -175,9 +176,10 @@ GS_HD GS_INLINE Vec3<double> weiler_rhs(const Pairs& pairs, const ParticleView<R
 // I - dt sum_j s_ij x_ij x_ij^T, or I for a prescribed particle.
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Sym3 weiler_block_inverse(const Pairs& pairs, const ParticleView<Real>& p,
-                                          const StepParams<Real>& sp, int i) {
+                                          const StepParams<Real>& sp, const std::uint8_t* fixed,
+                                          int i) {
   Sym3 d{1, 1, 1, 0, 0, 0};
-  if (weiler_prescribed(p.flags[i])) return d;
+  if (fixed[i]) return d;
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   const double dt = sp.dt;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
@@ -198,7 +200,8 @@ GS_HD GS_INLINE Sym3 weiler_block_inverse(const Pairs& pairs, const ParticleView
 // blocks, n entries each.
 struct WeilerBuffers {
   CgVectors cg;
-  Sym3* block = nullptr;  // [-] (n) inverse 3x3 diagonal blocks of A
+  Sym3* block = nullptr;          // [-] (n) inverse 3x3 diagonal blocks of A
+  std::uint8_t* fixed = nullptr;  // [-] (n) 1 where the step prescribes the velocity
 };
 
 // out = A in on the executor (a named functor: nvcc allows device lambdas in member functions).
@@ -208,12 +211,14 @@ struct WeilerApply {
   Pairs pairs;
   ParticleView<Real> p;
   StepParams<Real> sp;
+  const std::uint8_t* fixed;
   void operator()(Vec3Field<double> in, Vec3Field<double> out) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
+    const std::uint8_t* const f = fixed;
     exec.parallel_for("viscosity cg", pv.n,
-                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, in, i)); });
+                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, f, in, i)); });
   }
 };
 
@@ -229,33 +234,47 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
                               Vec3Field<Real> warm, const CgSettings& settings) {
   const Vec3Field<double> x = w.cg.x, b = w.cg.b;
   Sym3* const block = w.block;
+  std::uint8_t* const fixed = w.fixed;
   const double dt = sp.dt;
+  const auto vstar_of = [=] GS_HD(int i) {
+    return Vec3<double>{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i], p.vz[i] + dt * p.az[i]};
+  };
+  // Prescribed velocities first (x and b), then the free rows, which read them.
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    const Vec3<double> vstar{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i],
-                             p.vz[i] + dt * p.az[i]};
-    const Vec3<double> bi = weiler_rhs(pairs, p, sp, vstar, i);
-    b.set(i, bi);
-    block[i] = weiler_block_inverse(pairs, p, sp, i);
-    const bool guess = warm.x != nullptr && !weiler_prescribed(p.flags[i]);
-    x.set(i,
-          guess ? bi + Vec3<double>{double(warm.x[i]), double(warm.y[i]), double(warm.z[i])} : bi);
+    fixed[i] = weiler_prescribed(p.flags[i]) ? 1 : 0;
+    if (fixed[i]) {
+      const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
+      x.set(i, v);
+      b.set(i, v);
+    }
   });
-  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp};
+  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
+    block[i] = weiler_block_inverse(pairs, p, sp, fixed, i);
+    if (fixed[i]) return;
+    const Vec3<double> bi = weiler_rhs(pairs, p, sp, fixed, x, vstar_of(i), i);
+    b.set(i, bi);
+    const int k = warm.x != nullptr ? p.id[i] : 0;
+    x.set(i, warm.x != nullptr
+                 ? bi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
+                 : bi);
+  });
+  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, fixed};
   const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
   const CgResult result = conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings);
   const bool converged = result.converged;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     if (warm.x) {
       const Vec3<double> change = x.get(i) - b.get(i);
-      warm.x[i] = static_cast<Real>(change.x);
-      warm.y[i] = static_cast<Real>(change.y);
-      warm.z[i] = static_cast<Real>(change.z);
+      const int k = p.id[i];
+      warm.x[k] = static_cast<Real>(change.x);
+      warm.y[k] = static_cast<Real>(change.y);
+      warm.z[k] = static_cast<Real>(change.z);
     }
-    if (weiler_prescribed(p.flags[i])) return;
-    const Vec3<double> vstar{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i],
-                             p.vz[i] + dt * p.az[i]};
+    // Held, frozen, gripped: the integrator sets their velocity.
+    if (fixed[i]) return;
+    // (L v)_i, or the iterate where CG stopped short.
     const Vec3<double> a =
-        converged ? weiler_laplacian(pairs, p, sp, x, i) : (1 / dt) * (x.get(i) - vstar);
+        converged ? weiler_laplacian(pairs, p, sp, x, i) : (1 / dt) * (x.get(i) - vstar_of(i));
     p.ax[i] += static_cast<Real>(a.x);
     p.ay[i] += static_cast<Real>(a.y);
     p.az[i] += static_cast<Real>(a.z);

@@ -135,6 +135,16 @@ std::string run_report_json(const RunReport& report) {
   json.value("min_viscosity_Pa_s", report.min_viscosity);
   json.value("max_viscosity_Pa_s", report.max_viscosity);
   json.value("kinetic_energy_J", report.kinetic_energy);
+  if (report.viscosity_solves > 0) {
+    json.begin_object("implicit_viscosity");
+    json.value("solves", report.viscosity_solves);
+    json.value("iterations_per_step_mean", report.viscosity_iterations_mean);
+    json.value("iterations_per_step_max", report.viscosity_iterations_max);
+    json.value("final_residual", report.viscosity_residual);
+    json.value("final_residual_max", report.viscosity_residual_max);
+    json.value("unconverged", report.viscosity_unconverged);
+    json.end_object();
+  }
   json.begin_array("pass_seconds");
   for (const auto& [name, seconds] : report.pass_seconds) {
     json.begin_object();

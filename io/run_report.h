@@ -25,6 +25,13 @@ struct RunReport {
   double min_viscosity = 0;           // [Pa s] after clamping
   double max_viscosity = 0;           // [Pa s]
   double kinetic_energy = 0;          // [J] at the end of the run
+  // Implicit viscosity (physics.viscosity.solver: implicit); the object is left out when 0 solves.
+  long long viscosity_solves = 0;        // [-] solves of this run
+  double viscosity_iterations_mean = 0;  // [-] CG iterations per step
+  int viscosity_iterations_max = 0;      // [-] the most in one step
+  double viscosity_residual = 0;         // [-] final |r| / |b| of the last solve
+  double viscosity_residual_max = 0;     // [-] the largest final |r| / |b|
+  long long viscosity_unconverged = 0;   // [-] solves that stopped at max_iterations
   std::vector<std::pair<std::string, double>> pass_seconds;  // [s] per pass, in step order
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump

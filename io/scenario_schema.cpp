@@ -124,6 +124,25 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.viscosity.freeze_above", "Pa s", above(0),
                         "particles whose VFT viscosity exceeds this are rigid",
                         [](S& s) { return &s.physics.freeze_viscosity; }));
+  t.push_back(choice<S, ViscositySolver>(
+      "physics.viscosity.solver",
+      "explicit: the force of (2.16), dt <= rho0 h^2 / (15 max); implicit: the solve of Weiler "
+      "et al. 2018 (docs/physics.md), no viscous dt limit",
+      {{"explicit", ViscositySolver::kExplicit}, {"implicit", ViscositySolver::kImplicit}},
+      [](S& s) { return &s.physics.viscosity_solver; }));
+  t.push_back(number<S>("physics.viscosity.tolerance", "-", inside(0, 1),
+                        "implicit: CG stops at |b - A v| <= tolerance |b|",
+                        [](S& s) { return &s.physics.viscosity_tolerance; }));
+  t.push_back(number<S>("physics.viscosity.max_iterations", "-", between(1, 100000),
+                        "implicit: CG iterations per step at most",
+                        [](S& s) { return &s.physics.viscosity_max_iterations; }));
+  t.push_back(flag<S>("physics.viscosity.warm_start",
+                      "implicit: start CG from the previous step's change of velocity",
+                      [](S& s) { return &s.physics.viscosity_warm_start; }));
+  t.push_back(number<S>("physics.viscosity.unconverged_limit", "-", between(0, 1e12),
+                        "implicit: solves that may stop at max_iterations (each a counted "
+                        "warning) before the run stops with exit 1",
+                        [](S& s) { return &s.physics.viscosity_unconverged_limit; }));
   t.push_back(flag<S>("physics.heat.enabled", "conduction, air cooling, burner (2.18-2.20)",
                       [](S& s) { return &s.physics.heat; }));
   t.push_back(choice<S, HeatModel>(

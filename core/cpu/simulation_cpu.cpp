@@ -38,6 +38,30 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   params_ = make_step_params<Real>(setup, rho0_);
+  if (params_.viscosity_implicit) allocate_viscosity_solver();
+}
+
+template <typename Real>
+void CpuSimulation<Real>::allocate_viscosity_solver() {
+  const std::size_t n = static_cast<std::size_t>(count_);
+  solver_vectors_.assign(18 * n, 0.0);
+  solver_blocks_.assign(n, Sym3{});
+  WeilerBuffers& w = buffers_.viscosity_solver;
+  double* next = solver_vectors_.data();
+  for (Vec3Field<double>* f : {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q}) {
+    *f = {next, next + n, next + 2 * n};
+    next += 3 * n;
+  }
+  w.block = solver_blocks_.data();
+  solver_fixed_.assign(n, 0);
+  w.fixed = solver_fixed_.data();
+  const PhysicsSpec& ph = setup_.physics;
+  buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
+  if (ph.viscosity_warm_start) {
+    warm_start_.assign(3 * n, Real(0));
+    buffers_.viscosity_warm_start = {warm_start_.data(), warm_start_.data() + n,
+                                     warm_start_.data() + 2 * n};
+  }
 }
 
 template <typename Real>
@@ -47,6 +71,8 @@ void CpuSimulation<Real>::step(const ToolCommands& tools) {
   ++step_index_;
   time_ += setup_.solver.dt;
   check_finite();
+  if (params_.viscosity_implicit)
+    record_viscosity_solve(solve_stats_, buffers_.viscosity_result, step_index_, setup_.physics);
 }
 
 template <typename Real>
@@ -56,20 +82,25 @@ void CpuSimulation<Real>::check_finite() const {
 
 template <typename Real>
 Snapshot CpuSimulation<Real>::snapshot() const {
-  return make_snapshot(buffers_.particles, step_index_, time_, tools_);
+  Snapshot s = make_snapshot(buffers_.particles, step_index_, time_, tools_);
+  if (!warm_start_.empty()) s.fields.push_back(warm_start_field(warm_start_));
+  return s;
 }
 
 template <typename Real>
 void CpuSimulation<Real>::restore(const Snapshot& s) {
   load_snapshot(s, buffers_.particles, tools_);
+  if (!warm_start_.empty()) load_warm_start(s, warm_start_);
   step_index_ = s.step;
   time_ = s.time;
 }
 
 template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
-  return compute_stats(buffers_.particles, buffers_.neighbors.grid, params_,
-                       setup_.body.temperature);
+  StepStats st =
+      compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
+  st.viscosity_solve = solve_stats_;
+  return st;
 }
 
 template <typename Real>

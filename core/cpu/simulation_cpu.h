@@ -33,6 +33,7 @@ class CpuSimulation final : public Simulation {
 
  private:
   void check_finite() const;
+  void allocate_viscosity_solver();
 
   SimulationSetup setup_;
   double rho0_;
@@ -42,6 +43,14 @@ class CpuSimulation final : public Simulation {
   StepParams<Real> params_;
   ToolState tools_;
   OpenMpExecutor exec_;
+  // The implicit viscosity (setup_.physics.viscosity_solver): CG vectors (18 n), inverse diagonal
+  // blocks (n), prescribed marks (n), warm start by id (3 n, x y z blocks) and the run's solve
+  // record.
+  std::vector<double> solver_vectors_;
+  std::vector<Sym3> solver_blocks_;
+  std::vector<std::uint8_t> solver_fixed_;
+  std::vector<Real> warm_start_;
+  ViscositySolveStats solve_stats_;
 };
 
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);

@@ -98,14 +98,42 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  if (params_.viscosity_implicit) allocate_viscosity_solver();
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+}
+
+template <typename Real>
+void CudaSimulation<Real>::allocate_viscosity_solver() {
+  const std::size_t n = static_cast<std::size_t>(n_);
+  solver_vectors_ = DeviceBuffer<double>(18 * n);
+  solver_blocks_ = DeviceBuffer<Sym3>(n);
+  WeilerBuffers& w = buffers_.viscosity_solver;
+  double* next = solver_vectors_.data();
+  for (Vec3Field<double>* f : {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q}) {
+    *f = {next, next + n, next + 2 * n};
+    next += 3 * n;
+  }
+  w.block = solver_blocks_.data();
+  solver_fixed_ = DeviceBuffer<std::uint8_t>(n);
+  w.fixed = solver_fixed_.data();
+  const PhysicsSpec& ph = setup_.physics;
+  buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
+  if (ph.viscosity_warm_start) {
+    warm_start_ = DeviceBuffer<Real>(3 * n);
+    GS_CUDA_CHECK(cudaMemsetAsync(warm_start_.data(), 0, warm_start_.bytes(), stream_.get()));
+    buffers_.viscosity_warm_start = {warm_start_.data(), warm_start_.data() + n,
+                                     warm_start_.data() + 2 * n};
+  }
 }
 
 template <typename Real>
 void CudaSimulation<Real>::step(const ToolCommands& tools) {
   set_tool_params(params_, tools_, tools);
-  if (options_.time_passes) {
+  if (options_.time_passes || params_.viscosity_implicit) {
     gs::step(exec_, buffers_, params_);
+    if (params_.viscosity_implicit)
+      record_viscosity_solve(solve_stats_, buffers_.viscosity_result, step_index_ + 1,
+                             setup_.physics);
   } else {
     timer_.begin("step", stream_.get());
     if (options_.graphs) {
@@ -154,7 +182,14 @@ void CudaSimulation<Real>::download() const {
 template <typename Real>
 Snapshot CudaSimulation<Real>::snapshot() const {
   download();
-  return make_snapshot(host_.view(), step_index_, time_, tools_);
+  Snapshot s = make_snapshot(host_.view(), step_index_, time_, tools_);
+  if (warm_start_.size() > 0) {
+    std::vector<Real> warm(warm_start_.size());
+    warm_start_.download(warm.data(), warm.size(), stream_.get());
+    GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+    s.fields.push_back(warm_start_field(warm));
+  }
+  return s;
 }
 
 template <typename Real>
@@ -162,6 +197,11 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
   ToolState tools;
   load_snapshot(snapshot, host_.view(), tools);
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  std::vector<Real> warm(warm_start_.size());
+  if (!warm.empty()) {
+    load_warm_start(snapshot, warm);
+    warm_start_.upload(warm.data(), warm.size(), stream_.get());
+  }
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
   tools_ = tools;
   step_index_ = snapshot.step;
@@ -171,7 +211,9 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
 template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
-  return compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  st.viscosity_solve = solve_stats_;
+  return st;
 }
 
 template <typename Real>
@@ -181,8 +223,9 @@ std::vector<std::pair<std::string, double>> CudaSimulation<Real>::pass_times() c
 
 template <typename Real>
 std::string CudaSimulation<Real>::backend_name() const {
-  const char* mode =
-      options_.time_passes ? "timed passes" : (options_.graphs ? "graphs" : "direct");
+  const char* mode = options_.time_passes
+                         ? "timed passes"
+                         : (options_.graphs && !params_.viscosity_implicit ? "graphs" : "direct");
   return "cuda (" + device_name_ + ", " + (std::is_same_v<Real, float> ? "float" : "double") +
          ", " + mode + ")";
 }

@@ -53,6 +53,7 @@ class CudaSimulation final : public Simulation {
   // Starts a device-side NaN/Inf check and reads the previous one's answer.
   void check_finite_on_device();
   void read_finite_check();
+  void allocate_viscosity_solver();
 
   SimulationSetup setup_;
   Options options_;
@@ -79,6 +80,15 @@ class CudaSimulation final : public Simulation {
   StepParams<Real> params_;
   ToolState tools_;
   mutable HostParticles<Real> host_;  // download target of outputs
+  // The implicit viscosity (setup_.physics.viscosity_solver): CG vectors (18 n), inverse diagonal
+  // blocks (n), prescribed marks (n), warm start by id (3 n, x y z blocks), the run's solve record.
+  // Its steps launch directly: the solve's dot products hand values to the host, which a graph
+  // cannot.
+  DeviceBuffer<double> solver_vectors_;
+  DeviceBuffer<Sym3> solver_blocks_;
+  DeviceBuffer<std::uint8_t> solver_fixed_;
+  DeviceBuffer<Real> warm_start_;
+  ViscositySolveStats solve_stats_;
 };
 
 }  // namespace gs::cuda

@@ -8,6 +8,7 @@ add_executable(glasssim_core_tests
   openmp_executor_test.cpp
   pressure_wcsph_test.cpp
   simulation_cpu_test.cpp
+  simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
   test_cloud.cpp
@@ -18,9 +19,9 @@ add_executable(glasssim_core_tests
 )
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-foreach(scene CoolingCube PullSpike)
-  add_test(NAME slow.ThesisScenes.${scene}
-           COMMAND glasssim_core_tests --gtest_filter=ThesisScenes.${scene}*)
-  set_tests_properties(slow.ThesisScenes.${scene} PROPERTIES LABELS slow TIMEOUT 900
+foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
+        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
+  add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
+  set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")
 endforeach()

@@ -29,6 +29,10 @@ struct ScalarExecutor {
   void sort_by_cell(const Args&... args) {
     inner.sort_by_cell(args...);
   }
+  template <typename T, typename Map, typename Combine>
+  T parallel_reduce(const char* label, int n, T identity, const Map& map, const Combine& combine) {
+    return inner.parallel_reduce(label, n, identity, map, combine);
+  }
 };
 
 constexpr int kCount = 1001;   // not a multiple of any lane width

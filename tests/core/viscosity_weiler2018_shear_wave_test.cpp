@@ -44,6 +44,8 @@ WaveResult shear_wave(int ny, bool lattice_scale) {
   sp.kernel = make_kernel_coeffs<double>(2 * s);
   sp.mass = rho * s * s * s;
   sp.dt = 0.01 / (nu * k * k);
+  sp.lo_x = sp.lo_y = sp.lo_z = -1;  // [m] no walls: the box is periodic
+  sp.hi_x = sp.hi_y = sp.hi_z = 1;
   const auto index = [&](int a, int b, int c) {
     return ((a + nx) % nx * ny + (b + ny) % ny) * nz + (c + nz) % nz;
   };
@@ -97,6 +99,8 @@ WaveResult shear_wave(int ny, bool lattice_scale) {
     next += 3 * n;
   }
   w.block = block.data();
+  std::vector<std::uint8_t> fixed(n);
+  w.fixed = fixed.data();
   cpu::OpenMpExecutor exec(1);
   const int steps = 100;
   for (int step = 0; step < steps; ++step) {

@@ -27,12 +27,14 @@ StepParams<double> params(double dt) {
   sp.dt = dt;
   sp.mass = kRho0 * kSpacing * kSpacing * kSpacing;
   sp.rho0 = kRho0;
+  sp.lo_x = sp.lo_y = sp.lo_z = -1;  // [m] walls far away
+  sp.hi_x = sp.hi_y = sp.hi_z = 1;
   return sp;
 }
 
 // The solver's scratch on the host.
 struct HostSolver {
-  explicit HostSolver(int n) : store(18 * static_cast<std::size_t>(n)), block(n) {
+  explicit HostSolver(int n) : store(18 * static_cast<std::size_t>(n)), block(n), fixed(n) {
     Vec3Field<double>* fields[] = {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q};
     double* next = store.data();
     for (Vec3Field<double>* f : fields) {
@@ -42,9 +44,11 @@ struct HostSolver {
       next += 3 * n;
     }
     w.block = block.data();
+    w.fixed = fixed.data();
   }
   std::vector<double> store;
   std::vector<Sym3> block;
+  std::vector<std::uint8_t> fixed;
   WeilerBuffers w;
 };
 
@@ -94,8 +98,9 @@ struct Body {
 TEST(ViscosityWeiler2018, SystemMatrixIsSymmetricPositiveDefinite) {
   Body body(1e2, 1e8, 1);
   const ParticleView<double> p = body.view();
-  for (int i = 0; i < p.n; i += 7) p.flags[i] = flag::kFixed;  // prescribed rows and couplings
   const int n = p.n;
+  std::vector<std::uint8_t> fixed(n, 0);
+  for (int i = 0; i < n; i += 7) fixed[i] = 1;  // prescribed rows and couplings
   std::vector<double> u(3 * n), w(3 * n), au(3 * n), aw(3 * n);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(-1, 1);
@@ -105,8 +110,8 @@ TEST(ViscosityWeiler2018, SystemMatrixIsSymmetricPositiveDefinite) {
     return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
   };
   for (int i = 0; i < n; ++i) {
-    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, field(u), i));
-    field(aw).set(i, weiler_apply(body.pairs(), p, body.sp, field(w), i));
+    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, fixed.data(), field(u), i));
+    field(aw).set(i, weiler_apply(body.pairs(), p, body.sp, fixed.data(), field(w), i));
   }
   double u_aw = 0, w_au = 0, u_au = 0, scale = 0;
   for (int k = 0; k < 3 * n; ++k) {
