@@ -11,6 +11,7 @@ add_executable(glasssim_cuda_tests
   parallel_reduce_test.cu
   cuda_device_test.cpp
   simulation_cuda_parity_test.cpp
+  viscosity_weiler2018_parity_test.cpp
   cuda_test_support.cpp
   cuda_volume_test.cpp
   ../render/frame_compare.cpp
