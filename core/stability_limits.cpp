@@ -24,7 +24,7 @@ std::string num(double v) {
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,
                                              double max_speed) {
   const PhysicsSpec& ph = setup.physics;
-  const double h = ph.smoothing_length_ratio * setup.body.spacing;
+  const double h = support_radius(setup);
   std::vector<StabilityLimit> out;
   const double c = ph.speed_of_sound + max_speed;
   out.push_back({"sound (CFL)", 0.4 * h / c,
@@ -64,19 +64,18 @@ void check_heat(const SimulationSetup& setup, double rho0) {
   if (p.conduction * weight > 1)
     fail("conduction", p.conduction * weight,
          si ? "material.conductivity / (density heat_capacity)" : "physics.heat.thesis.lambda");
-  if (p.air_cooling + p.burner_heating > 1)
-    fail("air cooling + burner", p.air_cooling + p.burner_heating,
-         si ? "physics.heat.air_heat_transfer, burner_heat_transfer"
-            : "physics.heat.thesis.alpha, alpha_b");
+  const SurfaceHeatTerms::Fraction surface = SurfaceHeatTerms::per_step_fraction(setup);
+  if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
 }
 
 }  // namespace
 
 void check_setup(const SimulationSetup& setup, double rho0) {
   const BodySpec& b = setup.body;
-  if (b.particles_per_side < 1 || b.particles_per_side > 1290)
+  if (b.particles_per_side < kMinParticlesPerSide || b.particles_per_side > kMaxParticlesPerSide)
     throw InputError("body.particles_per_side = " + std::to_string(b.particles_per_side) +
-                     " is outside [1, 1290]");
+                     " is outside [" + std::to_string(kMinParticlesPerSide) + ", " +
+                     std::to_string(kMaxParticlesPerSide) + "]");
   if (!(b.spacing > 0)) throw InputError("body.spacing = " + num(b.spacing) + " m must be > 0");
   if (!(setup.solver.dt > 0))
     throw InputError("solver.dt = " + num(setup.solver.dt) + " s must be > 0");

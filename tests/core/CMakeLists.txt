@@ -6,6 +6,7 @@ add_executable(glasssim_core_tests
   kernels_muller2003_test.cpp
   neighbor_grid_test.cpp
   openmp_executor_test.cpp
+  particle_fields_test.cpp
   pressure_wcsph_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
@@ -17,7 +18,8 @@ add_executable(glasssim_core_tests
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
 )
-target_link_libraries(glasssim_core_tests PRIVATE glasssim_core GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
+  GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
