@@ -227,6 +227,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    "steps\n",
                    driver.time_scale, driver.time_scale == 1 ? "real time" : "slow motion",
                    report.realtime_ratio);
+    const ViscositySolveStats solve = sim->stats().viscosity_solve;
+    if (solve.solves > 0) std::fprintf(stderr, "glasssim: %s\n", describe(solve).c_str());
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());

@@ -10,6 +10,7 @@ add_library(glasssim_core STATIC
   step_params.cpp
   thesis_scenes.cpp
   tool_path.cpp
+  viscosity_solve_stats.cpp
 )
 glasssim_export_headers(glasssim_core core)
 target_link_libraries(glasssim_core PUBLIC OpenMP::OpenMP_CXX PRIVATE glasssim_warnings)

@@ -141,6 +141,17 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.min_viscosity = stats.min_viscosity;
   r.max_viscosity = stats.max_viscosity;
   r.kinetic_energy = stats.kinetic_energy;
+  const ViscositySolveStats& solve = stats.viscosity_solve;
+  r.viscosity_solves = solve.solves;
+  r.viscosity_iterations_mean = solve.mean_iterations();
+  r.viscosity_iterations_max = solve.max_iterations;
+  r.viscosity_residual = solve.last_residual;
+  r.viscosity_residual_max = solve.max_residual;
+  r.viscosity_unconverged = solve.unconverged;
+  if (solve.unconverged > 0)
+    r.warnings.push_back(std::to_string(solve.unconverged) +
+                         " implicit viscosity solves stopped at "
+                         "physics.viscosity.max_iterations without converging");
   if (stats.clamped > 0)
     r.warnings.push_back(std::to_string(stats.clamped) +
                          " particles had their VFT viscosity clamped to the explicit step's "
@@ -178,6 +189,16 @@ std::string run_report_json(const RunReport& report) {
   json.value("min_viscosity_Pa_s", report.min_viscosity);
   json.value("max_viscosity_Pa_s", report.max_viscosity);
   json.value("kinetic_energy_J", report.kinetic_energy);
+  if (report.viscosity_solves > 0) {
+    json.begin_object("implicit_viscosity");
+    json.value("solves", report.viscosity_solves);
+    json.value("iterations_per_step_mean", report.viscosity_iterations_mean);
+    json.value("iterations_per_step_max", report.viscosity_iterations_max);
+    json.value("final_residual", report.viscosity_residual);
+    json.value("final_residual_max", report.viscosity_residual_max);
+    json.value("unconverged", report.viscosity_unconverged);
+    json.end_object();
+  }
   json.begin_array("pass_seconds");
   for (const auto& [name, seconds] : report.pass_seconds) {
     json.begin_object();

@@ -12,6 +12,7 @@ add_executable(glasssim_cuda_tests
   cuda_device_test.cpp
   grip_reaction_parity_test.cpp
   simulation_cuda_parity_test.cpp
+  viscosity_weiler2018_parity_test.cpp
   cuda_test_support.cpp
   cuda_volume_test.cpp
   ../render/frame_compare.cpp
