@@ -9,7 +9,8 @@
 namespace gs::app {
 
 // When `word` is not one of `cli`'s subcommands: the message naming it, the nearest subcommand
-// (within two edits) and every subcommand. "" when `word` is a subcommand or an option.
+// (schema::closest_word, as for scenario keys) and every subcommand. "" when `word` is a
+// subcommand or an option.
 std::string unknown_subcommand_message(CLI::App& cli, const std::string& word);
 
 }  // namespace gs::app

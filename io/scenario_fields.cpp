@@ -99,7 +99,7 @@ std::string join(const std::vector<std::string>& words, const std::string& separ
   return out;
 }
 
-std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices) {
+std::string closest_word(std::string_view word, const std::vector<std::string>& choices) {
   if (word.size() > 64) return "";  // no key is that long; spare the edit distance
   std::size_t best = std::string::npos;
   const std::string* best_word = nullptr;
@@ -112,7 +112,12 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
   }
   const std::size_t limit = std::max<std::size_t>(1, std::min(word.size(), std::size_t{9}) / 3);
   if (best_word == nullptr || best > limit) return "";
-  return " (did you mean '" + *best_word + "'?)";
+  return *best_word;
+}
+
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices) {
+  const std::string nearest = closest_word(word, choices);
+  return nearest.empty() ? "" : " (did you mean '" + nearest + "'?)";
 }
 
 std::string describe(const TreeNode& node) {

@@ -40,7 +40,9 @@ Range inside(double lo, double hi);    // lo < x < hi
 std::string format_number(double v);
 std::string format_short(double v);  // 6 significant digits, for computed values in messages
 std::string join(const std::vector<std::string>& words, const std::string& separator);
-// " (did you mean 'x'?)" for the closest word within a small edit distance, else "".
+// The closest of `choices` within a small edit distance (case-insensitive), else "".
+std::string closest_word(std::string_view word, const std::vector<std::string>& choices);
+// " (did you mean 'x'?)" for closest_word, else "".
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& choices);
 std::string describe(const TreeNode& node);  // what was found: "'abc'", "a list of 2", ...
 
