@@ -38,20 +38,47 @@ def wait_for_frames(count):
         time.sleep(0.05)
 
 
+def mid_run(read):
+    """Runs read() as a reader does mid-run: without SWMR a frame being flushed can make an open or
+    a read fail (docs/dump-format.md, "Reading during a run"); such a reader tries again, and so
+    does this test, a bounded number of times."""
+    for _ in range(50):
+        try:
+            return read()
+        except (OSError, KeyError) as e:
+            last = e
+            time.sleep(0.05)
+    gc.fail(f"the running dump could not be read in 50 tries: {last}")
+
+
+def open_complete_frames():
+    f = h5py.File(dump, "r")
+    try:
+        return f, [k for k in sorted(f["frames"]) if f["frames"][k].attrs.get("complete") == 1]
+    except (OSError, KeyError):
+        f.close()
+        raise
+
+
+def meshio_last_step():
+    with meshio.xdmf.TimeSeriesReader(str(sidecar)) as reader:
+        points, _ = reader.read_points_cells()
+        _, point_data, _ = reader.read_data(reader.num_steps - 1)
+        return points, point_data
+
+
 try:
     wait_for_frames(2)
-    with h5py.File(dump, "r") as f:
-        frames = [k for k in sorted(f["frames"]) if f["frames"][k].attrs.get("complete") == 1]
+    f, frames = mid_run(open_complete_frames)
+    with f:
         gc.check(len(frames) >= 2, f"h5py sees {len(frames)} complete frames")
         n = f["frames"][frames[0]].attrs["count"]
         gc.check(f["frames"][frames[0]]["position"].shape == (n, 3), "frame 0 position shape")
         held = sidecar_frames()
         wait_for_frames(held + 3)  # the run goes on while this reader holds the file open
         gc.check(f["frames"][frames[0]]["temperature"][()].min() > 0, "frame 0 temperature")
-    with meshio.xdmf.TimeSeriesReader(str(sidecar)) as reader:
-        points, cells = reader.read_points_cells()
-        t, point_data, _ = reader.read_data(reader.num_steps - 1)
-        gc.check(len(points) == n and "temperature" in point_data, "meshio read of a running dump")
+    points, point_data = mid_run(meshio_last_step)
+    gc.check(len(points) == n and "temperature" in point_data, "meshio read of a running dump")
     gc.check(run.poll() is None, "the run finished before the reads: nothing was shown mid-run")
     print(f"read {held} frames mid-run (h5py and meshio); the run went on to {sidecar_frames()}")
 finally:
