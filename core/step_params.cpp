@@ -23,7 +23,7 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   const PhysicsSpec& ph = setup.physics;
   const MaterialSpec& mat = setup.material;
   const double s = setup.body.spacing;
-  const double h = ph.smoothing_length_ratio * s;
+  const double h = support_radius(setup);
   const double mass = mat.density * s * s * s;
   const double dt = setup.solver.dt;
   auto r = [](double v) { return static_cast<Real>(v); };
