@@ -194,8 +194,34 @@ Handle file_access() {
 bool frame_complete(hid_t file, int frame) {
   const std::string name = frame_group(frame);
   if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) return false;
-  Handle group(H5Gopen2(file, name.c_str(), H5P_DEFAULT), H5Gclose, name);
-  return H5Aexists(group.get(), "complete") > 0 && read_int(group.get(), "complete") == 1;
+  // A group that does not open was torn by a kill during its flush (its link reached the disk,
+  // the file's new end did not): it is not complete.
+  const hid_t id = H5Gopen2(file, name.c_str(), H5P_DEFAULT);
+  if (id < 0) return false;
+  Handle group(id, H5Gclose, name);
+  try {
+    return H5Aexists(group.get(), "complete") > 0 && read_int(group.get(), "complete") == 1;
+  } catch (const Hdf5Failure&) {
+    return false;
+  }
+}
+
+// The first `keep` complete frames of `path` copied into a new dump that then replaces it: what a
+// resume does when a torn frame's link cannot be removed (HDF5 must read the object to unlink it).
+void rewrite_without_torn_frames(const std::string& path, int keep) {
+  const DumpContents info = read_dump_info(path);
+  const std::string rewritten = temporary_path(path);
+  {
+    DumpWriter copy(rewritten, info.scenario_yaml, info.version);
+    for (int frame = 0; frame < keep; ++frame) copy.write_frame(read_dump_frame(path, frame));
+    copy.close();
+  }
+  std::remove(xdmf_path(rewritten).c_str());  // append() writes the dump's own sidecar
+  if (std::rename(rewritten.c_str(), path.c_str()) != 0) {
+    std::remove(rewritten.c_str());
+    throw RunError("cannot replace dump '" + path +
+                   "' by its complete frames: " + std::strerror(errno));
+  }
 }
 
 int count_complete_frames(hid_t file) {
@@ -493,11 +519,22 @@ DumpWriter DumpWriter::append(const std::string& path, int keep_frames) {
     if (keep > complete)
       throw InputError("cannot resume dump '" + path + "': it has " + std::to_string(complete) +
                        " complete frames, fewer than the " + std::to_string(keep) + " to keep");
-    Handle frames(H5Gopen2(file, "/frames", H5P_DEFAULT), H5Gclose, "group '/frames'");
-    for (const std::string& name : link_names(frames.get(), H5_INDEX_NAME, "/frames")) {
-      int index = -1;
-      if (std::sscanf(name.c_str(), "%d", &index) == 1 && index >= keep)
-        check(H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT), "remove frame " + name);
+    bool torn = false;
+    {
+      Handle frames(H5Gopen2(file, "/frames", H5P_DEFAULT), H5Gclose, "group '/frames'");
+      for (const std::string& name : link_names(frames.get(), H5_INDEX_NAME, "/frames")) {
+        int index = -1;
+        if (std::sscanf(name.c_str(), "%d", &index) == 1 && index >= keep &&
+            H5Ldelete(frames.get(), name.c_str(), H5P_DEFAULT) < 0) {
+          torn = true;
+          break;
+        }
+      }
+    }
+    if (torn) {
+      writer.close();
+      rewrite_without_torn_frames(path, keep);
+      return append(path, keep);
     }
     for (int frame = 0; frame < keep; ++frame) {
       writer.frames_.push_back(frame_layout(file, frame));

@@ -256,6 +256,26 @@ TEST(DumpHdf5, FrameCutOffMidWriteIsNotCounted) {
   expect_identical(read_dump_frame(path, 1), make_snapshot(Precision::kFloat, 20, 10));
 }
 
+TEST(DumpHdf5, FrameTornByAKillDuringItsFlushIsRewrittenAwayOnResume) {
+  // torn/frame-9-torn.h5: a run killed by SIGKILL while frame 9 was being flushed (the kill/resume
+  // test caught it): frame 9's link reached the disk, the file's new end of allocation did not, so
+  // HDF5 can neither open nor unlink that group. Resuming copies frames 0-8 into a new dump.
+  const Scratch dir("dump-torn");
+  const std::string path = (dir / "tiny.h5").string();
+  std::filesystem::copy_file(std::string(GS_TEST_DATA_DIR) + "/torn/frame-9-torn.h5", path);
+  EXPECT_EQ(read_dump_info(path).frames, 9);
+  const Snapshot first = read_dump_frame(path, 0), last = read_dump_frame(path, 8);
+  DumpWriter resumed = DumpWriter::append(path);
+  EXPECT_EQ(resumed.frames(), 9);
+  resumed.write_frame(last);
+  resumed.close();
+  EXPECT_EQ(read_dump_info(path).frames, 10);
+  expect_identical(read_dump_frame(path, 0), first);
+  expect_identical(read_dump_frame(path, 9), last);
+  for (const auto& entry : std::filesystem::directory_iterator(dir / ""))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "left behind: " << entry.path();
+}
+
 TEST(DumpHdf5, CopyTakenBetweenFramesIsAValidDump) {
   const Scratch dir("dump-copy");
   const std::string path = (dir / "run.h5").string();
