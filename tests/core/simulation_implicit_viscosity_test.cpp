@@ -125,8 +125,11 @@ void expect_same_bits(const Snapshot& a, const Snapshot& b) {
     const SnapshotField &fa = a.fields[k], &fb = b.fields[k];
     ASSERT_EQ(fa.name, fb.name);
     ASSERT_EQ(fa.f32.size(), fb.f32.size());
-    EXPECT_EQ(std::memcmp(fa.f32.data(), fb.f32.data(), fa.f32.size() * sizeof(float)), 0)
-        << fa.name;
+    // An empty field has no data pointer, and memcmp may not be given a null one (UBSan).
+    if (!fa.f32.empty()) {
+      EXPECT_EQ(std::memcmp(fa.f32.data(), fb.f32.data(), fa.f32.size() * sizeof(float)), 0)
+          << fa.name;
+    }
     EXPECT_EQ(fa.u32, fb.u32) << fa.name;
   }
 }
