@@ -3,6 +3,8 @@
 // The law diverges at T0 and explicit SPH cannot step glass at working viscosities, so: particles
 // colder than the freeze temperature (where mu reaches freeze_viscosity; T <= T0 included) are
 // frozen rigid, and the rest are clamped to [mu_min, mu_max], the explicit step's working range.
+// A constant viscosity (mu_constant > 0, for validation cases) replaces the law: every particle has
+// it at any temperature and none freezes.
 #pragma once
 
 #include <cmath>
@@ -20,7 +22,9 @@ GS_HD GS_INLINE void glass_viscosity_vft(const ParticleView<Real>& p, const Step
   const Real t = p.temperature[i];
   std::uint32_t f = p.flags[i] & ~(flag::kFrozen | flag::kClamped);
   Real mu = sp.mu_max;
-  if (!(t > sp.freeze_temperature)) {
+  if (sp.mu_constant > 0) {
+    mu = sp.mu_constant;
+  } else if (!(t > sp.freeze_temperature)) {
     f |= flag::kFrozen | flag::kClamped;
   } else {
     const Real ln10 = Real(2.302585092994046);

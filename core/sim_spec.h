@@ -68,6 +68,8 @@ struct PhysicsSpec {
   double viscosity_max = 25.0;           // [Pa s] clamp above: explicit step's working range; the
                                          // viscous limit rho0 h^2/(15 mu) is 3.0e-5 s at 25 Pa s
   double freeze_viscosity = 1.0e6;       // [Pa s] particles above this VFT viscosity are rigid
+  double viscosity_constant = 0.0;       // [Pa s] > 0: every particle has this viscosity at any
+                                         // temperature (no VFT, clamp or freezing); 0: VFT
   ViscositySolver viscosity_solver = ViscositySolver::kExplicit;
   double viscosity_tolerance = 1.0e-4;   // [-] implicit: CG stops at |r| <= tolerance |b|
   int viscosity_max_iterations = 500;    // [-] implicit: CG iteration cap per step

@@ -30,10 +30,13 @@ std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, doubl
   out.push_back({"sound (CFL)", 0.4 * h / c,
                  "0.4 h / (c + v_max) with h = " + num(h) + " m, c = " + num(ph.speed_of_sound) +
                      " m/s, v_max = " + num(max_speed) + " m/s"});
-  if (ph.viscosity && ph.viscosity_solver == ViscositySolver::kExplicit)
-    out.push_back(
-        {"viscous", rho0 * h * h / (15.0 * ph.viscosity_max),
-         "rho0 h^2 / (15 mu) at mu = physics.viscosity.max = " + num(ph.viscosity_max) + " Pa s"});
+  if (ph.viscosity && ph.viscosity_solver == ViscositySolver::kExplicit) {
+    const bool constant = ph.viscosity_constant > 0;
+    const double mu = constant ? ph.viscosity_constant : ph.viscosity_max;
+    out.push_back({"viscous", rho0 * h * h / (15.0 * mu),
+                   "rho0 h^2 / (15 mu) at mu = physics.viscosity." +
+                       std::string(constant ? "constant" : "max") + " = " + num(mu) + " Pa s"});
+  }
   const double g = ph.gravity ? length(ph.gravity_vector) : 0.0;
   const double body = g + (ph.tweezers ? 2.0 * ph.attraction : 0.0);
   if (body > 0)

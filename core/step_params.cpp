@@ -58,6 +58,7 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
                              : std::numeric_limits<Real>::max();
   p.mu_min = r(ph.viscosity_min);
   p.mu_max = r(ph.viscosity_max);
+  p.mu_constant = r(ph.viscosity_constant);
   p.viscosity_implicit = ph.viscosity && ph.viscosity_solver == ViscositySolver::kImplicit ? 1 : 0;
   p.weiler_scale = r(weiler_lattice_scale(p, s));
 

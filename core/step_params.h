@@ -51,6 +51,7 @@ struct StepParams {
   Real vft_t0 = 0;              // [degC]
   Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
   Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+  Real mu_constant = 0;         // [Pa s] > 0: the viscosity of every particle, VFT and freezing off
   int viscosity_implicit = 0;   // Weiler 2018 solve (core/viscosity_weiler2018.h), no force
   Real weiler_scale = 10;       // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
                                 // rest lattice's value (weiler_lattice_scale)

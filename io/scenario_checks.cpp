@@ -79,8 +79,10 @@ void check_viscosity_and_holder(const Scenario& s, const TreeNode& root, Problem
   const PhysicsSpec& ph = s.physics;
   if (!(ph.viscosity_min < ph.viscosity_max))
     p.add(locate(root, "physics.viscosity.max"),
-          "physics.viscosity: min = " + format_short(ph.viscosity_min) + " is not below max = " +
-              format_short(ph.viscosity_max) + " (allowed: min < max <= freeze_above)");
+          "physics.viscosity: min = " + format_short(ph.viscosity_min) +
+              " is not below max = " + format_short(ph.viscosity_max) +
+              " (allowed: min < max <= freeze_above; one viscosity for every particle is "
+              "physics.viscosity.constant)");
   if (!(ph.viscosity_max <= ph.freeze_viscosity))
     p.add(locate(root, "physics.viscosity.freeze_above"),
           "physics.viscosity: freeze_above = " + format_short(ph.freeze_viscosity) +

@@ -128,6 +128,10 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.viscosity.max", "Pa s", above(0),
                         "clamp above: the explicit step's working range; max <= freeze_above",
                         [](S& s) { return &s.physics.viscosity_max; }));
+  t.push_back(number<S>("physics.viscosity.constant", "Pa s", between(0, 1e12),
+                        "> 0: every particle has this viscosity at any temperature (no VFT, "
+                        "clamp or freezing; validation cases); 0: the VFT law",
+                        [](S& s) { return &s.physics.viscosity_constant; }));
   t.push_back(number<S>("physics.viscosity.freeze_above", "Pa s", above(0),
                         "particles whose VFT viscosity exceeds this are rigid",
                         [](S& s) { return &s.physics.freeze_viscosity; }));

@@ -60,5 +60,19 @@ TEST(GlassViscosityVft, ClampsAndFreezes) {
   EXPECT_EQ(one.flags, flag::kClamped);
 }
 
+TEST(GlassViscosityVft, AConstantViscosityHoldsAtEveryTemperatureAndNothingFreezes) {
+  SimulationSetup s;  // clamp [1, 25] Pa s, freeze at 1e6 Pa s: none of it applies
+  s.physics.viscosity_constant = 3e4;
+  const StepParams<float> sp = make_step_params<float>(s, rest_density(s));
+  One one;
+  for (float t : {1e5f, 1500.0f, 1000.0f, 500.0f, 91.0f, 20.0f, -300.0f}) {
+    one.t = t;
+    one.flags = flag::kFrozen | flag::kClamped | flag::kSurface;
+    glass_viscosity_vft(one.view(), sp, 0);
+    EXPECT_EQ(one.mu, 3e4f) << t;
+    EXPECT_EQ(one.flags, flag::kSurface) << t;
+  }
+}
+
 }  // namespace
 }  // namespace gs

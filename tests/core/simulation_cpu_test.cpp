@@ -129,6 +129,33 @@ TEST(SimulationCpu, FrameZeroHoldsTheDerivedFields) {
   }
 }
 
+// A constant viscosity keeps a body at 20 degC fluid (VFT would freeze all of it): no particle
+// frozen or clamped, every one at the constant, and the free body falls.
+TEST(SimulationCpu, AConstantViscosityKeepsColdGlassFluid) {
+  SimulationSetup s;
+  s.body.particles_per_side = 6;
+  s.body.temperature = 20;
+  s.body.holder.kind = HolderKind::kNone;
+  s.physics.viscosity_constant = 20;
+  s.solver.backend = BackendKind::kCpu;
+  cpu::CpuSimulation<float> sim(s);
+  const auto mean_z = [&] {
+    const std::vector<float>& x = sim.snapshot().find("position")->f32;
+    double z = 0;
+    for (std::size_t i = 2; i < x.size(); i += 3) z += x[i];
+    return z / sim.count();
+  };
+  const double z0 = mean_z();
+  for (int k = 0; k < 50; ++k) sim.step({});
+  const StepStats stats = sim.stats();
+  EXPECT_EQ(stats.frozen, 0);
+  EXPECT_EQ(stats.clamped, 0);
+  EXPECT_EQ(stats.min_viscosity, 20);
+  EXPECT_EQ(stats.max_viscosity, 20);
+  EXPECT_GT(stats.max_speed, 0.5 * 9.81 * 50 * s.solver.dt);
+  EXPECT_LT(mean_z(), z0 - 0.25 * 9.81 * std::pow(50 * s.solver.dt, 2));
+}
+
 TEST(SimulationCpu, AllocatesOnlyWhatTheSceneRequires) {
   SimulationSetup s;
   s.physics.heat = false;

@@ -33,6 +33,16 @@ TEST(StabilityLimits, ViscousLimitNamesValueAndLargestStableDt) {
             "physics.viscosity.max = 1e+03 Pa s); the largest stable dt is 6e-07 s");
 }
 
+TEST(StabilityLimits, AConstantViscositySetsTheViscousLimit) {
+  SimulationSetup s;  // viscosity.max = 25 Pa s would allow dt = 2e-5 s
+  s.physics.viscosity_constant = 1000;
+  EXPECT_EQ(input_error(s),
+            "solver.dt = 2e-05 s exceeds the viscous limit 6e-07 s (rho0 h^2 / (15 mu) at mu = "
+            "physics.viscosity.constant = 1e+03 Pa s); the largest stable dt is 6e-07 s");
+  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  EXPECT_EQ(input_error(s), "");
+}
+
 TEST(StabilityLimits, SoundLimit) {
   SimulationSetup s;
   s.physics.speed_of_sound = 100;
