@@ -118,19 +118,38 @@ GS_HD GS_INLINE double weiler_pair(const StepParams<Real>& sp, Real mui, Real mu
          (double(r2) + 0.01 * h2);
 }
 
+// Where the solve keeps s_ij: visit k of particle i's pairs (in the visitor's order, i itself
+// included) at s[i * row_stride + k * col_stride] for k < capacity, written once per step by
+// weiler_setup_row and read by every CG iteration; later visits (a neighbour list past its
+// capacity) and capacity 0 recompute s_ij, which gives the same bits (one function, in double).
+struct WeilerPairCoeffs {
+  double* s = nullptr;  // [1/(s m^2)] (capacity entries per particle)
+  int capacity = 0;
+  long long row_stride = 0, col_stride = 1;
+  GS_HD GS_INLINE double* at(int i, int k) const { return s + i * row_stride + k * col_stride; }
+};
+
+// s_ij of visit k of particle i: stored, or computed.
+template <typename Real>
+GS_HD GS_INLINE double weiler_coeff(const WeilerPairCoeffs& c, const ParticleView<Real>& p,
+                                    const StepParams<Real>& sp, int i, int k, int j, Real r2) {
+  if (k < c.capacity) return *c.at(i, k);
+  return weiler_pair(sp, p.viscosity[i], p.viscosity[j], p.density[i], p.density[j], r2);
+}
+
 // (L v)_i over all neighbours, v given for every particle (the prescribed ones included).
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const ParticleView<Real>& p,
-                                              const StepParams<Real>& sp, Vec3Field<double> v,
-                                              int i) {
+                                              const StepParams<Real>& sp, const WeilerPairCoeffs& c,
+                                              Vec3Field<double> v, int i) {
   const Vec3<double> vi = v.get(i);
-  const Real mui = p.viscosity[i], rhoi = p.density[i];
   Vec3<double> a;
+  int k = 0;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    const int visit = k++;
     if (j == i) return;
     const Vec3<double> xij{double(dx), double(dy), double(dz)};
-    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
-    a += (s * dot(vi - v.get(j), xij)) * xij;
+    a += (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(vi - v.get(j), xij)) * xij;
   });
   return a;
 }
@@ -139,69 +158,70 @@ GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const Particle
 // values sit in b).
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView<Real>& p,
-                                          const StepParams<Real>& sp, const std::uint8_t* fixed,
-                                          Vec3Field<double> u, int i) {
+                                          const StepParams<Real>& sp, const WeilerPairCoeffs& c,
+                                          const std::uint8_t* fixed, Vec3Field<double> u, int i) {
   const Vec3<double> ui = u.get(i);
   if (fixed[i]) return ui;
-  const Real mui = p.viscosity[i], rhoi = p.density[i];
   Vec3<double> lap;
+  int k = 0;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    const int visit = k++;
     if (j == i) return;
     const Vec3<double> xij{double(dx), double(dy), double(dz)};
-    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
     const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
-    lap += (s * dot(ui - uj, xij)) * xij;
+    lap += (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
   });
   return ui - double(sp.dt) * lap;
 }
 
-// Row i of b for a free particle: v*_i less the prescribed neighbours' coupling
-// (dt sum_j s_ij (v_j . x_ij) x_ij over prescribed j, whose velocities v holds).
-template <typename Real, typename Pairs>
-GS_HD GS_INLINE Vec3<double> weiler_rhs(const Pairs& pairs, const ParticleView<Real>& p,
-                                        const StepParams<Real>& sp, const std::uint8_t* fixed,
-                                        Vec3Field<double> v, const Vec3<double>& vstar, int i) {
-  const Real mui = p.viscosity[i], rhoi = p.density[i];
+// What one step's setup gives a row: the inverse of A's 3x3 diagonal block (the block-Jacobi
+// preconditioner; I for a prescribed particle) and the prescribed neighbours' coupling
+// dt sum_j s_ij (v_j . x_ij) x_ij (b_i = v*_i less it).
+struct WeilerRow {
+  Sym3 block_inverse;
   Vec3<double> known;
-  pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    if (j == i || !fixed[j]) return;
-    const Vec3<double> xij{double(dx), double(dy), double(dz)};
-    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
-    known += (s * dot(v.get(j), xij)) * xij;
-  });
-  return vstar - double(sp.dt) * known;
-}
+};
 
-// The inverse of A's 3x3 diagonal block of row i (the block-Jacobi preconditioner):
-// I - dt sum_j s_ij x_ij x_ij^T, or I for a prescribed particle.
+// Stores s_ij for the visits of particle i that fit c and returns its WeilerRow, v holding the
+// prescribed velocities. The diagonal block is I - dt sum_j s_ij x_ij x_ij^T. A prescribed row
+// reads no coefficient: it stores none.
 template <typename Real, typename Pairs>
-GS_HD GS_INLINE Sym3 weiler_block_inverse(const Pairs& pairs, const ParticleView<Real>& p,
-                                          const StepParams<Real>& sp, const std::uint8_t* fixed,
-                                          int i) {
+GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleView<Real>& p,
+                                           const StepParams<Real>& sp, const WeilerPairCoeffs& c,
+                                           const std::uint8_t* fixed, Vec3Field<double> v, int i) {
   Sym3 d{1, 1, 1, 0, 0, 0};
-  if (fixed[i]) return d;
+  Vec3<double> known;
+  if (fixed[i]) return {d, known};
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   const double dt = sp.dt;
+  int k = 0;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+    const int visit = k++;
     if (j == i) return;
-    const double c = -dt * weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
-    const double x = dx, y = dy, z = dz;
-    d.xx += c * x * x;
-    d.yy += c * y * y;
-    d.zz += c * z * z;
-    d.xy += c * x * y;
-    d.xz += c * x * z;
-    d.yz += c * y * z;
+    const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
+    if (visit < c.capacity) *c.at(i, visit) = s;
+    const double x = dx, y = dy, z = dz, cd = -dt * s;
+    d.xx += cd * x * x;
+    d.yy += cd * y * y;
+    d.zz += cd * z * z;
+    d.xy += cd * x * y;
+    d.xz += cd * x * z;
+    d.yz += cd * y * z;
+    if (fixed[j]) {
+      const Vec3<double> xij{x, y, z};
+      known += (s * dot(v.get(j), xij)) * xij;
+    }
   });
-  return inverse(d);
+  return {inverse(d), dt * known};
 }
 
-// The solver's scratch, allocated once by the backend: the CG vectors and the inverse diagonal
-// blocks, n entries each.
+// The solver's scratch, allocated once by the backend: the CG vectors, the inverse diagonal
+// blocks and prescribed marks (n entries each) and the pair coefficients.
 struct WeilerBuffers {
   CgVectors cg;
   Sym3* block = nullptr;          // [-] (n) inverse 3x3 diagonal blocks of A
   std::uint8_t* fixed = nullptr;  // [-] (n) 1 where the step prescribes the velocity
+  WeilerPairCoeffs pairs;
 };
 
 // out = A in on the executor (a named functor: nvcc allows device lambdas in member functions).
@@ -211,14 +231,16 @@ struct WeilerApply {
   Pairs pairs;
   ParticleView<Real> p;
   StepParams<Real> sp;
+  WeilerPairCoeffs coeffs;
   const std::uint8_t* fixed;
   void operator()(Vec3Field<double> in, Vec3Field<double> out) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
+    const WeilerPairCoeffs c = coeffs;
     const std::uint8_t* const f = fixed;
     exec.parallel_for("viscosity cg", pv.n,
-                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, f, in, i)); });
+                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, c, f, in, i)); });
   }
 };
 
@@ -235,6 +257,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   const Vec3Field<double> x = w.cg.x, b = w.cg.b;
   Sym3* const block = w.block;
   std::uint8_t* const fixed = w.fixed;
+  const WeilerPairCoeffs coeffs = w.pairs;
   const double dt = sp.dt;
   const auto vstar_of = [=] GS_HD(int i) {
     return Vec3<double>{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i], p.vz[i] + dt * p.az[i]};
@@ -249,16 +272,17 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     }
   });
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    block[i] = weiler_block_inverse(pairs, p, sp, fixed, i);
+    const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, fixed, x, i);
+    block[i] = row.block_inverse;
     if (fixed[i]) return;
-    const Vec3<double> bi = weiler_rhs(pairs, p, sp, fixed, x, vstar_of(i), i);
+    const Vec3<double> bi = vstar_of(i) - row.known;
     b.set(i, bi);
     const int k = warm.x != nullptr ? p.id[i] : 0;
     x.set(i, warm.x != nullptr
                  ? bi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
                  : bi);
   });
-  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, fixed};
+  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, fixed};
   const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
   const CgResult result = conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings);
   const bool converged = result.converged;
@@ -273,8 +297,8 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     // Held, frozen, gripped: the integrator sets their velocity.
     if (fixed[i]) return;
     // (L v)_i, or the iterate where CG stopped short.
-    const Vec3<double> a =
-        converged ? weiler_laplacian(pairs, p, sp, x, i) : (1 / dt) * (x.get(i) - vstar_of(i));
+    const Vec3<double> a = converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i)
+                                     : (1 / dt) * (x.get(i) - vstar_of(i));
     p.ax[i] += static_cast<Real>(a.x);
     p.ay[i] += static_cast<Real>(a.y);
     p.az[i] += static_cast<Real>(a.z);

@@ -50,6 +50,7 @@ class CpuSimulation final : public Simulation {
   std::vector<double> solver_vectors_;
   std::vector<Sym3> solver_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
+  std::vector<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   std::vector<Real> warm_start_;
   ViscositySolveStats solve_stats_;
 };

@@ -119,6 +119,9 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
   w.block = solver_blocks_.data();
   solver_fixed_ = DeviceBuffer<std::uint8_t>(n);
   w.fixed = solver_fixed_.data();
+  const NeighborView<Real>& nb = buffers_.neighbors;
+  solver_pairs_ = DeviceBuffer<double>(n * nb.capacity);
+  w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
   if (ph.viscosity_warm_start) {

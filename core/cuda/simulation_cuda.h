@@ -87,6 +87,7 @@ class CudaSimulation final : public Simulation {
   DeviceBuffer<double> solver_vectors_;
   DeviceBuffer<Sym3> solver_blocks_;
   DeviceBuffer<std::uint8_t> solver_fixed_;
+  DeviceBuffer<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   DeviceBuffer<Real> warm_start_;
   ViscositySolveStats solve_stats_;
 };

@@ -101,6 +101,8 @@ WaveResult shear_wave(int ny, bool lattice_scale) {
   w.block = block.data();
   std::vector<std::uint8_t> fixed(n);
   w.fixed = fixed.data();
+  std::vector<double> coeffs(static_cast<std::size_t>(n) * kNeighborCapacity);
+  w.pairs = {coeffs.data(), kNeighborCapacity, kNeighborCapacity, 1};
   cpu::OpenMpExecutor exec(1);
   const int steps = 100;
   for (int step = 0; step < steps; ++step) {

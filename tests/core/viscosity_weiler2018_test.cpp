@@ -32,9 +32,13 @@ StepParams<double> params(double dt) {
   return sp;
 }
 
-// The solver's scratch on the host.
+// The solver's scratch on the host, with room for `capacity` pair coefficients per particle.
 struct HostSolver {
-  explicit HostSolver(int n) : store(18 * static_cast<std::size_t>(n)), block(n), fixed(n) {
+  explicit HostSolver(int n, int capacity = kNeighborCapacity)
+      : store(18 * static_cast<std::size_t>(n)),
+        block(n),
+        fixed(n),
+        pairs(static_cast<std::size_t>(n) * capacity) {
     Vec3Field<double>* fields[] = {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q};
     double* next = store.data();
     for (Vec3Field<double>* f : fields) {
@@ -45,10 +49,12 @@ struct HostSolver {
     }
     w.block = block.data();
     w.fixed = fixed.data();
+    w.pairs = {pairs.data(), capacity, capacity, 1};
   }
   std::vector<double> store;
   std::vector<Sym3> block;
   std::vector<std::uint8_t> fixed;
+  std::vector<double> pairs;
   WeilerBuffers w;
 };
 
@@ -86,8 +92,8 @@ struct Body {
   ParticleView<double> view() const { return cloud.view(); }
   ListPairs<double> pairs() const { return {cloud.neighbors(), cloud.view()}; }
   // Runs the implicit step on `threads` threads; the accelerations land in p.ax..az.
-  CgResult solve(const CgSettings& settings, int threads = 1) {
-    HostSolver solver(view().n);
+  CgResult solve(const CgSettings& settings, int threads = 1, int capacity = kNeighborCapacity) {
+    HostSolver solver(view().n, capacity);
     cpu::OpenMpExecutor exec(threads);
     return viscosity_weiler2018(exec, pairs(), view(), sp, solver.w, Vec3Field<double>{}, settings);
   }
@@ -110,8 +116,8 @@ TEST(ViscosityWeiler2018, SystemMatrixIsSymmetricPositiveDefinite) {
     return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
   };
   for (int i = 0; i < n; ++i) {
-    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, fixed.data(), field(u), i));
-    field(aw).set(i, weiler_apply(body.pairs(), p, body.sp, fixed.data(), field(w), i));
+    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i));
+    field(aw).set(i, weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(w), i));
   }
   double u_aw = 0, w_au = 0, u_au = 0, scale = 0;
   for (int k = 0; k < 3 * n; ++k) {
@@ -198,6 +204,31 @@ TEST(ViscosityWeiler2018, GivesTheSameBitsOnOneAndTwoThreads) {
   const int n = one.view().n;
   EXPECT_EQ(std::memcmp(one.view().ax, two.view().ax, sizeof(double) * n), 0);
   EXPECT_EQ(std::memcmp(one.view().az, two.view().az, sizeof(double) * n), 0);
+}
+
+// The pair coefficients are stored once per step and read by every iteration; visits past the
+// storage recompute them. Either way the same function gives them, so the solve is the same bits
+// with full storage, storage for a third of each list (rows overflow) and none.
+TEST(ViscosityWeiler2018, StoredPairCoefficientsGiveTheSameBitsAsRecomputedOnes) {
+  Body stored(1e2, 1e6, 6), partial(1e2, 1e6, 6), none(1e2, 1e6, 6);
+  for (Body* b : {&stored, &partial, &none}) {
+    ParticleView<double> p = b->view();
+    for (int i = 0; i < p.n; i += 5) p.flags[i] = flag::kFixed;  // prescribed couplings too
+  }
+  const CgSettings settings{1e-8, 300};
+  const CgResult r0 = stored.solve(settings, 1, kNeighborCapacity);
+  const CgResult r1 = partial.solve(settings, 1, 9);
+  const CgResult r2 = none.solve(settings, 1, 0);
+  EXPECT_TRUE(r0.converged);
+  EXPECT_GT(r0.iterations, 10);
+  EXPECT_EQ(r0.iterations, r1.iterations);
+  EXPECT_EQ(r0.iterations, r2.iterations);
+  const int n = stored.view().n;
+  for (Body* b : {&partial, &none}) {
+    EXPECT_EQ(std::memcmp(stored.view().ax, b->view().ax, sizeof(double) * n), 0);
+    EXPECT_EQ(std::memcmp(stored.view().ay, b->view().ay, sizeof(double) * n), 0);
+    EXPECT_EQ(std::memcmp(stored.view().az, b->view().az, sizeof(double) * n), 0);
+  }
 }
 
 }  // namespace
