@@ -14,10 +14,12 @@ void derive_fields(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp)
   const NeighborView<Real> nb = b.neighbors;
   neighbors_density_pass(exec, b.particles, nb, sp);
   const ParticleView<Real> p = b.particles;
-  if (!sp.surface_tension && !sp.vft_viscosity) return;
+  const bool color = SurfaceTensionMorris2000::on(sp.glass_forces);
+  const bool vft = GlassViscosityVft::on(sp.particle_terms);
+  if (!color && !vft) return;
   exec.parallel_for("derived fields", p.n, [=] GS_HD(int i) {
-    if (sp.surface_tension) p.color[i] = color_field(nb, p, sp, i);
-    if (sp.vft_viscosity) glass_viscosity_vft(p, sp, i);
+    if (color) p.color[i] = SurfaceTensionMorris2000::color_field(nb, p, sp, i);
+    if (vft) GlassViscosityVft::apply(sp.particle_terms, sp, p, i);
   });
 }
 

@@ -3,33 +3,71 @@
 // The law diverges at T0 and explicit SPH cannot step glass at working viscosities, so: particles
 // colder than the freeze temperature (where mu reaches freeze_viscosity; T <= T0 included) are
 // frozen rigid, and the rest are clamped to [mu_min, mu_max], the explicit step's working range.
+// A per-particle term (core/particle_terms.h).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
+#include "core/gs_hd.h"
 #include "core/particle_state.h"
-#include "core/step_params.h"
+#include "core/simulation.h"
 
 namespace gs {
 
-// (2.17) Sets viscosity[i] and the kFrozen / kClamped flags of particle i.
-template <typename Real>
-GS_HD GS_INLINE void glass_viscosity_vft(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                         int i) {
-  const Real t = p.temperature[i];
-  std::uint32_t f = p.flags[i] & ~(flag::kFrozen | flag::kClamped);
-  Real mu = sp.mu_max;
-  if (!(t > sp.freeze_temperature)) {
-    f |= flag::kFrozen | flag::kClamped;
-  } else {
-    const Real ln10 = Real(2.302585092994046);
-    mu = std::exp(ln10 * (sp.vft_a + sp.vft_b / (t - sp.vft_t0)));
-    if (mu > sp.mu_max || mu < sp.mu_min) f |= flag::kClamped;
-    mu = mu > sp.mu_max ? sp.mu_max : (mu < sp.mu_min ? sp.mu_min : mu);
+struct GlassViscosityVft {
+  template <typename Real>
+  struct Params {
+    int vft_viscosity = 0;        // on (p.viscosity: the field it sets)
+    Real vft_a = 0;               // [log10(Pa s)]
+    Real vft_b = 0;               // [degC]
+    Real vft_t0 = 0;              // [degC]
+    Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
+    Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+  };
+
+  template <typename Real>
+  static Params<Real> make(const SimulationSetup& s) {
+    const PhysicsSpec& ph = s.physics;
+    const MaterialSpec& mat = s.material;
+    auto r = [](double v) { return static_cast<Real>(v); };
+    Params<Real> q;
+    q.vft_viscosity = ph.viscosity ? 1 : 0;
+    q.vft_a = r(mat.vft_a);
+    q.vft_b = r(mat.vft_b);
+    q.vft_t0 = r(mat.vft_t0);
+    const double log_freeze = std::log10(ph.freeze_viscosity);
+    // Where even the hottest glass exceeds freeze_viscosity, everything is frozen.
+    q.freeze_temperature = log_freeze > mat.vft_a
+                               ? r(mat.vft_t0 + mat.vft_b / (log_freeze - mat.vft_a))
+                               : std::numeric_limits<Real>::max();
+    q.mu_min = r(ph.viscosity_min);
+    q.mu_max = r(ph.viscosity_max);
+    return q;
   }
-  p.viscosity[i] = mu;
-  p.flags[i] = f;
-}
+  template <typename Real>
+  GS_HD static bool on(const Params<Real>& q) {
+    return q.vft_viscosity;
+  }
+
+  // (2.17) Sets viscosity[i] and the kFrozen / kClamped flags of particle i.
+  template <typename Real, typename SP>
+  GS_HD static void apply(const Params<Real>& q, const SP&, const ParticleView<Real>& p, int i) {
+    const Real t = p.temperature[i];
+    std::uint32_t f = p.flags[i] & ~(flag::kFrozen | flag::kClamped);
+    Real mu = q.mu_max;
+    if (!(t > q.freeze_temperature)) {
+      f |= flag::kFrozen | flag::kClamped;
+    } else {
+      const Real ln10 = Real(2.302585092994046);
+      mu = std::exp(ln10 * (q.vft_a + q.vft_b / (t - q.vft_t0)));
+      if (mu > q.mu_max || mu < q.mu_min) f |= flag::kClamped;
+      mu = mu > q.mu_max ? q.mu_max : (mu < q.mu_min ? q.mu_min : mu);
+    }
+    p.viscosity[i] = mu;
+    p.flags[i] = f;
+  }
+};
 
 }  // namespace gs

@@ -29,8 +29,8 @@ GS_HD GS_INLINE Vec3d grip_reaction_of(const ParticleView<Real>& p, const Neighb
                                        const StepParams<Real>& sp, int tool, int i) {
   const std::uint32_t f = p.flags[i];
   if (!(f & flag::kGripped) || tool_of(f) != tool) return {};
-  const Vec3<Real> a =
-      glass_acceleration(p, sp, i, [&](bool surface) { return force_sums(p, nb, sp, surface, i); });
+  const Vec3<Real> a = glass_acceleration(
+      p, sp, i, [&](unsigned acting) { return glass_sums(p, nb, sp, acting, i); });
   return Vec3d{double(a.x), double(a.y), double(a.z)} * double(sp.mass);
 }
 
@@ -40,7 +40,7 @@ template <typename Real, typename Exec>
 std::vector<Vec3d> grip_reactions(Exec& exec, const ParticleView<Real>& p,
                                   const NeighborView<Real>& nb, const StepParams<Real>& sp) {
   std::vector<Vec3d> out(static_cast<std::size_t>(sp.tweezers_count));
-  if (!sp.tweezers) return out;
+  if (!TweezersGrip::on(sp.particle_terms)) return out;
   for (int t = 0; t < sp.tweezers_count; ++t) {
     if (!sp.tool[t].active) continue;
     out[static_cast<std::size_t>(t)] = exec.parallel_reduce(

@@ -1,12 +1,9 @@
-// Explicit-step stability limits, checked before a run starts and named when a run blows up:
-// - sound (CFL): dt <= 0.4 h / (c + v_max)
-// - viscous: dt <= rho0 h^2 / (15 mu_max); 15 / h^2 = sum_j V_j lap W_visc bounds the explicit
-//   viscosity operator (Gershgorin), so this keeps dt * nu * 2 * 15 / h^2 <= 2
-// - body forces (gravity, attraction): dt <= 0.25 sqrt(h / |a|)
-// - surface tension (capillary waves, Brackbill et al. 1992): dt <= 0.25 sqrt(rho0 h^3 / (2 pi
-// sigma))
-// - heat: the per-step factor of conduction (times sum_j W), and the surface heat terms' per-step
-// fractions together, at most 1 (explicit decay).
+// Explicit-step stability limits, checked before a run starts and named when a run blows up: the
+// force terms' own (core/force_terms.h, add_limits: sound (CFL) of the pressure, viscous, surface
+// tension), one for the body forces together (gravity and the tweezers' attraction:
+// dt <= 0.25 sqrt(h / |a|) with |a| the sum of their body_acceleration), and for heat the
+// per-step fraction of conduction and the surface heat terms' fractions together, each at most 1
+// (explicit decay).
 #pragma once
 
 #include <string>
@@ -21,6 +18,9 @@ struct StabilityLimit {
   double dt_max = 0;   // [s] largest stable dt; for heat, the per-step factor's limit in dt terms
   std::string detail;  // what it depends on, with the setup's values
 };
+
+// v as the limit messages write numbers (3 significant digits).
+std::string limit_value(double v);
 
 // The limits of a setup whose lattice has rest density rho0, at particle speed max_speed.
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,

@@ -16,19 +16,18 @@
 #include "core/domain_box.h"
 #include "core/executor.h"
 #include "core/force_pass.h"
-#include "core/glass_viscosity_vft.h"
 #include "core/heat_conduction_oda.h"
 #include "core/integrate_symplectic_euler.h"
 #include "core/neighbor_grid.h"
 #include "core/neighbor_groups.h"
 #include "core/neighbor_lanes.h"
 #include "core/particle_state.h"
+#include "core/particle_terms.h"
 #include "core/pressure_wcsph.h"
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
 #include "core/surface_tension_morris2000.h"
-#include "core/tweezers_constriction.h"
 #include "core/viscosity_weiler2018.h"
 
 namespace gs {
@@ -75,12 +74,12 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
                       [=] GS_HD(int i, LaneGroup g) { build_neighbor_list_group(nb, p, i, g); });
 }
 
-// Per particle, with no neighbour reads: VFT viscosity from the temperature and the tweezers' grip.
+// Per particle, with no neighbour reads: the per-particle terms (VFT viscosity from the
+// temperature, the tweezers' grip; core/particle_terms.h).
 template <typename Real>
-GS_HD GS_INLINE void viscosity_tools(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                     int i) {
-  if (sp.vft_viscosity) glass_viscosity_vft(p, sp, i);
-  if (sp.tweezers) tweezers_grip(p, sp, i);
+GS_HD GS_INLINE void particle_terms(const ParticleView<Real>& p, const StepParams<Real>& sp,
+                                    int i) {
+  ParticleTerms::apply(sp.particle_terms, sp, p, i);
 }
 
 // (2.15) pressure and the surface flag of particle i from its density.
@@ -88,7 +87,7 @@ template <typename Real>
 GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
                                  Real rho) {
   p.density[i] = rho;
-  p.pressure[i] = pressure_wcsph(sp, rho);
+  p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, rho);
   p.flags[i] =
       is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
 }
@@ -133,9 +132,9 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
 template <typename Real>
 GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
                                            int i, Real t, Real csum, Real tsum) {
-  if (sp.surface_tension) p.color[i] = sp.mass * csum;
+  if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
   if (!sp.heat) return;
-  Real dt = sp.conduction * tsum;
+  Real dt = sp.conduction.conduction * tsum;
   if (p.flags[i] & flag::kSurface)
     dt += SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
   p.temperature_next[i] = t + dt;
@@ -147,13 +146,13 @@ template <typename Real>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
                                              const ParticleView<Real>& p,
                                              const StepParams<Real>& sp, int i, LaneGroup g = {}) {
-  const bool color = sp.surface_tension, heat = sp.heat;
+  const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   const Real t = heat ? p.temperature[i] : Real(0);
   Real csum = 0, tsum = 0;
   for_each_neighbor_group(nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
     const Real w = poly6(sp.kernel, r2);
-    if (color) csum += color_field_pair(w, p.density[j]);
-    if (heat) tsum += heat_conduction_pair(t, p.temperature[j], w);
+    if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
+    if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
   });
   csum = g.sum(csum);
   tsum = g.sum(tsum);
@@ -163,17 +162,17 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
 // (2.21) colour field and (2.18-2.20) next temperature from conduction and the surface heat terms,
 // in one loop over the neighbours sharing W_poly6; then the next temperature becomes current.
 // Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
-// for bit. With both terms on, the same loop also does viscosity_tools for each particle after its
+// for bit. With both terms on, the same loop also does particle_terms for each particle after its
 // new temperature (it reads nothing of the neighbours), on every executor: one loop and one
 // barrier fewer. Returns whether it did.
 template <typename Real, Executor Exec>
 bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
-  if (!sp.surface_tension && !sp.heat) return false;
+  const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
+  if (!color && !heat) return false;
   const ParticleView<Real> p = state;
-  const bool color = sp.surface_tension, heat = sp.heat;
   const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
-  const bool tools = color && heat && (sp.vft_viscosity || sp.tweezers);
+  const bool tools = color && heat && ParticleTerms::any(sp.particle_terms);
   ParticleView<Real> after = p;  // the state once this pass is done
   if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
@@ -189,22 +188,23 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
           V csum{}, tsum{};
           for_each_neighbor_record_lanes<L>(
               nb, p, records, b,
-              [&](const int* j, auto keep, const V* f, V, V, V, V r2)
-                  __attribute__((always_inline)) {
-                    const V w = poly6(sp.kernel, r2);
-                    if (color) csum = keep ? csum + color_field_pair(w, f[record::kDensity]) : csum;
-                    if (heat)
-                      tsum = keep
-                                 ? tsum + heat_conduction_pair(t, gather<V, W>(p.temperature, j), w)
-                                 : tsum;
-                  });
+              [&](const int* j, auto keep, const V* f, V, V, V,
+                  V r2) __attribute__((always_inline)) {
+                const V w = poly6(sp.kernel, r2);
+                if (color)
+                  csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
+                              : csum;
+                if (heat)
+                  tsum = keep ? tsum + HeatConductionOda::pair(t, gather<V, W>(p.temperature, j), w)
+                              : tsum;
+              });
           for (int l = 0; l < b.lanes; ++l) {
             const int i = b.slot[l];
             if (b.count[l])
               set_color_temperature(p, sp, i, t[l], csum[l], tsum[l]);
             else
               color_temperature_alone(nb, p, sp, i);
-            if (tools) viscosity_tools(after, sp, i);
+            if (tools) particle_terms(after, sp, i);
           }
         });
     if (heat) std::swap(state.temperature, state.temperature_next);
@@ -213,7 +213,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
     parallel_for_groups(exec, tools ? "color+temperature+viscosity+tools" : label, p.n,
                         [=] GS_HD(int i, LaneGroup g) {
                           color_temperature_alone(nb, p, sp, i, g);
-                          if (tools && g.rank == 0) viscosity_tools(after, sp, i);
+                          if (tools && g.rank == 0) particle_terms(after, sp, i);
                         });
     if (heat) std::swap(state.temperature, state.temperature_next);
     return tools;
@@ -231,8 +231,8 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   neighbors_density_pass(exec, b.particles, nb, sp);
   const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp);
   const ParticleView<Real> p = b.particles;
-  if (!tools_done && (sp.vft_viscosity || sp.tweezers))
-    exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { viscosity_tools(p, sp, i); });
+  if (!tools_done && ParticleTerms::any(sp.particle_terms))
+    exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
   force_pass(exec, p, nb, sp);
   if (sp.viscosity_implicit)
     b.viscosity_result =

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -21,24 +20,15 @@ ParticleFields particle_fields(const PhysicsSpec& physics) {
 template <typename Real>
 StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   const PhysicsSpec& ph = setup.physics;
-  const MaterialSpec& mat = setup.material;
   const double s = setup.body.spacing;
-  const double h = support_radius(setup);
-  const double mass = mat.density * s * s * s;
-  const double dt = setup.solver.dt;
   auto r = [](double v) { return static_cast<Real>(v); };
 
   StepParams<Real> p;
-  p.kernel = make_kernel_coeffs<Real>(h);
-  p.dt = r(dt);
-  p.mass = r(mass);
+  p.kernel = make_kernel_coeffs<Real>(support_radius(setup));
+  p.dt = r(setup.solver.dt);
+  p.mass = r(setup.material.density * s * s * s);
   p.rho0 = r(rho0);
-  p.stiffness = r(ph.speed_of_sound * ph.speed_of_sound);
-  if (ph.gravity) {
-    p.gx = r(ph.gravity_vector.x);
-    p.gy = r(ph.gravity_vector.y);
-    p.gz = r(ph.gravity_vector.z);
-  }
+  p.surface_density = r(ph.surface_density_ratio * rho0);
   p.lo_x = r(ph.domain_min.x);
   p.lo_y = r(ph.domain_min.y);
   p.lo_z = r(ph.domain_min.z);
@@ -47,35 +37,16 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.hi_z = r(ph.domain_max.z);
   p.restitution = r(ph.wall_restitution);
 
-  p.vft_viscosity = ph.viscosity ? 1 : 0;
-  p.vft_a = r(mat.vft_a);
-  p.vft_b = r(mat.vft_b);
-  p.vft_t0 = r(mat.vft_t0);
-  const double log_freeze = std::log10(ph.freeze_viscosity);
-  // Where even the hottest glass exceeds freeze_viscosity, everything is frozen.
-  p.freeze_temperature = log_freeze > mat.vft_a
-                             ? r(mat.vft_t0 + mat.vft_b / (log_freeze - mat.vft_a))
-                             : std::numeric_limits<Real>::max();
-  p.mu_min = r(ph.viscosity_min);
-  p.mu_max = r(ph.viscosity_max);
+  p.glass_forces = GlassForces::make<Real>(setup);
+  p.tool_forces = ToolForces::make<Real>(setup);
+  p.particle_terms = ParticleTerms::make<Real>(setup);
+
   p.viscosity_implicit = ph.viscosity && ph.viscosity_solver == ViscositySolver::kImplicit ? 1 : 0;
   p.weiler_scale = r(weiler_lattice_scale(p, s));
 
   p.heat = ph.heat ? 1 : 0;
-  if (ph.heat_model == HeatModel::kSi) {
-    const double diffusivity = mat.conductivity / (mat.density * mat.heat_capacity);
-    p.conduction = r(diffusivity * 22.0 / (h * h) * (mass / rho0) * dt);
-  } else {
-    p.conduction = r(ph.thesis_lambda * s * s * s);
-  }
+  p.conduction = HeatConductionOda::make<Real>(setup, rho0);
   p.surface_heat = SurfaceHeatTerms::make<Real>(setup);
-  p.surface_density = r(ph.surface_density_ratio * rho0);
-
-  p.surface_tension = ph.surface_tension ? 1 : 0;
-  p.sigma = r(mat.surface_tension);
-  p.tweezers = ph.tweezers ? 1 : 0;
-  p.attraction = r(ph.attraction);
-  p.grip_temperature = r(ph.grip_temperature);
   return p;
 }
 

@@ -4,8 +4,11 @@
 
 #include <vector>
 
+#include "core/force_terms.h"
+#include "core/heat_conduction_oda.h"
 #include "core/kernels_muller2003.h"
 #include "core/particle_state.h"
+#include "core/particle_terms.h"
 #include "core/simulation.h"
 #include "core/surface_heat_terms.h"
 #include "core/tool_command.h"
@@ -33,51 +36,36 @@ struct BurnerParams {
   int active = 0;            // 1 while heating
 };
 
+// The terms' constants sit in their lists' Params (a term reads its own through the list), the
+// constants every term shares beside them.
 template <typename Real>
 struct StepParams {
-  KernelCoeffs<Real> kernel;    // h = smoothing_length_ratio * spacing
-  Real dt = 0;                  // [s]
-  Real mass = 0;                // [kg] per particle, density * spacing^3
-  Real rho0 = 0;                // [kg/m^3] rest density of the initial lattice interior (2.15)
-  Real stiffness = 0;           // [m^2/s^2] WCSPH k_p = c^2 (2.15)
-  Real gx = 0, gy = 0, gz = 0;  // [m/s^2] gravity; zero when off
+  KernelCoeffs<Real> kernel;  // h = smoothing_length_ratio * spacing
+  Real dt = 0;                // [s]
+  Real mass = 0;              // [kg] per particle, density * spacing^3
+  Real rho0 = 0;              // [kg/m^3] rest density of the initial lattice interior (2.15)
+  Real surface_density = 0;   // [kg/m^3] surface_density_ratio * rho0 (surface_particles.h)
   Real lo_x = 0, lo_y = 0, lo_z = 0;  // [m] domain box
   Real hi_x = 0, hi_y = 0, hi_z = 0;  // [m]
   Real restitution = 0;               // [-] normal velocity kept on wall contact
 
-  int vft_viscosity = 0;        // VFT viscosity and viscous force on (p.viscosity: the field)
-  Real vft_a = 0;               // [log10(Pa s)]
-  Real vft_b = 0;               // [degC]
-  Real vft_t0 = 0;              // [degC]
-  Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
-  Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
-  int viscosity_implicit = 0;   // Weiler 2018 solve (core/viscosity_weiler2018.h), no force
-  Real weiler_scale = 10;       // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
-                                // rest lattice's value (weiler_lattice_scale)
+  GlassForces::Params<Real> glass_forces;      // gravity, pressure, ... (core/force_terms.h)
+  ToolForces::Params<Real> tool_forces;        // the tweezers' attraction
+  ParticleTerms::Params<Real> particle_terms;  // VFT viscosity, grip (core/particle_terms.h)
 
-  int heat = 0;              // conduction and the surface heat terms on
-  Real conduction = 0;       // [m^3] per-step factor of sum_j (T_j - T_i) W_poly6 (2.18)
-  Real surface_density = 0;  // [kg/m^3] surface_density_ratio * rho0
+  int viscosity_implicit = 0;  // Weiler 2018 solve (core/viscosity_weiler2018.h), no force
+  Real weiler_scale = 10;      // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
+                               // rest lattice's value (weiler_lattice_scale)
+
+  int heat = 0;                                 // conduction and the surface heat terms on
+  HeatConductionOda::Params<Real> conduction;   // (2.18)
   SurfaceHeatTerms::Params<Real> surface_heat;  // air cooling, burner, ... (surface_heat_terms.h)
-
-  int surface_tension = 0;  // Morris 2000 on
-  Real sigma = 0;           // [N/m]
-
-  int tweezers = 0;           // constriction-corrected tweezers on
-  Real attraction = 0;        // [m/s^2] the attraction acceleration (k_p of 2.39)
-  Real grip_temperature = 0;  // [degC]
 
   int tweezers_count = 0;
   TweezersParams<Real> tool[kMaxTweezers];
   int burner_count = 0;
   BurnerParams<Real> burner[kMaxBurners];
 };
-
-// Whether the force pass adds the explicit viscous force (2.16).
-template <typename Real>
-GS_HD GS_INLINE bool explicit_viscosity(const StepParams<Real>& sp) {
-  return sp.vft_viscosity && !sp.viscosity_implicit;
-}
 
 // Fields the enabled modules need.
 ParticleFields particle_fields(const PhysicsSpec& physics);

@@ -1,71 +1,103 @@
 // Surface tension by the colour field of J. P. Morris, "Simulating surface tension with smoothed
 // particle hydrodynamics", Int. J. Numer. Meth. Fluids 33 (2000) 333-353 (SPEC.md 2.21-2.25), a
-// continuum surface force. The gradient and Laplacian use differences C_j - C_i (Morris's form):
-// the same in the continuum as the thesis's sums of C_j, but zero for a uniform field on a lattice.
+// continuum surface force on the surface particles. The gradient and Laplacian use differences
+// C_j - C_i (Morris's form): the same in the continuum as the thesis's sums of C_j, but zero for a
+// uniform field on a lattice. Capillary waves limit the explicit step (Brackbill et al. 1992):
+// dt <= 0.25 sqrt(rho0 h^3 / (2 pi sigma)). A pair force term (core/force_terms.h); the colour
+// field C it reads is summed by the step's colour pass (core/step.h).
 #pragma once
 
 #include <cmath>
+#include <numbers>
+#include <vector>
 
+#include "core/force_pair.h"
+#include "core/gs_hd.h"
 #include "core/kernels_muller2003.h"
 #include "core/neighbor_grid.h"
-#include "core/step_params.h"
+#include "core/particle_state.h"
+#include "core/simulation.h"
+#include "core/stability_limits.h"
 #include "core/surface_particles.h"
 #include "core/vec3.h"
 
 namespace gs {
 
-// Pair term of (2.21) for a neighbour of density rhoj, w = W_poly6(r_ij), before the factor m.
-// V: Real or a CPU lane vector.
-template <typename V>
-GS_HD GS_INLINE V color_field_pair(V w, V rhoj) {
-  return w / rhoj;
-}
+struct SurfaceTensionMorris2000 {
+  template <typename Real>
+  struct Params {
+    int surface_tension = 0;  // on
+    Real sigma = 0;           // [N/m]
+  };
 
-// (2.21) C_i = sum_j m / rho_j W_poly6(r_ij) of one particle, outside the step's fused colour loop
-// (derive_fields: frame 0's colour); the same sum in the same order, so the same bits.
-template <typename Real>
-GS_HD GS_INLINE Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
-                                 const StepParams<Real>& sp, int i) {
-  Real sum = 0;
-  for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
-    sum += color_field_pair(poly6(sp.kernel, r2), p.density[j]);
-  });
-  return sp.mass * sum;
-}
+  template <typename Real>
+  static Params<Real> make(const SimulationSetup& s) {
+    return {s.physics.surface_tension ? 1 : 0, static_cast<Real>(s.material.surface_tension)};
+  }
+  static void add_limits(const SimulationSetup& s, double rho0, double,
+                         std::vector<StabilityLimit>& out) {
+    const double sigma = s.material.surface_tension, h = support_radius(s);
+    if (!s.physics.surface_tension || !(sigma > 0)) return;
+    out.push_back({"surface tension",
+                   0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
+                   "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m"});
+  }
+  template <typename Real>
+  GS_HD static bool on(const Params<Real>& q) {
+    return q.surface_tension;
+  }
 
-// Sums of (2.22, 2.23) over the neighbours of a particle, before the factor m. V: Real, or a CPU
-// lane vector (one particle per lane).
-template <typename V>
-struct ColorSums {
-  Vec3<V> n;  // [1/m] sum_j (C_j - C_i) / rho_j grad W_poly6
-  V lap{};    // [1/m^2] sum_j (C_j - C_i) / rho_j lap W_poly6
+  // (2.21) C_i = m sum_j W_poly6(r_ij) / rho_j: the pair term for a neighbour of density rhoj,
+  // w = W_poly6(r_ij), before the factor m. V: Real or a vector of lanes.
+  template <typename V>
+  GS_HD static V color_pair(V w, V rhoj) {
+    return w / rhoj;
+  }
+  // (2.21) C_i of one particle outside the step's colour pass (derive_fields: frame 0's colour);
+  // the same sum in the same order, so the same bits.
+  template <typename Real, typename SP>
+  GS_HD static Real color_field(const NeighborView<Real>& nb, const ParticleView<Real>& p,
+                                const SP& sp, int i) {
+    Real sum = 0;
+    for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
+      sum += color_pair(poly6(sp.kernel, r2), p.density[j]);
+    });
+    return sp.mass * sum;
+  }
+
+  // (2.22, 2.23) the sums n = sum_j (C_j - C_i) / rho_j grad W_poly6 [1/m] (sums 0-2) and
+  // lap = sum_j (C_j - C_i) / rho_j lap W_poly6 [1/m^2] (sum 3), before the factor m.
+  static constexpr int kSums = 4;
+  static constexpr unsigned kReads = read::kColor | read::kDensity;
+
+  template <typename Real, typename SP>
+  GS_HD static bool acts(const Params<Real>& q, const SP& sp, const ParticleView<Real>& p, int i) {
+    return q.surface_tension && is_surface_particle(sp, p.density[i]);
+  }
+  // V: Real, or a vector of lanes (then `keep` is a lane mask).
+  template <typename Real, typename SP, typename V, typename Keep>
+  GS_HD static void add(V* sum, const Params<Real>&, const SP& sp, const ForceOperand<V>& a,
+                        const ForceOperand<V>& b, const PairDistance<V>& d, Keep keep) {
+    const V w = (b.color - a.color) / b.density;
+    const V gf = w * poly6_grad_factor(sp.kernel, d.r2);
+    sum[0] = keep ? sum[0] + gf * d.dx : sum[0];
+    sum[1] = keep ? sum[1] + gf * d.dy : sum[1];
+    sum[2] = keep ? sum[2] + gf * d.dz : sum[2];
+    sum[3] = keep ? sum[3] + w * poly6_laplacian(sp.kernel, d.r2) : sum[3];
+  }
+  // (2.24, 2.25) f / rho_i = -sigma lap n / (|n| rho_i) of a surface particle from its sums.
+  template <typename Real, typename SP>
+  GS_HD static Vec3<Real> acceleration(const Params<Real>& q, const SP& sp,
+                                       const ParticleView<Real>& p, int i, const Real* sum) {
+    Vec3<Real> n{sum[0], sum[1], sum[2]};
+    Real lap = sum[3];
+    n *= sp.mass;
+    lap *= sp.mass;
+    const Real len = length(n);
+    // Below 1e-3 / h the normal is rounding noise, not an interface.
+    if (!(len * sp.kernel.h > Real(1e-3))) return {};
+    return n * (-q.sigma * lap / (len * p.density[i]));
+  }
 };
-
-// Adds a neighbour with colour cj and density rhoj at (dx, dy, dz) = r_i - r_j, r2 = |r_i - r_j|^2
-// of a particle with colour ci, where `keep` (true, or a lane mask) holds.
-template <typename Real, typename V, typename Keep>
-GS_HD GS_INLINE void color_sums_add(ColorSums<V>& s, const StepParams<Real>& sp, Keep keep, V ci,
-                                    V cj, V rhoj, V dx, V dy, V dz, V r2) {
-  const V w = (cj - ci) / rhoj;
-  const V gf = w * poly6_grad_factor(sp.kernel, r2);
-  s.n.x = keep ? s.n.x + gf * dx : s.n.x;
-  s.n.y = keep ? s.n.y + gf * dy : s.n.y;
-  s.n.z = keep ? s.n.z + gf * dz : s.n.z;
-  s.lap = keep ? s.lap + w * poly6_laplacian(sp.kernel, r2) : s.lap;
-}
-
-// (2.24, 2.25) the acceleration f / rho_i of a surface particle from its sums.
-template <typename Real>
-GS_HD GS_INLINE Vec3<Real> surface_tension_from_sums(const ColorSums<Real>& s,
-                                                     const StepParams<Real>& sp, Real rho_i) {
-  Vec3<Real> n = s.n;
-  Real lap = s.lap;
-  n *= sp.mass;
-  lap *= sp.mass;
-  const Real len = length(n);
-  // Below 1e-3 / h the normal is rounding noise, not an interface.
-  if (!(len * sp.kernel.h > Real(1e-3))) return {};
-  return n * (-sp.sigma * lap / (len * rho_i));
-}
 
 }  // namespace gs

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/initial_state.h"
+#include "core/step_params.h"
 
 namespace gs {
 namespace {
@@ -29,7 +30,7 @@ TEST(GlassViscosityVft, FollowsTheLawInsideTheWorkingRange) {
   const StepParams<float> sp = make_step_params<float>(s, rest_density(s));
   One one;
   one.t = 1300;
-  glass_viscosity_vft(one.view(), sp, 0);
+  GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
   const double expected =
       std::pow(10.0, s.material.vft_a + s.material.vft_b / (1300 - s.material.vft_t0));
   EXPECT_NEAR(one.mu, expected, 1e-4 * expected);
@@ -42,20 +43,20 @@ TEST(GlassViscosityVft, ClampsAndFreezes) {
   const double t_freeze =
       s.material.vft_t0 +
       s.material.vft_b / (std::log10(s.physics.freeze_viscosity) - s.material.vft_a);
-  EXPECT_NEAR(sp.freeze_temperature, t_freeze, 1e-3);
+  EXPECT_NEAR(sp.particle_terms.freeze_temperature, t_freeze, 1e-3);
   One one;
   one.t = static_cast<float>(t_freeze + 5);  // above freeze, far above max: clamped, not frozen
-  glass_viscosity_vft(one.view(), sp, 0);
+  GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
   EXPECT_EQ(one.mu, 25.0f);
   EXPECT_EQ(one.flags, flag::kClamped);
   for (float t : {static_cast<float>(t_freeze - 5), 91.0f, 40.0f, -300.0f}) {
     one.t = t;
-    glass_viscosity_vft(one.view(), sp, 0);
+    GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
     EXPECT_TRUE(one.flags & flag::kFrozen) << t;
     EXPECT_EQ(one.mu, 25.0f);
   }
   one.t = 1e5f;  // VFT tends to 10^A, below the minimum
-  glass_viscosity_vft(one.view(), sp, 0);
+  GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
   EXPECT_EQ(one.mu, 1.0f);
   EXPECT_EQ(one.flags, flag::kClamped);
 }

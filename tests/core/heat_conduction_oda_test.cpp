@@ -8,6 +8,7 @@
 #include "core/density_sph.h"
 #include "core/initial_state.h"
 #include "test_cloud.h"
+#include "test_terms.h"
 
 namespace gs {
 namespace {
@@ -37,7 +38,7 @@ TEST(HeatConductionOda, ConservesTotalHeat) {
     for (int i = 0; i < p.n; ++i) p.temperature[i] = t(rng);
     double total = 0, scale = 0;
     for (int i = 0; i < p.n; ++i) {
-      const double dt = heat_conduction_oda(cloud.neighbors(), p, sp, i);
+      const double dt = test::conduction_change(cloud.neighbors(), p, sp, i);
       total += dt;
       scale += std::abs(dt);
     }
@@ -65,7 +66,7 @@ TEST(HeatConductionOda, SiRateApproximatesDiffusion) {
     if (std::abs(p.x[i] - 0.015) > 1e-4 || std::abs(p.y[i] - 0.015) > 1e-4 ||
         std::abs(p.z[i] - 0.015) > 1e-4)
       continue;
-    const double rate = heat_conduction_oda(cloud.neighbors(), p, sp, i) / s.solver.dt;
+    const double rate = test::conduction_change(cloud.neighbors(), p, sp, i) / s.solver.dt;
     EXPECT_NEAR(rate, 6e6 * diffusivity, 0.03 * 6e6 * diffusivity);
     ++checked;
   }

@@ -9,6 +9,7 @@
 #include "core/initial_state.h"
 #include "core/viscosity_muller2003.h"
 #include "test_cloud.h"
+#include "test_terms.h"
 
 namespace gs {
 namespace {
@@ -46,7 +47,7 @@ struct Jittered {
     }
     for (int i = 0; i < p.n; ++i) {
       p.density[i] = density_sph(cloud.neighbors(), p, sp, i);
-      p.pressure[i] = pressure_wcsph(sp, p.density[i]);
+      p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, p.density[i]);
     }
   }
 };
@@ -71,14 +72,17 @@ TEST(PressureWcsph, RestLatticeInteriorHasZeroPressure) {
   const SimulationSetup& s = j.setup;
   const double rho0 = rest_density(s);
   EXPECT_NEAR(rho0, s.material.density, 0.02 * s.material.density);
-  EXPECT_DOUBLE_EQ(pressure_wcsph(j.sp, rho0), 0.0);
+  EXPECT_DOUBLE_EQ(PressureWcsph::pressure(j.sp.glass_forces, j.sp, rho0), 0.0);
 }
 
 TEST(PressureWcsph, ForceConservesMomentum) {
   Jittered j;
   const ParticleView<double> p = j.cloud.view();
   expect_momentum_conserved(
-      [&](int i) { return pressure_acceleration(j.cloud.neighbors(), p, j.sp, i); }, p.n);
+      [&](int i) {
+        return test::pair_term_acceleration<PressureWcsph>(j.cloud.neighbors(), p, j.sp, i);
+      },
+      p.n);
 }
 
 // The thesis weights viscosity by mu_j alone; the mean (mu_i + mu_j) / 2 keeps it conservative.
@@ -86,7 +90,10 @@ TEST(ViscosityMuller2003, ForceConservesMomentumWithNonUniformViscosity) {
   Jittered j;
   const ParticleView<double> p = j.cloud.view();
   expect_momentum_conserved(
-      [&](int i) { return viscosity_acceleration(j.cloud.neighbors(), p, j.sp, i); }, p.n);
+      [&](int i) {
+        return test::pair_term_acceleration<ViscosityMuller2003>(j.cloud.neighbors(), p, j.sp, i);
+      },
+      p.n);
 }
 
 TEST(PressureWcsph, CompressedPairRepels) {
@@ -97,11 +104,11 @@ TEST(PressureWcsph, CompressedPairRepels) {
   const ParticleView<double> p = cloud.view();
   for (int i = 0; i < 2; ++i) {
     p.density[i] = 1.1 * sp.rho0;
-    p.pressure[i] = pressure_wcsph(sp, p.density[i]);
+    p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, p.density[i]);
   }
   const int left = p.id[0] == 0 ? 0 : 1;
-  EXPECT_LT(pressure_acceleration(cloud.neighbors(), p, sp, left).x, 0.0);
-  EXPECT_GT(pressure_acceleration(cloud.neighbors(), p, sp, 1 - left).x, 0.0);
+  EXPECT_LT(test::pair_term_acceleration<PressureWcsph>(cloud.neighbors(), p, sp, left).x, 0.0);
+  EXPECT_GT(test::pair_term_acceleration<PressureWcsph>(cloud.neighbors(), p, sp, 1 - left).x, 0.0);
 }
 
 }  // namespace

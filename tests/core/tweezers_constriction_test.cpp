@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/initial_state.h"
+#include "core/step_params.h"
 
 namespace gs {
 namespace {
@@ -30,7 +31,7 @@ struct Row {
     ToolCommands c;
     c.tweezers.push_back({m, 1.5e-3, grip});
     set_tool_params(sp, state, c);
-    for (int i = 0; i < 5; ++i) tweezers_grip(view(), sp, i);
+    for (int i = 0; i < 5; ++i) TweezersGrip::apply(sp.particle_terms, sp, view(), i);
   }
 };
 
@@ -43,8 +44,9 @@ TEST(TweezersConstriction, GripsHotParticlesWithinRadiusAndMarksTheBand) {
   EXPECT_EQ(r.flags[2], flag::kAdjacent);  // band [M_r, 2 M_r)
   EXPECT_EQ(r.flags[3], 0u);
   // Attraction pulls the band toward S and M (both at 0 now): 2 k_p toward -x.
-  const Vec3<float> a = tweezers_attraction(r.view(), r.sp, 2);
-  EXPECT_FLOAT_EQ(a.x, -2 * r.sp.attraction);
+  const Vec3<float> a = TweezersAttraction::acceleration(r.sp.tool_forces, r.sp, r.view(), 2,
+                                                         static_cast<const float*>(nullptr));
+  EXPECT_FLOAT_EQ(a.x, -2 * r.sp.tool_forces.attraction);
 }
 
 TEST(TweezersConstriction, GrippedParticleOutsideRadiusBecomesAdjacentAndReleaseClearsAll) {
