@@ -36,6 +36,38 @@ Range at_least(double lo);             // x >= lo
 Range above_to(double lo, double hi);  // lo < x <= hi
 Range inside(double lo, double hi);    // lo < x < hi
 
+// What a key takes, as data rather than text, for the JSON Schema (io/scenario_json_schema.cpp).
+// The builders below fill it in; a field made by hand with make_field sets it itself (the JSON
+// Schema generator refuses a field whose shape is kUnset, naming the key).
+struct KeyShape;
+struct EntryTable;
+
+struct Shape {
+  enum class Kind { kUnset, kNumber, kInteger, kBool, kString, kChoice, kTriple, kList, kAnyOf };
+  Kind kind = Kind::kUnset;
+  Range range;                       // kNumber, kInteger; kTriple: each component
+  std::vector<std::string> choices;  // kChoice
+  std::size_t min_items = 0;         // kList
+  // kList: the entries' tables; several when the entries' `discriminator` key picks the table
+  // (each table's own value of it in EntryTable::when), the first applying where it is absent.
+  std::string discriminator;
+  std::function<std::vector<EntryTable>()> entries;
+  std::vector<Shape> alternatives;  // kAnyOf: the value is one of these
+};
+
+// One key of a table as the JSON Schema needs it, free of the struct the table reads into.
+struct KeyShape {
+  std::string key, unit, doc, doc_default;
+  bool required = false;
+  std::optional<TreeNode> default_value;  // as the resolved YAML writes it; none when doc_default
+  Shape shape;
+};
+
+struct EntryTable {
+  std::string when;  // the discriminator's value that selects this table; "" for the only one
+  std::vector<KeyShape> keys;
+};
+
 // Shortest text that reads back to the same double, in a form YAML 1.1 readers take for a float.
 std::string format_number(double v);
 std::string format_short(double v);  // 6 significant digits, for computed values in messages
@@ -83,6 +115,7 @@ struct Field {
   // A --resume must keep it (io/resume_check.h); false for what only names, lengthens, places,
   // shows or writes a run. A field decides until it is marked otherwise (may_change_on_resume).
   bool decides_trajectory = true;
+  Shape shape;
   std::function<void(T&, const TreeNode&, const std::string& path, Problems&)> read;
   std::function<std::optional<TreeNode>(T&)> write;  // nullopt: not part of the resolved YAML
 };
@@ -106,6 +139,8 @@ Field<T> number(std::string key, std::string unit, Range range, std::string doc,
   using V = std::remove_pointer_t<std::invoke_result_t<Ref, T&>>;
   Field<T> f =
       make_field<T>(std::move(key), "number", std::move(unit), range.text(), std::move(doc));
+  f.shape.kind = Shape::Kind::kNumber;
+  f.shape.range = range;
   if constexpr (std::is_same_v<V, double>) {
     f.read = [range, ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
       double v = 0;
@@ -114,6 +149,7 @@ Field<T> number(std::string key, std::string unit, Range range, std::string doc,
     f.write = [ref](T& t) { return scalar_node(format_number(*ref(t))); };
   } else if constexpr (std::is_same_v<V, int> || std::is_same_v<V, long long>) {
     f.type = "integer";
+    f.shape.kind = Shape::Kind::kInteger;
     f.read = [range, ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
       long long v = 0;
       if (read_integer(n, path, range, v, p)) *ref(t) = static_cast<V>(v);
@@ -121,6 +157,7 @@ Field<T> number(std::string key, std::string unit, Range range, std::string doc,
     f.write = [ref](T& t) { return scalar_node(std::to_string(*ref(t))); };
   } else if constexpr (std::is_same_v<V, Vec3d>) {
     f.type = "[x, y, z]";
+    f.shape.kind = Shape::Kind::kTriple;
     if (f.allowed != "any") f.allowed = "each " + f.allowed;
     f.read = [range, ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
       std::array<double, 3> v{};
@@ -133,6 +170,7 @@ Field<T> number(std::string key, std::string unit, Range range, std::string doc,
   } else {
     static_assert(std::is_same_v<V, std::array<double, 3>>, "unsupported numeric field type");
     f.type = "[a, b, c]";
+    f.shape.kind = Shape::Kind::kTriple;
     if (f.allowed != "any") f.allowed = "each " + f.allowed;
     f.read = [range, ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
       std::array<double, 3> v{};
@@ -146,6 +184,7 @@ Field<T> number(std::string key, std::string unit, Range range, std::string doc,
 template <typename T, typename Ref>
 Field<T> flag(std::string key, std::string doc, Ref ref) {
   Field<T> f = make_field<T>(std::move(key), "bool", "-", "true, false", std::move(doc));
+  f.shape.kind = Shape::Kind::kBool;
   f.read = [ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
     bool v = false;
     if (read_bool(n, path, v, p)) *ref(t) = v;
@@ -157,6 +196,7 @@ Field<T> flag(std::string key, std::string doc, Ref ref) {
 template <typename T, typename Ref>
 Field<T> text(std::string key, std::string doc, Ref ref) {
   Field<T> f = make_field<T>(std::move(key), "string", "-", "any text", std::move(doc));
+  f.shape.kind = Shape::Kind::kString;
   f.read = [ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
     std::string v;
     if (read_string(n, path, v, p)) *ref(t) = std::move(v);
@@ -172,6 +212,8 @@ Field<T> choice(std::string key, std::string doc, std::vector<std::pair<std::str
   std::vector<std::string> names;
   for (const auto& [name, value] : choices) names.push_back(name);
   Field<T> f = make_field<T>(std::move(key), "choice", "-", join(names, ", "), std::move(doc));
+  f.shape.kind = Shape::Kind::kChoice;
+  f.shape.choices = names;
   f.read = [names, choices, ref](T& t, const TreeNode& n, const std::string& path, Problems& p) {
     std::size_t index = 0;
     if (read_choice(n, path, names, index, p)) *ref(t) = choices[index].second;
@@ -213,6 +255,19 @@ void read_table(const std::vector<Field<T>>& table, const TreeNode& map, const s
   }
 }
 
+// The table's keys as the JSON Schema sees them; defaults are those of a default-constructed T.
+template <typename T>
+std::vector<KeyShape> shapes_of(const std::vector<Field<T>>& table) {
+  std::vector<KeyShape> keys;
+  for (const Field<T>& f : table) {
+    KeyShape k{f.key, f.unit, f.doc, f.doc_default, f.required, std::nullopt, f.shape};
+    T sample = T();
+    if (f.doc_default.empty() && !f.required && f.write) k.default_value = f.write(sample);
+    keys.push_back(std::move(k));
+  }
+  return keys;
+}
+
 template <typename T>
 TreeNode write_table(const std::vector<Field<T>>& table, T& value) {
   TreeNode root = map_node();
@@ -230,6 +285,9 @@ Field<T> list(std::string key, std::string doc, const std::vector<Field<E>>& (*t
       "at least " + std::to_string(min_items) + (min_items == 1 ? " entry" : " entries");
   Field<T> f = make_field<T>(std::move(key), "list", "-", min_items > 0 ? at_least : "any length",
                              std::move(doc));
+  f.shape.kind = Shape::Kind::kList;
+  f.shape.min_items = min_items;
+  f.shape.entries = [table] { return std::vector<EntryTable>{{"", shapes_of(table())}}; };
   f.read = [table, min_items, at_least, ref](T& t, const TreeNode& n, const std::string& path,
                                              Problems& p) {
     if (n.kind != TreeNode::Kind::kSequence) {

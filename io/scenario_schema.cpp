@@ -20,6 +20,8 @@ Field<S> preset_field() {
       "material.preset", "choice", "-", join(material_preset_names(), ", "),
       "glass the other material keys default to (see io/material_presets.cpp); keys given "
       "explicitly win");
+  f.shape.kind = Shape::Kind::kChoice;
+  f.shape.choices = material_preset_names();
   f.read = [](S& s, const TreeNode& n, const std::string& path, Problems& p) {
     std::size_t index = 0;
     if (read_choice(n, path, material_preset_names(), index, p))
@@ -37,6 +39,8 @@ Field<S> end_time_field() {
       "run length in simulated time: steps = round(end_time / dt); give steps or end_time, "
       "not both");
   f.doc_default = "none";
+  f.shape.kind = Shape::Kind::kNumber;
+  f.shape.range = range;
   f.read = [range](S& s, const TreeNode& n, const std::string& path, Problems& p) {
     double end_time = 0;
     if (!read_number(n, path, range, end_time, p)) return;

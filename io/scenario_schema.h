@@ -14,9 +14,16 @@ namespace gs {
 // docs/scenario.md: the whole schema as Markdown.
 std::string scenario_schema_markdown();
 
+// docs/scenario.schema.json: the whole schema as a JSON Schema (draft-07) for editors.
+std::string scenario_json_schema();
+
 namespace schema {
 
 const std::vector<Field<Scenario>>& scenario_fields();  // the top-level map, in reading order
+
+// A JSON Schema of a top-level map with these keys (and `base:`); throws std::logic_error naming
+// the key for a shape it cannot write (kUnset, a list without entry table).
+std::string json_schema(const std::vector<KeyShape>& top_level, const std::string& title);
 
 // The render, outputs and falcon sections (io/scenario_schema_render.cpp).
 std::vector<Field<Scenario>> render_output_falcon_fields();

@@ -36,6 +36,12 @@ Field<ToolKeyframe> position_field() {
 Field<Scenario> tools_field() {
   Field<Scenario> f = make_field<Scenario>(
       "tools", "list", "-", "any length", "scripted tweezers and burners (entries below, by kind)");
+  f.shape.kind = Shape::Kind::kList;
+  f.shape.discriminator = "kind";
+  f.shape.entries = [] {
+    return std::vector<EntryTable>{{kToolKindNames[0], shapes_of(tweezers_fields())},
+                                   {kToolKindNames[1], shapes_of(burner_fields())}};
+  };
   f.read = [](Scenario& s, const TreeNode& n, const std::string& path, Problems& p) {
     if (n.kind != TreeNode::Kind::kSequence) {
       p.add(n.where, path + ": expected a list, got " + describe(n) + " (allowed: a list of maps)");
@@ -84,6 +90,7 @@ const std::vector<Field<ToolTrack>>& tweezers_fields() {
 const std::vector<Field<ToolTrack>>& burner_fields() {
   static const std::vector<Field<ToolTrack>> table = [] {
     std::vector<Field<ToolTrack>> t = common_tool_fields("heating radius r_e");
+    t.front() = required(t.front());  // without `kind`, an entry is a tweezers
     t.push_back(number<ToolTrack>("temperature", "degC", between(-273.15, 3000),
                                   "flame temperature T_b",
                                   [](ToolTrack& x) { return &x.temperature; }));

@@ -1,5 +1,5 @@
-// docs/scenario.md is generated from the schema tables; this fails when the two drift apart.
-// Regenerate on purpose with GLASSSIM_UPDATE_DOCS=1 glasssim_io_tests
+// docs/scenario.md and docs/scenario.schema.json are generated from the schema tables; this fails
+// when they drift apart. Regenerate on purpose with GLASSSIM_UPDATE_DOCS=1 glasssim_io_tests
 // --gtest_filter='ScenarioDocs.*'.
 #include <gtest/gtest.h>
 
@@ -12,16 +12,16 @@
 namespace gs {
 namespace {
 
-const std::string kDocsPath = GS_TEST_DATA_DIR "/../../docs/scenario.md";
+const std::string kDocsDir = GS_TEST_DATA_DIR "/../../docs/";
 
-TEST(ScenarioDocs, MarkdownMatchesTheSchemaTable) {
-  const std::string generated = scenario_schema_markdown();
+// Fails, naming the first line that differs, unless the file holds `generated`.
+void expect_current(const std::string& path, const std::string& generated) {
   if (std::getenv("GLASSSIM_UPDATE_DOCS") != nullptr) {
-    std::ofstream(kDocsPath, std::ios::binary) << generated;
-    GTEST_SKIP() << "wrote " << kDocsPath;
+    std::ofstream(path, std::ios::binary) << generated;
+    GTEST_SKIP() << "wrote " << path;
   }
-  std::ifstream in(kDocsPath, std::ios::binary);
-  ASSERT_TRUE(in) << kDocsPath << " is missing";
+  std::ifstream in(path, std::ios::binary);
+  ASSERT_TRUE(in) << path << " is missing";
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str() == generated) return;
@@ -31,9 +31,17 @@ TEST(ScenarioDocs, MarkdownMatchesTheSchemaTable) {
   while (std::getline(file, file_line) && std::getline(schema, schema_line) &&
          file_line == schema_line)
     ++line;
-  ADD_FAILURE() << kDocsPath << " is out of date with the schema from line " << line
+  ADD_FAILURE() << path << " is out of date with the schema from line " << line
                 << "; regenerate it with GLASSSIM_UPDATE_DOCS=1\n  file:   " << file_line
                 << "\n  schema: " << schema_line;
+}
+
+TEST(ScenarioDocs, MarkdownMatchesTheSchemaTable) {
+  expect_current(kDocsDir + "scenario.md", scenario_schema_markdown());
+}
+
+TEST(ScenarioDocs, JsonSchemaMatchesTheSchemaTable) {
+  expect_current(kDocsDir + "scenario.schema.json", scenario_json_schema());
 }
 
 TEST(ScenarioDocs, EveryKeyOfTheTableIsDocumentedWithItsUnitAndRange) {
