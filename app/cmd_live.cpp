@@ -89,8 +89,10 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
       ->capture_default_str();
   live->add_option("--firmware", live_options.firmware,
                    "Novint firmware file to upload (not shipped with glasssim)")
+      ->type_name("FILE")
       ->check(CLI::ExistingFile);
-  live->add_option("--record", live_options.record, "Write the session to this Falcon log (CSV)");
+  live->add_option("--record", live_options.record, "Write the session to this Falcon log (CSV)")
+      ->type_name("LOG.csv");
   live->add_flag("--force-feedback", live_options.force_feedback,
                  "Send the pull of the gripped glass to the motors");
   live->callback([args, live_args, &chosen, command_line] {

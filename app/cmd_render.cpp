@@ -93,14 +93,19 @@ void add_render_command(CLI::App& cli, Command& chosen) {
   CLI::App* render = cli.add_subcommand(
       "render", "Re-render frames of an HDF5 dump, with other camera or render settings");
   render->add_option("dump", args->dump, "HDF5 dump written by glasssim run")
+      ->type_name("DUMP.h5")
       ->required()
       ->check(CLI::ExistingFile);
-  render->add_option("--frames", args->frames,
-                     "Dump frames to render: e.g. 0,4,10-12,-1 (default: all)");
-  render->add_option("--out", args->out, "Output directory (default: DUMP's folder/rendered)");
+  render
+      ->add_option("--frames", args->frames,
+                   "Dump frames to render: e.g. 0,4,10-12,-1 (default: all)")
+      ->type_name("LIST");
+  render->add_option("--out", args->out, "Output directory (default: DUMP's folder/rendered)")
+      ->type_name("DIR");
   render->add_option("--gl", args->gl, "GL context (default: the dump's render.gl)")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
-  render->add_option("--set", args->sets, "Override a scenario field, e.g. render.width=512");
+  render->add_option("--set", args->sets, "Override a scenario field, e.g. render.width=512")
+      ->type_name("KEY=VALUE");
   render->callback([args, &chosen] { chosen = [args] { return render_dump(*args); }; });
 }
 

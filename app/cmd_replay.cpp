@@ -31,7 +31,9 @@ void add_replay_command(CLI::App& cli, Command& chosen, const std::string& comma
   auto log = std::make_shared<std::string>();
   CLI::App* replay = cli.add_subcommand(
       "replay", "Run a scenario with a recorded Falcon session driving the tools");
-  replay->add_option("log", *log, "Falcon log (CSV, docs/falcon-log.md)")->required();
+  replay->add_option("log", *log, "Falcon log (CSV, docs/falcon-log.md)")
+      ->type_name("LOG.csv")
+      ->required();
   add_driven_run_options(replay, *args);
   replay->callback([args, log, &chosen, command_line] {
     choose_driven_run(chosen, args, command_line, "replay",

@@ -35,9 +35,12 @@ std::vector<std::string> overrides_of(const RunArgs& a) {
 void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command_line) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = cli.add_subcommand("run", "Run a scenario: HDF5 dump, PNG frames, run report");
-  run->add_option("scenario", args->scenario, "Scenario YAML file")->required();
+  run->add_option("scenario", args->scenario, "Scenario YAML file")
+      ->type_name("SCENARIO.yaml")
+      ->required();
   run->add_option("--out", args->out,
-                  "Output directory (default: the scenario's outputs.directory)");
+                  "Output directory (default: the scenario's outputs.directory)")
+      ->type_name("DIR");
   run->add_option("--backend", args->backend, "Simulation backend (default: solver.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   run->add_option("--gl", args->gl, "GL context for frames (default: render.gl)")
@@ -45,8 +48,10 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   run->add_option("--steps", args->steps,
                   "Length of the whole run in steps (a --resume with the same N ends at step N)")
       ->check(whole_number(kMaxSteps));
-  run->add_option("--set", args->sets, "Override a scenario field: key.path=value (repeatable)");
+  run->add_option("--set", args->sets, "Override a scenario field: key.path=value (repeatable)")
+      ->type_name("KEY=VALUE");
   run->add_option("--resume", args->resume, "Continue from the last frame of this HDF5 dump")
+      ->type_name("DUMP.h5")
       ->check(CLI::ExistingFile);
   run->add_flag("--quiet", args->quiet, "No progress on stderr");
   run->callback([args, &chosen, command_line] {
@@ -64,8 +69,11 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
   auto vargs = std::make_shared<RunArgs>();
   CLI::App* validate = cli.add_subcommand(
       "validate", "Check a scenario completely (schema, ranges, stability limits); writes nothing");
-  validate->add_option("scenario", vargs->scenario, "Scenario YAML file")->required();
-  validate->add_option("--set", vargs->sets, "Override a scenario field: key.path=value");
+  validate->add_option("scenario", vargs->scenario, "Scenario YAML file")
+      ->type_name("SCENARIO.yaml")
+      ->required();
+  validate->add_option("--set", vargs->sets, "Override a scenario field: key.path=value")
+      ->type_name("KEY=VALUE");
   validate->callback([vargs, &chosen] {
     chosen = [vargs] {
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);

@@ -15,16 +15,20 @@ void add_driven_run_options(CLI::App* command, DrivenRunArgs& args) {
   command
       ->add_option("--scenario", args.scenario,
                    "Scenario YAML file (its falcon: block maps the device into the scene)")
+      ->type_name("SCENARIO.yaml")
       ->required();
-  command->add_option("--out", args.out,
-                      "Output directory (default: the scenario's outputs.directory)");
+  command
+      ->add_option("--out", args.out,
+                   "Output directory (default: the scenario's outputs.directory)")
+      ->type_name("DIR");
   command->add_option("--backend", args.backend, "Simulation backend (default: solver.backend)")
       ->check(CLI::IsMember({"auto", "cpu", "cuda"}));
   command->add_option("--gl", args.gl, "GL context for frames (default: render.gl)")
       ->check(CLI::IsMember({"auto", "egl", "osmesa"}));
   command->add_option("--steps", args.steps, "Length of the run in steps (default: solver.steps)")
       ->check(CLI::NonNegativeNumber);
-  command->add_option("--set", args.sets, "Override a scenario field: key.path=value (repeatable)");
+  command->add_option("--set", args.sets, "Override a scenario field: key.path=value (repeatable)")
+      ->type_name("KEY=VALUE");
   command->add_flag("--quiet", args.quiet, "No progress on stderr");
 }
 

@@ -5,10 +5,9 @@
 #include <exception>
 #include <string>
 
+#include "app/cli.h"
 #include "app/cli_suggest.h"
-#include "app/commands.h"
 #include "app/openmp_wait.h"
-#include "app/version.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -16,25 +15,9 @@ int main(int argc, char** argv) {
   std::string command_line;
   for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
 
-  CLI::App cli{
-      "glasssim: hot glass, heated by a burner and pulled with tweezers, simulated by SPH "
-      "and rendered by volume ray-marching.\n"
-      "Exit codes: 0 success, 1 failure at run time, 2 bad input, 130 / 143 interrupted (SIGINT / "
-      "SIGTERM: the last state dumped, --resume continues)."};
-  cli.set_version_flag("--version", std::string("glasssim ") + gs::app::kVersion);
-  cli.require_subcommand(1);
-  cli.footer(
-      "Environment:\n"
-      "  GLASSSIM_GL      egl | osmesa: the GL context where --gl and render.gl are auto\n"
-      "  OMP_NUM_THREADS  CPU backend threads where solver.threads is 0 (default: all cores)\n"
-      "  OMP_WAIT_POLICY  OpenMP barrier wait; glasssim sets passive unless it is set");
+  CLI::App cli;
   gs::app::Command chosen;
-  gs::app::add_run_commands(cli, chosen, command_line);
-  gs::app::add_replay_command(cli, chosen, command_line);
-  gs::app::add_live_command(cli, chosen, command_line);
-  gs::app::add_render_command(cli, chosen);
-  gs::app::add_bench_command(cli, chosen);
-  gs::app::add_info_command(cli, chosen);
+  gs::app::define_cli(cli, chosen, command_line);
 
   try {
     cli.parse(argc, argv);

@@ -1,5 +1,6 @@
 # End-to-end tests of the glasssim executable (exit codes, outputs, resume) and of the app's parts.
 add_executable(glasssim_app_tests
+  bash_completion_test.cpp
   cli_test.cpp
   damaged_dump_test.cpp
   frame_writer_test.cpp
@@ -25,3 +26,11 @@ target_compile_definitions(glasssim_app_slow_tests PRIVATE
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(glasssim_app_slow_tests glasssim)
 gtest_discover_tests(glasssim_app_slow_tests PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
+
+# `cmake --install` into a scratch DESTDIR: binary, man pages, bash completion, JSON Schema.
+if(GLASSSIM_MAN_PAGES)
+  add_test(NAME install.files_man_completion
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install_test.py ${CMAKE_COMMAND}
+            ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_test)
+  set_tests_properties(install.files_man_completion PROPERTIES LABELS unit TIMEOUT 120)
+endif()
