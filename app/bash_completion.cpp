@@ -74,31 +74,36 @@ std::vector<std::string> names_of(const CLI::Option* option) {
   return names;
 }
 
-// The case branch of one subcommand: option values, option names, then its positional.
+// The case branch of one subcommand: option values, option names, then its positionals by
+// position (a repeatable last one repeats; past the last, the options).
 std::string subcommand_branch(CLI::App& sub) {
   const std::string name = sub.get_name();
-  std::string values, positional;
-  std::vector<std::string> options;
+  std::string values, positionals, repeat;
+  std::vector<std::string> options, value_options;
+  int position = 0;
   for (CLI::Option* option : sub.get_options()) {
     const std::string where = "glasssim " + name + " " + option->get_name();
     if (!option->nonpositional()) {
-      if (!positional.empty())
-        throw std::logic_error("bash completion: glasssim " + name +
-                               " has several positionals; the script completes one");
-      positional = value_action(option, where);
+      const std::string action = value_action(option, where);
+      positionals += "        " + std::to_string(position++) + ") " + action + " ;;\n";
+      if (option->get_items_expected_max() > 1) repeat = action;
       continue;
     }
     const std::vector<std::string> names = names_of(option);
     options.insert(options.end(), names.begin(), names.end());
     if (option->get_items_expected_max() == 0) continue;  // a flag
+    value_options.insert(value_options.end(), names.begin(), names.end());
     values +=
         "        " + join(names, " | ") + ") " + value_action(option, where) + "; return ;;\n";
   }
   std::string branch = "    " + name + ")\n";
   if (!values.empty()) branch += "      case $prev in\n" + values + "      esac\n";
-  if (positional.empty()) return branch + "      " + words_reply(options) + "\n      ;;\n";
+  if (positionals.empty()) return branch + "      " + words_reply(options) + "\n      ;;\n";
   return branch + "      if [[ $cur == -* ]]; then\n        " + words_reply(options) +
-         "\n      else\n        " + positional + "\n      fi\n      ;;\n";
+         "\n        return\n      fi\n"
+         "      case $(_glasssim_positionals $((i + 1)) \"" +
+         join(value_options, " ") + "\") in\n" + positionals + "        *) " +
+         (repeat.empty() ? words_reply(options) : repeat) + " ;;\n      esac\n      ;;\n";
 }
 
 // `--set` keys: every key of the scenario table, ready for its value.
@@ -158,6 +163,23 @@ std::string bash_completion(CLI::App& cli) {
          "  COMPREPLY=($(compgen -W \"\n    " +
          set_keys() +
          "\" -- \"$cur\"))\n"
+         "}\n\n"
+         "# How many positionals precede the cursor, from word $1 on; $2: the options taking a "
+         "value.\n"
+         "_glasssim_positionals() {\n"
+         "  local j n=0 skip=\"\"\n"
+         "  for ((j = $1; j < COMP_CWORD; j++)); do\n"
+         "    if [[ ${COMP_WORDS[j]} == = ]]; then\n"
+         "      skip=1\n"
+         "    elif [[ -n $skip ]]; then\n"
+         "      skip=\"\"\n"
+         "    elif [[ \" $2 \" == *\" ${COMP_WORDS[j]} \"* ]]; then\n"
+         "      skip=1\n"
+         "    elif [[ ${COMP_WORDS[j]} != -* ]]; then\n"
+         "      n=$((n + 1))\n"
+         "    fi\n"
+         "  done\n"
+         "  echo $n\n"
          "}\n\n"
          "_glasssim() {\n"
          "  local cur=${COMP_WORDS[COMP_CWORD]} prev=\"\" sub=\"\" eq=\"\" i\n"

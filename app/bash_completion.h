@@ -12,7 +12,8 @@
 namespace gs::app {
 
 // The script: a function _glasssim registered with `complete -F _glasssim glasssim`. Throws
-// std::logic_error for a definition it cannot complete (a subcommand with several positionals).
+// std::logic_error, naming the option, for one whose values it cannot tell (a TEXT type without
+// type_name or IsMember check) and for a top-level option taking a value.
 std::string bash_completion(CLI::App& cli);
 
 }  // namespace gs::app

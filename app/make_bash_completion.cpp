@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <string>
 
 #include "app/bash_completion.h"
 #include "app/cli.h"
@@ -16,7 +17,8 @@ int main(int argc, char** argv) {
     CLI::App cli;
     gs::app::Command chosen;
     gs::app::define_cli(cli, chosen, "");
-    std::ofstream(argv[1], std::ios::binary) << gs::app::bash_completion(cli);
+    const std::string script = gs::app::bash_completion(cli);  // nothing written when it throws
+    std::ofstream(argv[1], std::ios::binary) << script;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
     return 1;

@@ -26,17 +26,28 @@ TEST(BashCompletion, AnOptionThatDoesNotSayWhatItTakesIsRefused) {
       << thrown_by(cli);
 }
 
-TEST(BashCompletion, SeveralPositionalsAndTopLevelValuesAreRefused) {
-  CLI::App two;
-  std::string a, b;
-  CLI::App* sub = two.add_subcommand("compare");
-  sub->add_option("first", a)->type_name("DUMP.h5");
-  sub->add_option("second", b)->type_name("DUMP.h5");
-  EXPECT_NE(thrown_by(two).find("glasssim compare has several positionals"), std::string::npos);
-
+TEST(BashCompletion, ATopLevelOptionTakingAValueIsRefused) {
   CLI::App top;
-  top.add_option("--config", a)->type_name("FILE");
+  std::string file;
+  top.add_option("--config", file)->type_name("FILE");
   EXPECT_NE(thrown_by(top).find("top-level option --config takes a value"), std::string::npos);
+}
+
+TEST(BashCompletion, PositionalsCompleteByPosition) {
+  CLI::App cli;
+  std::string a, log;
+  std::vector<std::string> rest;
+  CLI::App* sub = cli.add_subcommand("compare");
+  sub->add_option("first", a)->type_name("DUMP.h5");
+  sub->add_option("--log", log)->type_name("LOG.csv");
+  sub->add_option("more", rest)->type_name("SCENE.yaml");
+  const std::string script = bash_completion(cli);
+  EXPECT_NE(script.find("case $(_glasssim_positionals $((i + 1)) \"--log\") in\n"
+                        "        0) _glasssim_files h5 ;;\n"
+                        "        1) _glasssim_files yaml ;;\n"
+                        "        *) _glasssim_files yaml ;;\n"),
+            std::string::npos)
+      << script;
 }
 
 TEST(BashCompletion, ValuesCompleteByWhatTheOptionTakes) {
@@ -54,7 +65,10 @@ TEST(BashCompletion, ValuesCompleteByWhatTheOptionTakes) {
       << script;
   EXPECT_NE(script.find("--count) :; return ;;"), std::string::npos) << script;
   EXPECT_NE(script.find("--into) _glasssim_dirs; return ;;"), std::string::npos) << script;
-  EXPECT_NE(script.find("        _glasssim_files yaml\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("        0) _glasssim_files yaml ;;\n"
+                        "        *) COMPREPLY=($(compgen -W \"-h --help --mode --count --into\""),
+            std::string::npos)
+      << script;
   EXPECT_NE(script.find("compgen -W \"-h --help --mode --count --into\""), std::string::npos)
       << script;
 }

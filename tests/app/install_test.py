@@ -111,6 +111,9 @@ cases = [
     (["glasssim", "live", "--device", ""], {"simulated", "usb"}),
     (["glasssim", "bench", "--backend", "c"], {"cpu", "cuda"}),
     (["glasssim", "run", ""], {"a.yaml", "scenes"}),
+    (["glasssim", "run", "--backend", "cpu", ""], {"a.yaml", "scenes"}),
+    (["glasssim", "run", "--backend", "=", "cpu", "--quiet", ""], {"a.yaml", "scenes"}),
+    (["glasssim", "run", "--set", "solver.steps=3", "a.yaml", "--gl"], {"--gl"}),
     (["glasssim", "validate", "a"], {"a.yaml"}),
     (["glasssim", "render", ""], {"b.h5", "scenes"}),
     (["glasssim", "replay", ""], {"c.csv", "scenes"}),
@@ -123,7 +126,8 @@ cases = [
     (["glasssim", "run", "a.yaml", "--steps", ""], set()),
     (["glasssim", "bench", "--particles", ""], set()),
 ] + [(["glasssim", sub, "-"], options_of(run(str(glasssim), sub, "--help").stdout))
-     for sub in subcommands]
+     for sub in subcommands] + [
+    (["glasssim", "run", "a.yaml", ""], options_of(run(str(glasssim), "run", "--help").stdout))]
 for words, expected in cases:
     got = complete(*words)
     check(got == expected, f"complete {' '.join(words)!r}<TAB>: {sorted(got)}, not {sorted(expected)}")
