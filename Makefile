@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test sanitize fuzz bench clean format
+.PHONY: all deps configure build install demo test sanitize fuzz bench clean format
 
 all: build
 
@@ -17,6 +17,10 @@ configure: deps $(BUILD)/CMakeCache.txt
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# PREFIX=DIR installs there instead of CMake's default (/usr/local); DESTDIR stages as usual.
+install: build
+	cmake --install $(BUILD) $(if $(PREFIX),--prefix $(PREFIX))
 
 demo: build
 	tools/demo $(BUILD)
