@@ -102,6 +102,8 @@ std::string scenario_schema_markdown() {
         "  (allowed: ...)`: unknown keys (with the nearest valid key), wrong types, values out of\n"
         "  range, contradictions (such as `steps` with `end_time`, a body outside the domain,\n"
         "  keyframes out of order). A problem of an override starts `--set key=value:`.\n"
+        "- `docs/scenario.schema.json` is this schema as a JSON Schema (draft-07), for editors\n"
+        "  with a YAML language server (README, Scenarios); `glasssim validate` checks more.\n"
         "- The resolved scenario (bases, preset, defaults and overrides applied) is stored in\n"
         "  every HDF5 dump and reads back to the same scenario.\n"
         "- `run --resume DUMP` continues a dump only when every key that decides the trajectory\n"
