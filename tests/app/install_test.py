@@ -60,11 +60,11 @@ for page, help_text in [("glasssim", main_help)] + [
     path = man_dir / f"{page}.1"
     if not check(path.is_file(), f"{path} not installed"):
         continue
-    shown = run("man", "--warnings", "-l", str(path),
-                env=dict(os.environ, MANWIDTH="100", MANPAGER="cat", PAGER="cat", LC_ALL="C.UTF-8"))
+    shown = run("man", "--warnings", "--nh", "--nj", "-l", str(path),
+                env=dict(os.environ, MANWIDTH="200", MANPAGER="cat", PAGER="cat", LC_ALL="C.UTF-8"))
     check(shown.returncode == 0 and not shown.stderr.strip(),
           f"man -l {page}.1: exit {shown.returncode}, stderr {shown.stderr!r}")
-    text = shown.stdout.replace("\u2010\n", "").replace("-\n", "")  # rejoin hyphenated words
+    text = shown.stdout
     check(page.upper() + "(1)" in text, f"{page}.1 has no {page.upper()}(1) title")
     for option in options_of(help_text):
         check(re.search(re.escape(option) + r"\b", text), f"{page}.1 does not document {option}")
