@@ -16,9 +16,15 @@ void derive_fields(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp)
   const ParticleView<Real> p = b.particles;
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces);
   const bool vft = GlassViscosityVft::on(sp.particle_terms);
-  if (!color && !vft) return;
+  const bool surface = sp.surface_offset && sp.heat;
+  if (!color && !surface && !vft) return;
+  // The offset flags as the colour pass computes them, without its colour and heat.
+  StepParams<Real> q = sp;
+  q.heat = 0;
+  static_cast<SurfaceTensionMorris2000::Params<Real>&>(q.glass_forces).surface_tension = 0;
   exec.parallel_for("derived fields", p.n, [=] GS_HD(int i) {
     if (color) p.color[i] = SurfaceTensionMorris2000::color_field(nb, p, sp, i);
+    if (surface) color_temperature_alone(nb, p, q, i);
     if (vft) GlassViscosityVft::apply(sp.particle_terms, sp, p, i);
   });
 }

@@ -17,7 +17,7 @@ namespace gs {
 namespace flag {
 inline constexpr std::uint32_t kFixed = 1u << 0;     // held by the holder: never moves
 inline constexpr std::uint32_t kFrozen = 1u << 1;    // VFT viscosity above freeze: rigid this step
-inline constexpr std::uint32_t kSurface = 1u << 2;   // rho <= surface_density_ratio * rho0
+inline constexpr std::uint32_t kSurface = 1u << 2;   // touches air (core/surface_particles.h)
 inline constexpr std::uint32_t kGripped = 1u << 3;   // held by tweezers `tool_of(flags)`
 inline constexpr std::uint32_t kAdjacent = 1u << 4;  // in a tweezers' attraction band
 inline constexpr std::uint32_t kClamped = 1u << 5;   // VFT viscosity clamped to [min, max]

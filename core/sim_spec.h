@@ -56,6 +56,11 @@ enum class HeatModel { kSi, kThesisPerStep };
 // rho0 h^2 / (15 mu)) or the implicit solve of Weiler et al. 2018 (no viscous dt bound).
 enum class ViscositySolver { kExplicit, kImplicit };
 
+// Which particles touch air (air cooling, burner, radiation): the density deficit of the thesis
+// (rho <= surface_density_ratio rho0), or the offset of the neighbourhood's centre of mass, which
+// the tensile pressure does not remove (core/surface_particles.h).
+enum class SurfaceDetection { kDensity, kOffset };
+
 struct PhysicsSpec {
   bool gravity = true;
   Vec3d gravity_vector = {0, 0, -9.81};  // [m/s^2]
@@ -82,6 +87,7 @@ struct PhysicsSpec {
   double air_heat_transfer = 150.0;      // [W/(m^2 K)] surface-to-air coefficient (kSi)
   double burner_heat_transfer = 2000.0;  // [W/(m^2 K)] flame-to-surface coefficient (kSi)
   double surface_density_ratio = 0.98;   // [-] rho <= ratio * rho0 marks a surface particle
+  SurfaceDetection surface_detection = SurfaceDetection::kOffset;
   double thesis_lambda = 0.0002;         // [-/step] conduction (kThesisPerStep)
   double thesis_alpha = 0.0001;          // [-/step] air cooling (kThesisPerStep)
   double thesis_alpha_b = 0.001;         // [-/step] burner (kThesisPerStep)

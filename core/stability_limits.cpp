@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/initial_state.h"
 #include "core/step_params.h"
+#include "core/surface_particles.h"
 
 namespace gs {
 std::string limit_value(double v) {
@@ -44,7 +45,12 @@ void check_heat(const SimulationSetup& setup, double rho0) {
       HeatConductionOda::per_step_fraction(p.conduction, p.kernel, rho0, double(p.mass));
   if (conduction > 1) fail(HeatConductionOda::kName, conduction, HeatConductionOda::knob(si));
   const SurfaceHeatTerms::Fraction surface = SurfaceHeatTerms::per_step_fraction(setup);
-  if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
+  // Offset detection: a particle's exposed area is up to kMaxExposedArea spacing^2.
+  const bool offset = setup.physics.surface_detection == SurfaceDetection::kOffset;
+  const double area = offset ? kMaxExposedArea : 1.0;
+  if (surface.total * area > 1)
+    fail(surface.names + (offset ? " (on an exposed area of 3 spacing^2)" : ""),
+         surface.total * area, surface.knobs);
 }
 
 }  // namespace

@@ -82,12 +82,13 @@ GS_HD GS_INLINE void particle_terms(const ParticleView<Real>& p, const StepParam
   ParticleTerms::apply(sp.particle_terms, sp, p, i);
 }
 
-// (2.15) pressure and the surface flag of particle i from its density.
+// (2.15) pressure and (density detection) the surface flag of particle i from its density.
 template <typename Real>
 GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
                                  Real rho) {
   p.density[i] = rho;
   p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, rho);
+  if (sp.surface_offset) return;  // the colour pass sets the flag
   p.flags[i] =
       is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
 }
@@ -128,20 +129,43 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
   }
 }
 
-// The end of color_temperature_pass for particle i at temperature t with its sums.
+// The colour pass's sums besides colour and conduction: the neighbourhood offset (surface
+// detection, core/surface_particles.h).
+template <typename V>
+struct SurfaceSums {
+  Vec3<V> offset;
+};
+
+template <typename Real, typename V, typename Keep>
+GS_HD GS_INLINE void surface_sums_add(SurfaceSums<V>& s, const StepParams<Real>& sp, Keep keep, V w,
+                                      V dx, V dy, V dz) {
+  if (sp.surface_offset) surface_offset_add(s.offset, keep, w, dx, dy, dz);
+}
+
+// The end of color_temperature_pass for particle i at temperature t with its sums: the colour,
+// the surface flag (offset detection) and the next temperature, whose surface heat
+// terms act on the particle's exposed area.
 template <typename Real>
 GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                           int i, Real t, Real csum, Real tsum) {
+                                           int i, Real t, Real csum, Real tsum,
+                                           const SurfaceSums<Real>& ss) {
   if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
+  Real area = 1;  // [s^2] exposed area
+  if (sp.surface_offset) {
+    area = exposed_area_ratio(sp, ss.offset);
+    p.flags[i] = area > 0 ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
+  }
   if (!sp.heat) return;
   Real dt = sp.conduction.conduction * tsum;
-  if (p.flags[i] & flag::kSurface)
-    dt += SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
+  if (p.flags[i] & flag::kSurface) {
+    const Real change = SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
+    dt += sp.surface_offset ? area * change : change;
+  }
   p.temperature_next[i] = t + dt;
 }
 
-// Colour field and next temperature of particle i from all its neighbours, or from a group's lanes
-// (core/neighbor_groups.h; lane 0 stores).
+// Colour field, surface flag and next temperature of particle i from all its neighbours,
+// or from a group's lanes (core/neighbor_groups.h; lane 0 stores).
 template <typename Real>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
                                              const ParticleView<Real>& p,
@@ -149,18 +173,22 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   const Real t = heat ? p.temperature[i] : Real(0);
   Real csum = 0, tsum = 0;
-  for_each_neighbor_group(nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
+  SurfaceSums<Real> ss;
+  for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     const Real w = poly6(sp.kernel, r2);
     if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
     if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
+    surface_sums_add(ss, sp, true, w, dx, dy, dz);
   });
   csum = g.sum(csum);
   tsum = g.sum(tsum);
-  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum);
+  if (sp.surface_offset) ss.offset = {g.sum(ss.offset.x), g.sum(ss.offset.y), g.sum(ss.offset.z)};
+  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum, ss);
 }
 
-// (2.21) colour field and (2.18-2.20) next temperature from conduction and the surface heat terms,
-// in one loop over the neighbours sharing W_poly6; then the next temperature becomes current.
+// (2.21) colour field, surface flags (offset detection) and (2.18-2.20) next
+// temperature from conduction and the surface heat terms, in one loop over the neighbours sharing
+// W_poly6; then the next temperature becomes current.
 // Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
 // for bit. With both terms on, the same loop also does particle_terms for each particle after its
 // new temperature (it reads nothing of the neighbours), on every executor: one loop and one
@@ -173,6 +201,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
   const ParticleView<Real> p = state;
   const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
   const bool tools = color && heat && ParticleTerms::any(sp.particle_terms);
+  const char* const tools_label = "color+temperature+viscosity+tools";
   ParticleView<Real> after = p;  // the state once this pass is done
   if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
@@ -181,15 +210,15 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
     using V = typename L::value;
     constexpr int W = L::width;
     const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
-    exec.parallel_for_blocks(
-        tools ? "color+temperature+viscosity+tools" : label, p.n, W, [=](int i0) {
-          const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
-          const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
-          V csum{}, tsum{};
-          for_each_neighbor_record_lanes<L>(
-              nb, p, records, b,
-              [&](const int* j, auto keep, const V* f, V, V, V,
-                  V r2) __attribute__((always_inline)) {
+    exec.parallel_for_blocks(tools ? tools_label : label, p.n, W, [=](int i0) {
+      const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
+      const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
+      V csum{}, tsum{};
+      SurfaceSums<V> ss;
+      for_each_neighbor_record_lanes<L>(
+          nb, p, records, b,
+          [&](const int* j, auto keep, const V* f, V dx, V dy, V dz, V r2)
+              __attribute__((always_inline)) {
                 const V w = poly6(sp.kernel, r2);
                 if (color)
                   csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
@@ -197,24 +226,25 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
                 if (heat)
                   tsum = keep ? tsum + HeatConductionOda::pair(t, gather<V, W>(p.temperature, j), w)
                               : tsum;
+                surface_sums_add(ss, sp, keep, w, dx, dy, dz);
               });
-          for (int l = 0; l < b.lanes; ++l) {
-            const int i = b.slot[l];
-            if (b.count[l])
-              set_color_temperature(p, sp, i, t[l], csum[l], tsum[l]);
-            else
-              color_temperature_alone(nb, p, sp, i);
-            if (tools) particle_terms(after, sp, i);
-          }
-        });
+      for (int l = 0; l < b.lanes; ++l) {
+        const int i = b.slot[l];
+        const SurfaceSums<Real> si{{ss.offset.x[l], ss.offset.y[l], ss.offset.z[l]}};
+        if (b.count[l])
+          set_color_temperature(p, sp, i, t[l], csum[l], tsum[l], si);
+        else
+          color_temperature_alone(nb, p, sp, i);
+        if (tools) particle_terms(after, sp, i);
+      }
+    });
     if (heat) std::swap(state.temperature, state.temperature_next);
     return tools;
   } else {
-    parallel_for_groups(exec, tools ? "color+temperature+viscosity+tools" : label, p.n,
-                        [=] GS_HD(int i, LaneGroup g) {
-                          color_temperature_alone(nb, p, sp, i, g);
-                          if (tools && g.rank == 0) particle_terms(after, sp, i);
-                        });
+    parallel_for_groups(exec, tools ? tools_label : label, p.n, [=] GS_HD(int i, LaneGroup g) {
+      color_temperature_alone(nb, p, sp, i, g);
+      if (tools && g.rank == 0) particle_terms(after, sp, i);
+    });
     if (heat) std::swap(state.temperature, state.temperature_next);
     return tools;
   }

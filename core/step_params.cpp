@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/surface_particles.h"
 #include "core/viscosity_weiler2018.h"
 
 namespace gs {
@@ -29,6 +30,8 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.mass = r(setup.material.density * s * s * s);
   p.rho0 = r(rho0);
   p.surface_density = r(ph.surface_density_ratio * rho0);
+  p.surface_offset = ph.surface_detection == SurfaceDetection::kOffset ? 1 : 0;
+  p.surface_offset_flat = r(lattice_face_offset(support_radius(setup), s));
   p.lo_x = r(ph.domain_min.x);
   p.lo_y = r(ph.domain_min.y);
   p.lo_z = r(ph.domain_min.z);

@@ -40,11 +40,13 @@ struct BurnerParams {
 // constants every term shares beside them.
 template <typename Real>
 struct StepParams {
-  KernelCoeffs<Real> kernel;  // h = smoothing_length_ratio * spacing
-  Real dt = 0;                // [s]
-  Real mass = 0;              // [kg] per particle, density * spacing^3
-  Real rho0 = 0;              // [kg/m^3] rest density of the initial lattice interior (2.15)
-  Real surface_density = 0;   // [kg/m^3] surface_density_ratio * rho0 (surface_particles.h)
+  KernelCoeffs<Real> kernel;     // h = smoothing_length_ratio * spacing
+  Real dt = 0;                   // [s]
+  Real mass = 0;                 // [kg] per particle, density * spacing^3
+  Real rho0 = 0;                 // [kg/m^3] rest density of the initial lattice interior (2.15)
+  Real surface_density = 0;      // [kg/m^3] surface_density_ratio * rho0 (surface_particles.h)
+  int surface_offset = 0;        // surface particles by the neighbourhood offset instead
+  Real surface_offset_flat = 0;  // [-] |o| of a flat face particle of the rest lattice
   Real lo_x = 0, lo_y = 0, lo_z = 0;  // [m] domain box
   Real hi_x = 0, hi_y = 0, hi_z = 0;  // [m]
   Real restitution = 0;               // [-] normal velocity kept on wall contact

@@ -70,6 +70,10 @@ struct SurfaceTensionMorris2000 {
   static constexpr int kSums = 4;
   static constexpr unsigned kReads = read::kColor | read::kDensity;
 
+  // On the particles of the thesis's density flag, whatever physics.heat.surface_detection says:
+  // on a one-sided surface its CSF is neither antisymmetric nor bounded, and acting on the offset
+  // flag's permanent surface it throws a free 6^3 body 1e10 m within 50 steps; the density flag
+  // fades as the surface settles, and with it the force (docs/physics.md).
   template <typename Real, typename SP>
   GS_HD static bool acts(const Params<Real>& q, const SP& sp, const ParticleView<Real>& p, int i) {
     return q.surface_tension && is_surface_particle(sp, p.density[i]);

@@ -10,6 +10,7 @@ SimulationSetup thesis_preset() {
   s.body.temperature = 1500;
   s.body.holder = {HolderKind::kRod, 1, 3.0e-3, 4.0e-3};
   s.physics.heat_model = HeatModel::kThesisPerStep;
+  s.physics.surface_detection = SurfaceDetection::kDensity;
   s.solver.dt = 2.0e-5;
   return s;
 }

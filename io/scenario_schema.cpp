@@ -172,8 +172,15 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.heat.burner_heat_transfer", "W/(m^2 K)", between(0, 1e6),
                         "flame-to-surface coefficient (si)",
                         [](S& s) { return &s.physics.burner_heat_transfer; }));
+  t.push_back(choice<S, SurfaceDetection>(
+      "physics.heat.surface_detection",
+      "which particles touch air (air cooling, burner, radiation): offset: the neighbourhood's "
+      "centre of mass is off the particle, each with its exposed area (docs/physics.md); "
+      "density: rho <= surface_density_ratio rho_0 (the thesis)",
+      {{"offset", SurfaceDetection::kOffset}, {"density", SurfaceDetection::kDensity}},
+      [](S& s) { return &s.physics.surface_detection; }));
   t.push_back(number<S>("physics.heat.surface_density_ratio", "-", above_to(0, 1),
-                        "rho <= ratio * rho_0 marks a surface particle",
+                        "density detection: rho <= ratio * rho_0 marks a surface particle",
                         [](S& s) { return &s.physics.surface_density_ratio; }));
   t.push_back(number<S>("physics.heat.thesis.lambda", "1/step", between(0, 1),
                         "conduction constant (thesis)",

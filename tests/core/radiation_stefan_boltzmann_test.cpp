@@ -25,6 +25,9 @@ SimulationSetup radiating_body(double emissivity, double air_temperature) {
   s.material.conductivity = 0;
   s.physics.gravity = s.physics.viscosity = s.physics.surface_tension = false;
   s.physics.tweezers = false;
+  // Every surface particle exposes A = spacing^2 (the offset detection's exposed areas are
+  // tested in surface_particles_test.cpp).
+  s.physics.surface_detection = SurfaceDetection::kDensity;
   s.physics.air_heat_transfer = 0;
   s.physics.air_temperature = air_temperature;
   return s;
@@ -72,6 +75,7 @@ TEST(RadiationStefanBoltzmann, JoinsTheSurfaceHeatStabilityCheck) {
   SimulationSetup s;
   s.material.emissivity = 1;
   s.physics.heat_model = HeatModel::kThesisPerStep;
+  s.physics.surface_detection = SurfaceDetection::kDensity;  // A = spacing^2
   s.physics.thesis_alpha = 0.7;
   s.physics.thesis_alpha_b = 0.5;
   try {

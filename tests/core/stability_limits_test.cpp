@@ -54,11 +54,25 @@ TEST(StabilityLimits, SoundLimit) {
 TEST(StabilityLimits, ThesisHeatFactorAboveOne) {
   SimulationSetup s;
   s.physics.heat_model = HeatModel::kThesisPerStep;
+  s.physics.surface_detection = SurfaceDetection::kDensity;  // the thesis's: A = spacing^2
   s.physics.thesis_alpha = 0.7;
   s.physics.thesis_alpha_b = 0.5;
   EXPECT_EQ(input_error(s),
             "heat air cooling + burner changes T by 1.2 of the difference per step; more than 1 is "
             "unstable (physics.heat.thesis.alpha, alpha_b)");
+}
+
+// Offset detection: a corner particle exposes up to 3 spacing^2, so the check counts 3 of them.
+TEST(StabilityLimits, SurfaceHeatCountsTheLargestExposedArea) {
+  SimulationSetup s;
+  s.physics.heat_model = HeatModel::kThesisPerStep;
+  s.physics.thesis_alpha = 0.2;
+  s.physics.thesis_alpha_b = 0.2;
+  EXPECT_EQ(input_error(s),
+            "heat air cooling + burner (on an exposed area of 3 spacing^2) changes T by 1.2 of the "
+            "difference per step; more than 1 is unstable (physics.heat.thesis.alpha, alpha_b)");
+  s.physics.surface_detection = SurfaceDetection::kDensity;
+  EXPECT_EQ(input_error(s), "");
 }
 
 TEST(StabilityLimits, BodyOutsideDomain) {
