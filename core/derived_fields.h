@@ -1,7 +1,7 @@
 // The fields a step derives from positions and temperatures (density, pressure, the surface and
-// VFT flags, colour field, viscosity), computed for the current state without advancing it. A
-// backend runs it on its initial state, so that frame 0 of a dump holds real values instead of
-// zeros. It changes nothing a step reads before writing it: the trajectory is the same.
+// VFT flags, colour field, normals, viscosity), computed for the current state without advancing
+// it. A backend runs it on its initial state, so that frame 0 of a dump holds real values instead
+// of zeros. It changes nothing a step reads before writing it: the trajectory is the same.
 #pragma once
 
 #include "core/step.h"
@@ -16,9 +16,10 @@ void derive_fields(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp)
   const ParticleView<Real> p = b.particles;
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces);
   const bool vft = GlassViscosityVft::on(sp.particle_terms);
-  const bool surface = sp.surface_offset && sp.heat;
+  const bool surface =
+      SurfaceTensionAkinci2013::on(sp.glass_forces) || (sp.surface_offset && sp.heat);
   if (!color && !surface && !vft) return;
-  // The offset flags as the colour pass computes them, without its colour and heat.
+  // The normals and offset flags as the colour pass computes them, without its colour and heat.
   StepParams<Real> q = sp;
   q.heat = 0;
   static_cast<SurfaceTensionMorris2000::Params<Real>&>(q.glass_forces).surface_tension = 0;

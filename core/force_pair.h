@@ -11,13 +11,20 @@ namespace gs {
 // that reads a field none reads yet adds it here, in ForceOperand and in force_operand (and its
 // lane form, core/cpu/lane_passes.h).
 namespace read {
-enum : unsigned { kPressure = 1u, kDensity = 2u, kViscosity = 4u, kVelocity = 8u, kColor = 16u };
+enum : unsigned {
+  kPressure = 1u,
+  kDensity = 2u,
+  kViscosity = 4u,
+  kVelocity = 8u,
+  kColor = 16u,
+  kNormal = 32u,  // normal_x/y/z (Akinci 2013)
+};
 }
 
 // What the pair terms read of one particle (a, or its neighbour b). V: Real, or a vector of lanes.
 template <typename V>
 struct ForceOperand {
-  V pressure{}, density{}, viscosity{}, color{}, vx{}, vy{}, vz{};
+  V pressure{}, density{}, viscosity{}, color{}, vx{}, vy{}, vz{}, nx{}, ny{}, nz{};
 };
 
 // The fields `reads` names of particle j.
@@ -34,6 +41,11 @@ GS_HD GS_INLINE ForceOperand<Real> force_operand(const ParticleView<Real>& p, un
     o.vz = p.vz[j];
   }
   if (reads & read::kColor) o.color = p.color[j];
+  if (reads & read::kNormal) {
+    o.nx = p.normal_x[j];
+    o.ny = p.normal_y[j];
+    o.nz = p.normal_z[j];
+  }
   return o;
 }
 

@@ -99,6 +99,11 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
     a.vz = gather<V, W>(p.vz, b.slot);
   }
   if (reads & read::kColor) a.color = gather<V, W>(p.color, b.slot);
+  if (reads & read::kNormal) {
+    a.nx = gather<V, W>(p.normal_x, b.slot);
+    a.ny = gather<V, W>(p.normal_y, b.slot);
+    a.nz = gather<V, W>(p.normal_z, b.slot);
+  }
   GlassSums<V> s;
   for_each_neighbor_record_lanes<L>(
       nb, p, records, b,
@@ -113,6 +118,11 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
             o.vz = rec[record::kVz];
             if (reads & read::kViscosity) o.viscosity = gather<V, W>(p.viscosity, j);
             if (reads & read::kColor) o.color = gather<V, W>(p.color, j);
+            if (reads & read::kNormal) {
+              o.nx = gather<V, W>(p.normal_x, j);
+              o.ny = gather<V, W>(p.normal_y, j);
+              o.nz = gather<V, W>(p.normal_z, j);
+            }
             V r;
             for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
             GlassForces::add(s, acting, sp.glass_forces, sp, a, o,

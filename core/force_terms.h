@@ -28,6 +28,7 @@
 #include "core/pressure_wcsph.h"
 #include "core/simulation.h"
 #include "core/stability_limits.h"
+#include "core/surface_tension_akinci2013.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/tweezers_constriction.h"
 #include "core/vec3.h"
@@ -198,6 +199,7 @@ using GlassForces = ForceList<
   , PressureWcsph
   , ViscosityMuller2003
   , SurfaceTensionMorris2000
+  , SurfaceTensionAkinci2013
 >;
 // The tools: all that acts on a gripped particle, added to the glass forces of the others.
 using ToolForces = ForceList<

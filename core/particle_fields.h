@@ -25,7 +25,8 @@ enum class FieldNeed {
   kTemperature,     // heat or temperature-dependent viscosity
   kViscosity,       // VFT viscosity
   kHeat,            // heat: the next temperature of the heat pass
-  kSurfaceTension,  // surface tension: the colour field
+  kSurfaceTension,  // surface tension morris2000: the colour field
+  kSurfaceNormal,   // surface tension akinci2013: the normals
 };
 
 // clang-format off
@@ -42,6 +43,9 @@ enum class FieldNeed {
   X(pressure,         Real,          "Pa",     kAlways,         "pressure",    false, false, true, "WCSPH pressure (2.15)") \
   X(viscosity,        Real,          "Pa s",   kViscosity,      "viscosity",   false, false, true, "VFT viscosity after clamping") \
   X(color,            Real,          "1",      kSurfaceTension, "color",       false, false, true, "colour field C (2.21)") \
+  X(normal_x,         Real,          "1",      kSurfaceNormal,  "normal",      false, false, true, "Akinci normal h sum_j V_j grad W") \
+  X(normal_y,         Real,          "1",      kSurfaceNormal,  "normal",      false, false, true, "Akinci normal h sum_j V_j grad W") \
+  X(normal_z,         Real,          "1",      kSurfaceNormal,  "normal",      false, false, true, "Akinci normal h sum_j V_j grad W") \
   X(flags,            std::uint32_t, "1",      kAlways,         "flags",       true,  true,  true, "flag:: bits")         \
   X(temperature_next, Real,          "degC",   kHeat,           "",            false, false, true, "next step's temperature") \
   X(ax,               Real,          "m/s^2",  kAlways,         "",            false, false, true, "acceleration accumulator") \

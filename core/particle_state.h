@@ -34,7 +34,8 @@ GS_HD GS_INLINE int tool_of(std::uint32_t flags) {
 struct ParticleFields {
   bool temperature = false;  // heat or temperature-dependent viscosity
   bool viscosity = false;    // VFT viscosity
-  bool color = false;        // surface tension colour field
+  bool color = false;        // surface tension colour field (morris2000)
+  bool normal = false;       // surface normals (akinci2013)
 };
 
 // Whether a field of the table (core/particle_fields.h) is allocated for these modules.
@@ -50,6 +51,8 @@ GS_HD GS_INLINE constexpr bool field_present(FieldNeed need, ParticleFields fiel
       return fields.temperature && heat;
     case FieldNeed::kSurfaceTension:
       return fields.color;
+    case FieldNeed::kSurfaceNormal:
+      return fields.normal;
   }
   return false;
 }

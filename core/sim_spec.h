@@ -56,6 +56,10 @@ enum class HeatModel { kSi, kThesisPerStep };
 // rho0 h^2 / (15 mu)) or the implicit solve of Weiler et al. 2018 (no viscous dt bound).
 enum class ViscositySolver { kExplicit, kImplicit };
 
+// The surface force: the colour-field CSF of Morris 2000 (the thesis's, 2.21-2.25) or the cohesion
+// and curvature forces of Akinci et al. 2013, which act on a free surface with no outside phase.
+enum class SurfaceTensionModel { kMorris2000, kAkinci2013 };
+
 // Which particles touch air (air cooling, burner, radiation): the density deficit of the thesis
 // (rho <= surface_density_ratio rho0), or the offset of the neighbourhood's centre of mass, which
 // the tensile pressure does not remove (core/surface_particles.h).
@@ -92,7 +96,8 @@ struct PhysicsSpec {
   double thesis_alpha = 0.0001;          // [-/step] air cooling (kThesisPerStep)
   double thesis_alpha_b = 0.001;         // [-/step] burner (kThesisPerStep)
 
-  bool surface_tension = true;           // Morris 2000 (2.21-2.25)
+  bool surface_tension = true;
+  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::kMorris2000;
 
   bool tweezers = true;                  // constriction-corrected tweezers (2.39)
   double attraction = 2.0;               // [m/s^2] attraction acceleration k_p of (2.39)

@@ -27,6 +27,7 @@
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
+#include "core/surface_tension_akinci2013.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/viscosity_weiler2018.h"
 
@@ -130,26 +131,34 @@ void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
 }
 
 // The colour pass's sums besides colour and conduction: the neighbourhood offset (surface
-// detection, core/surface_particles.h).
+// detection, core/surface_particles.h) and the Akinci normal (core/surface_tension_akinci2013.h).
 template <typename V>
 struct SurfaceSums {
-  Vec3<V> offset;
+  Vec3<V> offset, normal;
 };
 
 template <typename Real, typename V, typename Keep>
 GS_HD GS_INLINE void surface_sums_add(SurfaceSums<V>& s, const StepParams<Real>& sp, Keep keep, V w,
-                                      V dx, V dy, V dz) {
+                                      V rhoj, V dx, V dy, V dz, V r2) {
   if (sp.surface_offset) surface_offset_add(s.offset, keep, w, dx, dy, dz);
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
+    SurfaceTensionAkinci2013::normal_add(s.normal, sp.kernel, keep, rhoj, dx, dy, dz, r2);
 }
 
 // The end of color_temperature_pass for particle i at temperature t with its sums: the colour,
-// the surface flag (offset detection) and the next temperature, whose surface heat
+// the normal, the surface flag (offset detection) and the next temperature, whose surface heat
 // terms act on the particle's exposed area.
 template <typename Real>
 GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
                                            int i, Real t, Real csum, Real tsum,
                                            const SurfaceSums<Real>& ss) {
   if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces)) {
+    const Real f = sp.kernel.h * sp.mass;
+    p.normal_x[i] = f * ss.normal.x;
+    p.normal_y[i] = f * ss.normal.y;
+    p.normal_z[i] = f * ss.normal.z;
+  }
   Real area = 1;  // [s^2] exposed area
   if (sp.surface_offset) {
     area = exposed_area_ratio(sp, ss.offset);
@@ -164,7 +173,7 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
   p.temperature_next[i] = t + dt;
 }
 
-// Colour field, surface flag and next temperature of particle i from all its neighbours,
+// Colour field, normal, surface flag and next temperature of particle i from all its neighbours,
 // or from a group's lanes (core/neighbor_groups.h; lane 0 stores).
 template <typename Real>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
@@ -178,15 +187,17 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
     const Real w = poly6(sp.kernel, r2);
     if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
     if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
-    surface_sums_add(ss, sp, true, w, dx, dy, dz);
+    surface_sums_add(ss, sp, true, w, p.density[j], dx, dy, dz, r2);
   });
   csum = g.sum(csum);
   tsum = g.sum(tsum);
   if (sp.surface_offset) ss.offset = {g.sum(ss.offset.x), g.sum(ss.offset.y), g.sum(ss.offset.z)};
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
+    ss.normal = {g.sum(ss.normal.x), g.sum(ss.normal.y), g.sum(ss.normal.z)};
   if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum, ss);
 }
 
-// (2.21) colour field, surface flags (offset detection) and (2.18-2.20) next
+// (2.21) colour field, Akinci normals, surface flags (offset detection) and (2.18-2.20) next
 // temperature from conduction and the surface heat terms, in one loop over the neighbours sharing
 // W_poly6; then the next temperature becomes current.
 // Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
@@ -197,11 +208,15 @@ template <typename Real, Executor Exec>
 bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
-  if (!color && !heat) return false;
+  const bool normal = SurfaceTensionAkinci2013::on(sp.glass_forces);
+  if (!color && !normal && !heat) return false;
   const ParticleView<Real> p = state;
-  const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
-  const bool tools = color && heat && ParticleTerms::any(sp.particle_terms);
-  const char* const tools_label = "color+temperature+viscosity+tools";
+  const char* const label = color    ? (heat ? "color+temperature" : "color")
+                            : normal ? (heat ? "normal+temperature" : "normal")
+                                     : "temperature";
+  const bool tools = (color || normal) && heat && ParticleTerms::any(sp.particle_terms);
+  const char* const tools_label =
+      color ? "color+temperature+viscosity+tools" : "normal+temperature+viscosity+tools";
   ParticleView<Real> after = p;  // the state once this pass is done
   if (heat) after.temperature = p.temperature_next;
   if constexpr (kHasLanes<Real, Exec>) {
@@ -226,11 +241,12 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
                 if (heat)
                   tsum = keep ? tsum + HeatConductionOda::pair(t, gather<V, W>(p.temperature, j), w)
                               : tsum;
-                surface_sums_add(ss, sp, keep, w, dx, dy, dz);
+                surface_sums_add(ss, sp, keep, w, f[record::kDensity], dx, dy, dz, r2);
               });
       for (int l = 0; l < b.lanes; ++l) {
         const int i = b.slot[l];
-        const SurfaceSums<Real> si{{ss.offset.x[l], ss.offset.y[l], ss.offset.z[l]}};
+        const SurfaceSums<Real> si{{ss.offset.x[l], ss.offset.y[l], ss.offset.z[l]},
+                                   {ss.normal.x[l], ss.normal.y[l], ss.normal.z[l]}};
         if (b.count[l])
           set_color_temperature(p, sp, i, t[l], csum[l], tsum[l], si);
         else

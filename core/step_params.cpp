@@ -14,7 +14,10 @@ ParticleFields particle_fields(const PhysicsSpec& physics) {
   ParticleFields f;
   f.temperature = physics.heat || physics.viscosity;
   f.viscosity = physics.viscosity;
-  f.color = physics.surface_tension;
+  f.color =
+      physics.surface_tension && physics.surface_tension_model == SurfaceTensionModel::kMorris2000;
+  f.normal =
+      physics.surface_tension && physics.surface_tension_model == SurfaceTensionModel::kAkinci2013;
   return f;
 }
 

@@ -32,12 +32,14 @@ struct SurfaceTensionMorris2000 {
 
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    return {s.physics.surface_tension ? 1 : 0, static_cast<Real>(s.material.surface_tension)};
+    const bool on = s.physics.surface_tension &&
+                    s.physics.surface_tension_model == SurfaceTensionModel::kMorris2000;
+    return {on ? 1 : 0, static_cast<Real>(s.material.surface_tension)};
   }
   static void add_limits(const SimulationSetup& s, double rho0, double,
                          std::vector<StabilityLimit>& out) {
     const double sigma = s.material.surface_tension, h = support_radius(s);
-    if (!s.physics.surface_tension || !(sigma > 0)) return;
+    if (!make<double>(s).surface_tension || !(sigma > 0)) return;
     out.push_back({"surface tension",
                    0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
                    "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m"});

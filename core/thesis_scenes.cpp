@@ -11,6 +11,7 @@ SimulationSetup thesis_preset() {
   s.body.holder = {HolderKind::kRod, 1, 3.0e-3, 4.0e-3};
   s.physics.heat_model = HeatModel::kThesisPerStep;
   s.physics.surface_detection = SurfaceDetection::kDensity;
+  s.physics.surface_tension_model = SurfaceTensionModel::kMorris2000;
   s.solver.dt = 2.0e-5;
   return s;
 }

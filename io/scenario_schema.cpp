@@ -191,8 +191,17 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.heat.thesis.alpha_b", "1/step", between(0, 1),
                         "burner heating constant (thesis)",
                         [](S& s) { return &s.physics.thesis_alpha_b; }));
-  t.push_back(flag<S>("physics.surface_tension.enabled", "Morris 2000 surface tension (2.21-2.25)",
+  t.push_back(flag<S>("physics.surface_tension.enabled",
+                      "surface tension of material.surface_tension",
                       [](S& s) { return &s.physics.surface_tension; }));
+  t.push_back(choice<S, SurfaceTensionModel>(
+      "physics.surface_tension.model",
+      "morris2000: the thesis's colour-field CSF (2.21-2.25), absent on a settled free surface; "
+      "akinci2013: cohesion and curvature forces (Akinci et al. 2013) that act on a free "
+      "surface (docs/physics.md)",
+      {{"morris2000", SurfaceTensionModel::kMorris2000},
+       {"akinci2013", SurfaceTensionModel::kAkinci2013}},
+      [](S& s) { return &s.physics.surface_tension_model; }));
   t.push_back(flag<S>("physics.tweezers.enabled", "constriction-corrected tweezers (2.39)",
                       [](S& s) { return &s.physics.tweezers; }));
   t.push_back(number<S>("physics.tweezers.attraction", "m/s^2", between(0, 1e4),

@@ -15,6 +15,7 @@ add_executable(glasssim_core_tests
   stability_limits_test.cpp
   step_lanes_test.cpp
   surface_particles_test.cpp
+  surface_tension_akinci2013_test.cpp
   terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
@@ -26,7 +27,9 @@ target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_tes
   GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
-        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
+        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
+        SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
+        SurfaceTensionAkinci2013.ADropAtRestStaysAtRest)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
   set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")

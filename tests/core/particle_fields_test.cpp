@@ -21,7 +21,7 @@ namespace {
 static_assert(sizeof(ParticleView<double>) == alignof(void*) + kParticleFieldCount * sizeof(void*));
 static_assert(dump_components("position") == 3 && dump_components("flags") == 1);
 
-constexpr ParticleFields kAll{true, true, true};
+constexpr ParticleFields kAll{true, true, true, true};
 constexpr int kN = 300;
 
 // Value of field row `f` for the particle with id `id`: distinct per field and particle, and

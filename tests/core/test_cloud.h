@@ -16,8 +16,8 @@ class TestCloud {
  public:
   // Particles at `positions` in a box [lo, hi], support radius h; every optional field allocated.
   TestCloud(const std::vector<Vec3d>& positions, Vec3d lo, Vec3d hi, double h, int capacity = 64)
-      : a_(static_cast<int>(positions.size()), {true, true, true}, true),
-        b_(static_cast<int>(positions.size()), {true, true, true}, true),
+      : a_(static_cast<int>(positions.size()), {true, true, true, true}, true),
+        b_(static_cast<int>(positions.size()), {true, true, true, true}, true),
         exec_(1) {
     const int n = static_cast<int>(positions.size());
     buffers_.particles = a_.view();

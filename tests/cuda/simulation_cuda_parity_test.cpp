@@ -56,6 +56,17 @@ Deviation cpu_vs_cuda(const Scene& scene, long long steps) {
   return d;
 }
 
+// A free surface: Akinci 2013 surface tension, the default offset surface detection with the
+// exposed areas, SI heat; a 12^3 body on its holder at 1300 degC under gravity.
+Scene free_surface_scene() {
+  Scene sc;
+  sc.setup.body.particles_per_side = 12;
+  sc.setup.body.temperature = 1300;
+  sc.setup.body.holder = {HolderKind::kRod, 1, 3.0e-3, 3.0e-3};
+  sc.setup.physics.surface_tension_model = SurfaceTensionModel::kAkinci2013;
+  return sc;
+}
+
 class CudaParity : public ::testing::TestWithParam<ParityCase> {};
 
 TEST_P(CudaParity, TenStepsAgreeWithTheCpuToRounding) {
@@ -107,7 +118,8 @@ TEST_P(CudaParity, NeighbourPairsAndCountsMatchTheCpuAfterTenSteps) {
 
 INSTANTIATE_TEST_SUITE_P(ThesisScenes, CudaParity,
                          ::testing::Values(ParityCase{"CoolingCube", cooling_cube_scene},
-                                           ParityCase{"PullSpike", early_grip_pull_spike_scene}),
+                                           ParityCase{"PullSpike", early_grip_pull_spike_scene},
+                                           ParityCase{"FreeSurface", free_surface_scene}),
                          [](const ::testing::TestParamInfo<ParityCase>& info) {
                            return std::string(info.param.name);
                          });
