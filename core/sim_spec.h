@@ -97,7 +97,7 @@ struct PhysicsSpec {
   double thesis_alpha_b = 0.001;         // [-/step] burner (kThesisPerStep)
 
   bool surface_tension = true;
-  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::kMorris2000;
+  SurfaceTensionModel surface_tension_model = SurfaceTensionModel::kAkinci2013;
 
   bool tweezers = true;                  // constriction-corrected tweezers (2.39)
   double attraction = 2.0;               // [m/s^2] attraction acceleration k_p of (2.39)

@@ -197,8 +197,8 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(choice<S, SurfaceTensionModel>(
       "physics.surface_tension.model",
       "morris2000: the thesis's colour-field CSF (2.21-2.25), absent on a settled free surface; "
-      "akinci2013: cohesion and curvature forces (Akinci et al. 2013) that act on a free "
-      "surface (docs/physics.md)",
+      "akinci2013 (the default): cohesion and curvature forces (Akinci et al. 2013) that act on "
+      "a free surface (docs/physics.md)",
       {{"morris2000", SurfaceTensionModel::kMorris2000},
        {"akinci2013", SurfaceTensionModel::kAkinci2013}},
       [](S& s) { return &s.physics.surface_tension_model; }));
