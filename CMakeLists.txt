@@ -97,10 +97,12 @@ endfunction()
 enable_testing()
 include(GoogleTest)
 
-# Dependency direction: app -> {backends, render, io} -> core.
+# Dependency direction: app -> {analysis, backends, render} -> io -> core
+# (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(io)
+add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(tests)

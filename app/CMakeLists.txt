@@ -4,6 +4,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 add_library(glasssim_app STATIC
   cli_suggest.cpp
   cmd_bench.cpp
+  cmd_compare.cpp
   cmd_info.cpp
   cmd_live.cpp
   cmd_render.cpp
@@ -19,8 +20,9 @@ add_library(glasssim_app STATIC
 )
 glasssim_export_headers(glasssim_app app)
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(glasssim_app PUBLIC glasssim_backends glasssim_io glasssim_render
-  glasssim_falcon CLI11::CLI11 Threads::Threads PRIVATE glasssim_warnings)
+target_link_libraries(glasssim_app PUBLIC glasssim_backends glasssim_io glasssim_analysis
+  glasssim_render glasssim_falcon CLI11::CLI11 Threads::Threads
+  PRIVATE glasssim_warnings)
 
 add_executable(glasssim main.cpp)
 target_link_libraries(glasssim PRIVATE glasssim_app glasssim_warnings)

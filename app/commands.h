@@ -17,5 +17,6 @@ void add_live_command(CLI::App& cli, Command& chosen, const std::string& command
 void add_info_command(CLI::App& cli, Command& chosen);
 void add_bench_command(CLI::App& cli, Command& chosen);
 void add_render_command(CLI::App& cli, Command& chosen);
+void add_compare_command(CLI::App& cli, Command& chosen);
 
 }  // namespace gs::app

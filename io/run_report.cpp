@@ -1,117 +1,13 @@
 #include "io/run_report.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <utility>
 
 #include "io/atomic_file.h"
+#include "io/json_writer.h"
 
 namespace gs {
 
-namespace {
-
-// A minimal JSON emitter: objects and arrays nest through begin/end, and every value is preceded
-// by the separator and indentation its position needs.
-class JsonWriter {
- public:
-  std::string take() { return std::move(out_) + "\n"; }
-
-  void begin_object(const char* key = nullptr) { open(key, '{'); }
-  void end_object() { close('}'); }
-  void begin_array(const char* key = nullptr) { open(key, '['); }
-  void end_array() { close(']'); }
-
-  void value(const char* key, const std::string& text) {
-    start(key);
-    string(text);
-  }
-  void value(const char* key, double number) {
-    start(key);
-    if (!std::isfinite(number)) {
-      out_ += "null";
-      return;
-    }
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), number);
-    out_.append(buffer, result.ptr);
-  }
-  void value(const char* key, long long number) {
-    start(key);
-    out_ += std::to_string(number);
-  }
-  void value(const char* key, int number) { value(key, static_cast<long long>(number)); }
-
- private:
-  void open(const char* key, char bracket) {
-    start(key);
-    out_ += bracket;
-    first_.push_back(true);
-  }
-  void close(char bracket) {
-    const bool empty = first_.back();
-    first_.pop_back();
-    if (!empty) newline();
-    out_ += bracket;
-  }
-  void start(const char* key) {
-    if (!first_.empty()) {
-      if (!first_.back()) out_ += ',';
-      first_.back() = false;
-      newline();
-    }
-    if (key) {
-      string(key);
-      out_ += ": ";
-    }
-  }
-  void newline() {
-    out_ += '\n';
-    out_.append(2 * first_.size(), ' ');
-  }
-  void string(const std::string& text) {
-    out_ += '"';
-    for (const char c : text) {
-      switch (c) {
-        case '"':
-          out_ += "\\\"";
-          break;
-        case '\\':
-          out_ += "\\\\";
-          break;
-        case '\b':
-          out_ += "\\b";
-          break;
-        case '\f':
-          out_ += "\\f";
-          break;
-        case '\n':
-          out_ += "\\n";
-          break;
-        case '\r':
-          out_ += "\\r";
-          break;
-        case '\t':
-          out_ += "\\t";
-          break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned char>(c));
-            out_ += escaped;
-          } else {
-            out_ += c;  // UTF-8 bytes pass through unchanged
-          }
-      }
-    }
-    out_ += '"';
-  }
-
-  std::string out_;
-  std::vector<bool> first_;  // per open container: no member written yet
-};
-
-}  // namespace
 
 RunReport report_run(const Simulation& sim, const RunRecord& record) {
   RunReport r;

@@ -2,7 +2,7 @@
 # Labels: unit, golden, gpu, slow. Tests include their helpers as "tests/<area>/...".
 add_library(glasssim_test_headers INTERFACE)
 glasssim_export_headers(glasssim_test_headers tests)
-foreach(area core io render falcon app cuda layers clients fuzz)
+foreach(area core io analysis render falcon app cuda layers clients fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,6 +1,8 @@
 # Checks that every `#include "..."` of one of glasssim's layers names a header of a layer it may
 # depend on (docs/architecture.md):
-#   app      -> core, io, render, backends
+#   app      -> core, io, render, backends, analysis, sweep
+#   sweep    -> core, io, analysis (runs a scenario over overrides, gathers tables)
+#   analysis -> core, io           (error metrics between runs)
 #   backends -> core, core/cuda    (builds the backend a setup asks for)
 #   render   -> core               render/cuda -> render, core, core/cuda
 #   io       -> core
@@ -15,7 +17,9 @@ if(NOT DEFINED ROOT OR NOT IS_DIRECTORY "${ROOT}/core")
   message(FATAL_ERROR "check-layers: ROOT='${ROOT}' is not a glasssim source tree (no core/)")
 endif()
 
-set(allowed_app core io render backends app)
+set(allowed_app core io render backends analysis sweep app)
+set(allowed_sweep core io analysis sweep)
+set(allowed_analysis core io analysis)
 set(allowed_backends core core_cuda backends)
 set(allowed_render_cuda core core_cuda render render_cuda)
 set(allowed_render core render)
@@ -30,7 +34,7 @@ function(layer_of path out)
     set(layer core_cuda)
   elseif(path MATCHES "^render/cuda/")
     set(layer render_cuda)
-  elseif(path MATCHES "^(core|io|render|backends|app)/")
+  elseif(path MATCHES "^(core|io|render|backends|analysis|sweep|app)/")
     set(layer ${CMAKE_MATCH_1})
   endif()
   set(${out} "${layer}" PARENT_SCOPE)
@@ -43,7 +47,7 @@ function(folder_of layer out)
 endfunction()
 
 set(globs "")
-foreach(folder core io render backends app)
+foreach(folder core io render backends analysis sweep app)
   foreach(ext h cpp cu cuh h.in)
     list(APPEND globs "${ROOT}/${folder}/*.${ext}")
   endforeach()

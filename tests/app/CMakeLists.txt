@@ -1,6 +1,7 @@
 # End-to-end tests of the glasssim executable (exit codes, outputs, resume) and of the app's parts.
 add_executable(glasssim_app_tests
   cli_test.cpp
+  compare_test.cpp
   damaged_dump_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp

@@ -21,8 +21,8 @@ add_executable(glasssim_core_tests
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
 )
-target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
-  GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_analysis
+  glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)

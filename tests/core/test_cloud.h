@@ -1,9 +1,11 @@
 // Test fixtures: a particle cloud at given positions with a built grid and neighbour lists, by the
-// same sort_into_cells the step uses; random clouds; connected pieces of a particle set.
+// same sort_into_cells the step uses; random clouds; connected pieces and the spike of a particle
+// set.
 #pragma once
 
 #include <vector>
 
+#include "analysis/body_pieces.h"
 #include "core/cpu/openmp_executor.h"
 #include "core/particle_state.h"
 #include "core/step.h"
@@ -63,17 +65,10 @@ class TestCloud {
 // n points uniform in [lo, hi], reproducible from seed.
 std::vector<Vec3d> random_cloud(int n, Vec3d lo, Vec3d hi, unsigned seed);
 
-// Number of connected pieces when particles closer than h are linked (union-find).
+// The scene tests' pieces and spike are glasssim compare's (analysis/body_pieces.h), on a
+// snapshot's float positions (xyz interleaved).
+using analysis::SplitShape;
 int connected_pieces(const std::vector<float>& xyz, double h, std::vector<int>* piece_of = nullptr);
-
-// A pulled body after the split: its pieces, the size of the largest, and how far that piece's
-// highest point within 2 mm of the pull axis (x = y = 0) stands above its highest point 4-6 mm off
-// the axis (the gather sags, so its original top is no reference).
-struct SplitShape {
-  int pieces = 0;
-  int main_piece_size = 0;
-  double spike = 0;  // [m]
-};
 SplitShape measure_split(const std::vector<float>& xyz, double h);
 
 }  // namespace gs::test

@@ -2,7 +2,7 @@ file(GLOB GLASSSIM_FALCON_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(glasssim_falcon_tests ${GLASSSIM_FALCON_TEST_SOURCES}
   ${PROJECT_SOURCE_DIR}/tests/core/test_cloud.cpp)
 target_link_libraries(glasssim_falcon_tests PRIVATE glasssim_falcon glasssim_backends
-  glasssim_test_headers GTest::gtest_main glasssim_warnings)
+  glasssim_analysis glasssim_test_headers GTest::gtest_main glasssim_warnings)
 target_compile_definitions(glasssim_falcon_tests PRIVATE
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GS_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(glasssim_falcon_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -28,6 +28,8 @@ set(good
   "render/r.h=core/a.h" "render/cuda/v.cu=core/cuda/k.h" "render/cuda/w.cu=render/r.h"
   "backends/b.cpp=core/cuda/k.h"
   "app/m.cpp=io/x.h" "app/n.cpp=render/r.h" "app/o.cpp=backends/b.h" "app/p.cpp=core/a.h"
+  "analysis/e.cpp=io/x.h" "analysis/f.cpp=core/a.h" "sweep/s.cpp=analysis/e.h"
+  "sweep/t.cpp=io/x.h" "app/q.cpp=sweep/s.h" "app/r.cpp=analysis/e.h"
   "render/q.cpp=local.h")
 make_tree(good ${good})
 run_checker(good rc out)
@@ -45,7 +47,12 @@ set(bad_cases
   "app/m.cpp=render/cuda/cuda_volume.h"
   "app/n.cpp=core/cuda/cuda_backend.h"
   "backends/b.cpp=io/x.h"
-  "core/c.h=app/run_loop.h")
+  "core/c.h=app/run_loop.h"
+  "analysis/g.cpp=render/r.h"
+  "analysis/h.cpp=sweep/s.h"
+  "sweep/u.cpp=backends/b.h"
+  "io/z.cpp=analysis/e.h"
+  "core/d.h=sweep/s.h")
 set(index 0)
 foreach(bad IN LISTS bad_cases)
   math(EXPR index "${index} + 1")

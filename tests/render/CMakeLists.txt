@@ -11,7 +11,7 @@ add_executable(glasssim_render_tests
   splat_volume_test.cpp
 )
 target_link_libraries(glasssim_render_tests PRIVATE glasssim_render glasssim_io glasssim_backends
-  glasssim_test_headers GTest::gtest_main glasssim_warnings)
+  glasssim_analysis glasssim_test_headers GTest::gtest_main glasssim_warnings)
 # The GPU volume's pipelined frames (label gpu), where the CUDA backend is built.
 if(GLASSSIM_HAVE_CUDA)
   target_sources(glasssim_render_tests PRIVATE gpu_pipelined_frames_test.cpp)
