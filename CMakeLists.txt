@@ -39,6 +39,23 @@ elseif(NOT GLASSSIM_CUDA STREQUAL "OFF")
 endif()
 message(STATUS "glasssim: CUDA backend ${GLASSSIM_HAVE_CUDA}")
 
+# MPI spreads a sweep's cases over ranks (docs/sweep.md); Debian's OpenMPI (libopenmpi-dev).
+set(GLASSSIM_MPI AUTO CACHE STRING "Sweeps over MPI ranks: AUTO (when MPI is found), ON or OFF")
+set_property(CACHE GLASSSIM_MPI PROPERTY STRINGS AUTO ON OFF)
+set(GLASSSIM_HAVE_MPI OFF)
+if(GLASSSIM_MPI STREQUAL "ON" OR GLASSSIM_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(GLASSSIM_HAVE_MPI ON)
+  elseif(GLASSSIM_MPI STREQUAL "ON")
+    message(FATAL_ERROR "GLASSSIM_MPI=ON but no MPI was found (Debian: apt-get install "
+                        "libopenmpi-dev openmpi-bin)")
+  endif()
+elseif(NOT GLASSSIM_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "GLASSSIM_MPI must be AUTO, ON or OFF, not '${GLASSSIM_MPI}'")
+endif()
+message(STATUS "glasssim: MPI sweeps ${GLASSSIM_HAVE_MPI}")
+
 # x86-64-v3 (AVX2, FMA, BMI2): the CPU backend's SIMD lanes (core/cpu/openmp_executor.h) take 8
 # floats instead of 4. On by default when the build host runs such code: each machine builds its
 # own binary, and one built with it needs x86-64-v3 where it runs (docs/physics.md). All host code
@@ -97,12 +114,13 @@ endfunction()
 enable_testing()
 include(GoogleTest)
 
-# Dependency direction: app -> {analysis, backends, render} -> io -> core
+# Dependency direction: app -> {sweep -> analysis, backends, render} -> io -> core
 # (docs/architecture.md).
 add_subdirectory(core)
 add_subdirectory(backends)
 add_subdirectory(io)
 add_subdirectory(analysis)
+add_subdirectory(sweep)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(tests)

@@ -10,6 +10,7 @@ add_library(glasssim_app STATIC
   cmd_render.cpp
   cmd_replay.cpp
   cmd_run.cpp
+  cmd_sweep.cpp
   driven_command.cpp
   frame_writer.cpp
   interrupt.cpp
@@ -21,7 +22,7 @@ add_library(glasssim_app STATIC
 glasssim_export_headers(glasssim_app app)
 target_include_directories(glasssim_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(glasssim_app PUBLIC glasssim_backends glasssim_io glasssim_analysis
-  glasssim_render glasssim_falcon CLI11::CLI11 Threads::Threads
+  glasssim_sweep glasssim_render glasssim_falcon CLI11::CLI11 Threads::Threads
   PRIVATE glasssim_warnings)
 
 add_executable(glasssim main.cpp)

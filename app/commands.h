@@ -18,5 +18,6 @@ void add_info_command(CLI::App& cli, Command& chosen);
 void add_bench_command(CLI::App& cli, Command& chosen);
 void add_render_command(CLI::App& cli, Command& chosen);
 void add_compare_command(CLI::App& cli, Command& chosen);
+void add_sweep_command(CLI::App& cli, Command& chosen, const std::string& command_line);
 
 }  // namespace gs::app

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   gs::app::add_replay_command(cli, chosen, command_line);
   gs::app::add_live_command(cli, chosen, command_line);
   gs::app::add_render_command(cli, chosen);
+  gs::app::add_sweep_command(cli, chosen, command_line);
   gs::app::add_compare_command(cli, chosen);
   gs::app::add_bench_command(cli, chosen);
   gs::app::add_info_command(cli, chosen);

@@ -25,6 +25,12 @@ std::string cuda_device_name() {
 #endif
 }
 
+void use_cuda_device_of_rank([[maybe_unused]] int local_rank) {
+#ifdef GLASSSIM_HAVE_CUDA
+  cuda::use_device_of_rank(local_rank);
+#endif
+}
+
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup) {
   switch (setup.solver.backend) {
     case BackendKind::kCpu:

@@ -13,6 +13,10 @@ namespace gs {
 // cannot run here (not built, no GPU, out of device memory).
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);
 
+// Makes GPU local_rank % (GPU count) the one this thread's later CUDA runs use (a sweep's MPI rank
+// on a node of several GPUs). Does nothing without CUDA or a usable device.
+void use_cuda_device_of_rank(int local_rank);
+
 // Whether the CUDA backend was built in, and the name of the usable device ("" when none).
 bool cuda_built();
 std::string cuda_device_name();

@@ -1,6 +1,8 @@
 #include "io/file_name.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/error.h"
@@ -34,6 +36,22 @@ std::string output_directory_problem(std::string_view directory) {
   for (const std::filesystem::path& part : path)
     if (part == "..") return std::string("'") + excerpt(directory) + "' has a '..' part" + allowed;
   return "";
+}
+
+std::string sanitized_file_name(std::string_view text) {
+  std::string name(text);
+  for (char& c : name) {
+    const bool plain = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                       c == '.' || c == '_' || c == '=' || c == '+' || c == '-';
+    if (!plain) c = '_';
+  }
+  if (!name.empty() && name[0] == '.') name[0] = '_';
+  if (name.size() <= kMaxFileNameStem) return name;
+  std::uint64_t hash = 14695981039346656037ull;  // FNV-1a, 64 bits
+  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char tail[18];
+  std::snprintf(tail, sizeof tail, "~%016llx", static_cast<unsigned long long>(hash));
+  return name.substr(0, kMaxFileNameStem - 17) + tail;
 }
 
 std::string output_file_name(const std::string& name, const std::string& extension) {

@@ -19,6 +19,13 @@ std::string file_name_problem(std::string_view name);
 // with --out, not a shared scenario's.
 std::string output_directory_problem(std::string_view directory);
 
+// `text` as a file name that file_name_problem accepts: every byte outside [A-Za-z0-9._=+-]
+// becomes '_', a leading '.' becomes '_', and a name longer than kMaxFileNameStem keeps its first
+// bytes and ends in '~' and 16 hex digits of a hash of the whole text (so long names stay
+// distinct).
+// "" stays "" (not a file name).
+std::string sanitized_file_name(std::string_view text);
+
 // `name` + `extension` ("run" + ".h5"). Throws InputError naming the problem when
 // file_name_problem(name) is not empty.
 std::string output_file_name(const std::string& name, const std::string& extension);

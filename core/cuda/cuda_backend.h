@@ -27,7 +27,10 @@ struct Options {
 // Throws RunError with the CUDA error text when no device is usable or memory does not suffice.
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup);
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup, const Options& options);
-// Name of device 0, or "" when no device is usable (never throws).
+// Name of the current device, or "" when no device is usable (never throws).
 std::string device_name();
+// Makes device local_rank % (device count) current for this host thread: each rank of a sweep on
+// a node of several GPUs takes its own. Does nothing where no device is usable.
+void use_device_of_rank(int local_rank);
 
 }  // namespace gs::cuda

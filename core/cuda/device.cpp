@@ -30,14 +30,24 @@ DeviceInfo require_device() {
                    cudaGetErrorName(error) + ")");
   }
   if (count == 0) throw RunError("no usable CUDA device: the driver reports 0 devices");
-  GS_CUDA_CHECK(cudaSetDevice(0));
+  int device = 0;
+  GS_CUDA_CHECK(cudaGetDevice(&device));
   cudaDeviceProp properties{};
-  GS_CUDA_CHECK(cudaGetDeviceProperties(&properties, 0));
+  GS_CUDA_CHECK(cudaGetDeviceProperties(&properties, device));
   DeviceInfo info;
   info.name = properties.name;
   info.multiprocessors = properties.multiProcessorCount;
   GS_CUDA_CHECK(cudaMemGetInfo(&info.free_bytes, &info.total_bytes));
   return info;
+}
+
+void use_device_of_rank(int local_rank) {
+  int count = 0;
+  if (cudaGetDeviceCount(&count) != cudaSuccess || count == 0) {
+    cudaGetLastError();  // no device: the runs report it when they ask for one
+    return;
+  }
+  GS_CUDA_CHECK(cudaSetDevice(local_rank % count));
 }
 
 void require_device_memory(long long particles, std::size_t bytes) {

@@ -14,8 +14,9 @@ struct DeviceInfo {
   std::size_t total_bytes = 0;  // [B]
 };
 
-// Device 0, made current. Throws RunError "no usable CUDA device: <CUDA error text>" when there is
-// no device, no driver or a driver too old for this runtime.
+// The current device (0 unless use_device_of_rank chose another for this thread). Throws RunError
+// "no usable CUDA device: <CUDA error text>" when there is no device, no driver or a driver too
+// old for this runtime.
 DeviceInfo require_device();
 
 // Throws RunError "<n> particles need X GiB of device memory, Y GiB free" when `bytes` exceed the

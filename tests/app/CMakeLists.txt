@@ -8,6 +8,7 @@ add_executable(glasssim_app_tests
   live_pacing_test.cpp
   resume_test.cpp
   shipped_scenes_test.cpp
+  sweep_test.cpp
 )
 target_link_libraries(glasssim_app_tests PRIVATE glasssim_app glasssim_test_headers GTest::gtest_main
   glasssim_warnings)
@@ -15,6 +16,11 @@ target_compile_definitions(glasssim_app_tests PRIVATE
   GS_GLASSSIM_EXE="$<TARGET_FILE:glasssim>"
   GS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(glasssim_app_tests glasssim)
+# With MPI built, the sweep test also runs two ranks (root may run OpenMPI only when told so).
+if(GLASSSIM_HAVE_MPI)
+  target_compile_definitions(glasssim_app_tests PRIVATE
+    GS_MPIRUN="OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ${MPIEXEC_EXECUTABLE}")
+endif()
 gtest_discover_tests(glasssim_app_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Runs of the executable under a full disk and kill -9 (issue 17): tens of seconds, labelled slow.

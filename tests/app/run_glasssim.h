@@ -15,8 +15,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-inline Result run_glasssim(const std::string& args) {
-  const std::string command = std::string(GS_GLASSSIM_EXE) + " " + args + " 2>&1";
+// `launcher` goes before the executable ("mpirun -n 2 ").
+inline Result run_glasssim_with(const std::string& launcher, const std::string& args) {
+  const std::string command = launcher + std::string(GS_GLASSSIM_EXE) + " " + args + " 2>&1";
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
   if (!pipe) return result;
@@ -27,6 +28,10 @@ inline Result run_glasssim(const std::string& args) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+inline Result run_glasssim(const std::string& args) {
+  return run_glasssim_with("", args);
 }
 
 // A fresh, empty directory for one test's outputs.

@@ -1,0 +1,26 @@
+// `glasssim sweep`: runs the cases a previous sweep has not finished (in turn, or over MPI ranks),
+// then gathers the tables. How one case runs is the caller's (app/ wires the run loop).
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "sweep/dispatch.h"
+#include "sweep/sweep_cases.h"
+
+namespace gs::sweep {
+
+// Runs one case with its outputs in `dir`; returns the run's exit code; may throw.
+using CaseRunner = std::function<int(const SweepCase& c, const std::string& dir)>;
+
+struct SweepOptions {
+  bool quiet = false;  // no line per case on stderr
+  StartWorker start_worker = [](int) {};
+};
+
+// Returns the exit code: 0 when every case completed, 1 when one failed, 128 + signal when a case
+// was interrupted (the cases not run yet are left for a resumed sweep). The root writes the tables
+// (sweep_table.h) in every case, the others return 0.
+int run_sweep(const SweepPlan& plan, const CaseRunner& run_case, const SweepOptions& options);
+
+}  // namespace gs::sweep

@@ -1,0 +1,138 @@
+// `glasssim sweep`: four cases of tiny.yaml (a grid of two temperatures times two zipped time
+// steps), the values of their CSV rows against what the cases must give, a resumed sweep that runs
+// only the unfinished case, file:line:col errors, and (with MPI built) two ranks sharing the cases.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "tests/app/run_glasssim.h"
+
+namespace gs::test {
+namespace fs = std::filesystem;
+
+using Row = std::map<std::string, std::string>;
+
+// RFC 4180 rows: quoted fields may hold commas, "" is a quote.
+std::vector<Row> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> lines;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (line[i] == '"') {
+        quoted = !quoted;
+      } else if (line[i] == ',' && !quoted) {
+        cells.emplace_back();
+      } else {
+        cells.back() += line[i];
+      }
+    }
+    lines.push_back(cells);
+  }
+  std::vector<Row> rows;
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    Row row;
+    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
+      row[lines[0][c]] = lines[r][c];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string sweep_file(const fs::path& dir) {
+  return write_file(dir / "tiny-sweep.yaml",
+                    "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                        "out: " + (dir / "out").string() + "\n" +
+                        "set: {solver.steps: 20, outputs.frame_every: 0, solver.backend: cpu}\n"
+                        "grid:\n"
+                        "  body.temperature: [1300, 1310]\n"
+                        "zip:\n"
+                        "  solver.dt: [2.0e-5, 1.0e-5]\n"
+                        "reference: {body.temperature: 1300, solver.dt: 1.0e-5}\n"
+                        "compare: {frame: 0}\n");
+}
+
+void expect_four_cases(const std::vector<Row>& rows) {
+  ASSERT_EQ(rows.size(), 4u);
+  const char* ids[] = {
+      "body.temperature=1300,solver.dt=2.0e-5", "body.temperature=1300,solver.dt=1.0e-5",
+      "body.temperature=1310,solver.dt=2.0e-5", "body.temperature=1310,solver.dt=1.0e-5"};
+  for (int i = 0; i < 4; ++i) {
+    const Row& r = rows[i];
+    EXPECT_EQ(r.at("case"), ids[i]);
+    EXPECT_EQ(r.at("status"), "completed");
+    EXPECT_EQ(r.at("steps"), "20");
+    EXPECT_EQ(r.at("particles"), "216");
+    const double dt = i % 2 == 0 ? 2e-5 : 1e-5;
+    EXPECT_NEAR(std::stod(r.at("simulated_time_s")), 20 * dt, 1e-12);
+    // Frame 0 is the initial state: same places, and 10 degC warmer in the 1310 cases.
+    EXPECT_EQ(std::stod(r.at("hausdorff_m")), 0.0);
+    EXPECT_NEAR(std::stod(r.at("temperature_l2_degC")), i < 2 ? 0.0 : 10.0, 1e-3);
+    EXPECT_EQ(r.at("pieces"), "1");
+  }
+}
+
+TEST(Sweep, FourCasesGiveTheirRowsAndAResumeRunsOnlyTheUnfinished) {
+  const fs::path dir = scratch_dir("sweep");
+  const std::string file = sweep_file(dir);
+  const Result r = run_glasssim("sweep " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  expect_four_cases(rows);
+  for (const Row& row : rows) EXPECT_EQ(row.at("rank"), "0");
+  EXPECT_TRUE(fs::exists(dir / "out" / "sweep.md"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "body.temperature=1310_solver.dt=1.0e-5" / "tiny.h5"));
+
+  // The third case never finished (killed before its report): only it runs again.
+  fs::remove(dir / "out" / "body.temperature=1310_solver.dt=2.0e-5" / "report.json");
+  const Result again = run_glasssim("sweep " + file);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("3 of 4 cases finished earlier"), std::string::npos) << again.output;
+  rows = read_csv(dir / "out" / "sweep.csv");
+  expect_four_cases(rows);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(rows[i].at("rank"), i == 2 ? "0" : "earlier");
+}
+
+TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
+  const fs::path dir = scratch_dir("sweep-bad");
+  const std::string file =
+      write_file(dir / "bad.yaml", "base: " + std::string(GS_SOURCE_DIR) +
+                                       "/tests/app/tiny.yaml\ngrid:\n  solver.dt: [1.0e-5, -1]\n"
+                                       "zipp: {}\n");
+  const Result r = run_glasssim("sweep " + file);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(file + ":4:1: unknown key 'zipp' (did you mean 'zip'?)"),
+            std::string::npos)
+      << r.output;
+  const Result v =
+      run_glasssim("sweep " + write_file(dir / "bad2.yaml", "base: " + std::string(GS_SOURCE_DIR) +
+                                                                "/tests/app/tiny.yaml\ngrid:\n"
+                                                                "  solver.dt: [1.0e-5, -1]\n"));
+  EXPECT_EQ(v.exit_code, 2) << v.output;
+  EXPECT_NE(v.output.find("bad2.yaml:3:23: solver.dt=-1: "), std::string::npos) << v.output;
+}
+
+#ifdef GS_MPIRUN
+TEST(Sweep, TwoMpiRanksShareTheCases) {
+  const fs::path dir = scratch_dir("sweep-mpi");
+  const std::string file = sweep_file(dir);
+  const Result r =
+      run_glasssim_with(std::string(GS_MPIRUN) + " -n 2 --oversubscribe ", "sweep " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  expect_four_cases(rows);
+  int by_rank[2] = {0, 0};
+  for (const Row& row : rows) ++by_rank[std::stoi(row.at("rank"))];
+  EXPECT_GT(by_rank[0], 0) << r.output;
+  EXPECT_GT(by_rank[1], 0) << r.output;
+}
+#endif
+
+}  // namespace gs::test
