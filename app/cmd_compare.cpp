@@ -22,8 +22,14 @@ void add_compare_command(CLI::App& cli, Command& chosen) {
   auto args = std::make_shared<CompareArgs>();
   CLI::App* compare = cli.add_subcommand(
       "compare", "Error metrics between two runs' dumps: shape, temperature, events, frames");
-  compare->add_option("a", args->a, "First run's HDF5 dump")->required()->check(CLI::ExistingFile);
-  compare->add_option("b", args->b, "Second run's HDF5 dump")->required()->check(CLI::ExistingFile);
+  compare->add_option("a", args->a, "First run's HDF5 dump")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("DUMP.h5");
+  compare->add_option("b", args->b, "Second run's HDF5 dump")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->type_name("DUMP.h5");
   CLI::Option* time =
       compare->add_option("--time", args->time, "Compare each dump's frame nearest this time [s]")
           ->check(CLI::NonNegativeNumber);
