@@ -21,9 +21,11 @@ void add_sweep_command(CLI::App& cli, Command& chosen, const std::string& comman
   auto args = std::make_shared<SweepArgs>();
   CLI::App* sweep = cli.add_subcommand(
       "sweep", "Run a scenario over a grid of --set overrides; gather a CSV and Markdown table");
-  sweep->add_option("sweep", args->file, "Sweep YAML file (docs/sweep.md)")->required();
-  sweep->add_option("--out", args->out,
-                    "Folder of the cases and tables (default: the file's out:)");
+  sweep->add_option("sweep", args->file, "Sweep YAML file (docs/sweep.md)")
+      ->required()
+      ->type_name("SWEEP.yaml");
+  sweep->add_option("--out", args->out, "Folder of the cases and tables (default: the file's out:)")
+      ->type_name("DIR");
   sweep->add_flag("--quiet", args->quiet, "No line per case on stderr");
   sweep->footer(
       "Finished cases (report.json with status completed) are not run again. Under mpirun (a "
