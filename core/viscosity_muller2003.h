@@ -35,10 +35,14 @@ struct ViscosityMuller2003 {
   static void add_limits(const SimulationSetup& s, double rho0, double,
                          std::vector<StabilityLimit>& out) {
     if (!on(s)) return;
-    const double h = support_radius(s), mu = s.physics.viscosity_max;
-    out.push_back(
-        {"viscous", rho0 * h * h / (15.0 * mu),
-         "rho0 h^2 / (15 mu) at mu = physics.viscosity.max = " + limit_value(mu) + " Pa s"});
+    // The largest viscosity a particle can have: the constant, or the clamp's top.
+    const bool constant = s.physics.viscosity_constant > 0;
+    const double h = support_radius(s),
+                 mu = constant ? s.physics.viscosity_constant : s.physics.viscosity_max;
+    out.push_back({"viscous", rho0 * h * h / (15.0 * mu),
+                   "rho0 h^2 / (15 mu) at mu = physics.viscosity." +
+                       std::string(constant ? "constant" : "max") + " = " + limit_value(mu) +
+                       " Pa s"});
   }
 
   // (2.16) a_i = sum_j m (mu_i + mu_j) / 2 (v_j - v_i) / (rho_i rho_j) lap W_visc(r_ij): the sums
