@@ -1,12 +1,18 @@
 // `glasssim sweep`: four cases of tiny.yaml (a grid of two temperatures times two zipped time
 // steps), the values of their CSV rows against what the cases must give, a resumed sweep that runs
-// only the unfinished case, file:line:col errors, and (with MPI built) two ranks sharing the cases.
+// only the unfinished case, a sweep killed (SIGKILL) between cases whose finished cases are not run
+// again, file:line:col errors, and (with MPI built) two ranks sharing the cases.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "tests/app/run_glasssim.h"
 
@@ -98,6 +104,70 @@ TEST(Sweep, FourCasesGiveTheirRowsAndAResumeRunsOnlyTheUnfinished) {
   rows = read_csv(dir / "out" / "sweep.csv");
   expect_four_cases(rows);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(rows[i].at("rank"), i == 2 ? "0" : "earlier");
+}
+
+std::string bytes_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+bool completed_report(const fs::path& path) {
+  return bytes_of(path).find("\"status\": \"completed\"") != std::string::npos;
+}
+
+TEST(Sweep, AKilledSweepResumesWithoutRerunningItsFinishedCases) {
+  const fs::path dir = scratch_dir("sweep-kill");
+  const std::string file = write_file(
+      dir / "kill-sweep.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                                   "out: " + (dir / "out").string() + "\n" +
+                                   "set: {solver.steps: 200, outputs.frame_every: 0, "
+                                   "solver.backend: cpu}\n"
+                                   "grid:\n"
+                                   "  body.temperature: [1300, 1301, 1302, 1303]\n");
+  const std::string folders[] = {"body.temperature=1300", "body.temperature=1301",
+                                 "body.temperature=1302", "body.temperature=1303"};
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string command = "exec " + std::string(GS_GLASSSIM_EXE) + " sweep " + file + " > " +
+                                (dir / "killed.log").string() + " 2>&1";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // SIGKILL as soon as the first case has its report: the sweep is then inside the second case.
+  const fs::path first = dir / "out" / folders[0] / "report.json";
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!completed_report(first) && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status))
+      << "the sweep ended before the kill: " << bytes_of(dir / "killed.log");
+  std::map<int, std::string> finished;  // case index -> its report's bytes
+  for (int i = 0; i < 4; ++i) {
+    const fs::path report = dir / "out" / folders[i] / "report.json";
+    if (completed_report(report)) finished[i] = bytes_of(report);
+  }
+  ASSERT_GE(finished.size(), 1u);
+  ASSERT_LT(finished.size(), 4u) << "every case had finished before the kill";
+
+  const Result again = run_glasssim("sweep " + file);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find(std::to_string(finished.size()) + " of 4 cases finished earlier"),
+            std::string::npos)
+      << again.output;
+  const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(rows[i].at("status"), "completed");
+    EXPECT_EQ(rows[i].at("steps"), "200");
+    EXPECT_EQ(rows[i].at("rank"), finished.count(i) ? "earlier" : "0") << "case " << i;
+    // Not run again: the report (its wall time included) is the one the killed sweep wrote.
+    if (finished.count(i)) {
+      EXPECT_EQ(bytes_of(dir / "out" / folders[i] / "report.json"), finished[i]) << "case " << i;
+    }
+  }
 }
 
 TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
