@@ -10,6 +10,7 @@ add_executable(glasssim_core_tests
   particle_fields_test.cpp
   pressure_wcsph_test.cpp
   radiation_stefan_boltzmann_test.cpp
+  resolution_convergence_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
@@ -17,6 +18,7 @@ add_executable(glasssim_core_tests
   terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
+  time_step_convergence_test.cpp
   tweezers_constriction_test.cpp
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
