@@ -1,6 +1,8 @@
 # glasssim_analysis_tests: the error metrics against analytic cases (docs/accuracy.md).
 add_executable(glasssim_analysis_tests
   body_pieces_test.cpp
+  image_error_test.cpp
+  run_comparison_test.cpp
   shape_error_test.cpp
   temperature_error_test.cpp
 )
