@@ -37,7 +37,9 @@ void add_compare_command(CLI::App& cli, Command& chosen) {
       ->check(whole_number(1'000'000'000))
       ->excludes(time);
   compare->add_flag("--json", args->json, "Print the metrics as JSON");
-  compare->footer("Default: the last frame of each dump. Formulas: docs/accuracy.md.");
+  // Its own lines before the environment that every subcommand inherits from glasssim's footer.
+  compare->footer("Default: the last frame of each dump. Formulas: docs/accuracy.md.\n\n" +
+                  compare->get_footer());
   compare->callback([args, &chosen] {
     chosen = [args] {
       analysis::FrameChoice choice;

@@ -7,6 +7,7 @@ add_library(glasssim_sweep STATIC
   sweep_file.cpp
   sweep_run.cpp
   sweep_table.cpp
+  tradeoff.cpp
 )
 if(GLASSSIM_HAVE_MPI)
   target_sources(glasssim_sweep PRIVATE dispatch_mpi.cpp)

@@ -51,6 +51,7 @@ int run_sweep(const SweepPlan& plan, const CaseRunner& run_case, const SweepOpti
     std::fprintf(stderr, "glasssim sweep: %d of %zu cases completed; %s, %s\n", tables.completed,
                  plan.cases.size(), (out / "sweep.csv").string().c_str(),
                  (out / "sweep.md").string().c_str());
+  options.after_tables(tables);
   if (d.interrupted) return interrupted_code > 0 ? interrupted_code : 130;
   return tables.completed == static_cast<int>(plan.cases.size()) ? 0 : 1;
 }

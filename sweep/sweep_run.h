@@ -7,6 +7,7 @@
 
 #include "sweep/dispatch.h"
 #include "sweep/sweep_cases.h"
+#include "sweep/sweep_table.h"
 
 namespace gs::sweep {
 
@@ -16,6 +17,8 @@ using CaseRunner = std::function<int(const SweepCase& c, const std::string& dir)
 struct SweepOptions {
   bool quiet = false;  // no line per case on stderr
   StartWorker start_worker = [](int) {};
+  // The root's, once the tables are written (`tradeoff` writes its own from them); may throw.
+  std::function<void(const SweepTables&)> after_tables = [](const SweepTables&) {};
 };
 
 // Returns the exit code: 0 when every case completed, 1 when one failed, 128 + signal when a case

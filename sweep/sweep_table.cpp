@@ -50,9 +50,6 @@ const char* const kReportKeys[] = {"particles",
                                    "max_temperature_degC",
                                    "kinetic_energy_J"};
 const char* const kOwnKeys[] = {"pieces", "first_split_s", "spike_m"};
-const char* const kReferenceKeys[] = {
-    "hausdorff_m",       "mean_distance_m", "volume_fraction_l2",   "temperature_l2_degC",
-    "split_time_diff_s", "spike_diff_m",    "image_mean_error_255", "image_failing_fraction"};
 
 std::string dump_of(const SweepPlan& plan, const SweepCase& c) {
   return (fs::path(case_dir(plan, c)) / output_file_name(c.scenario.name, ".h5")).string();
@@ -69,20 +66,20 @@ std::optional<YAML::Node> report_of(const SweepPlan& plan, const SweepCase& c) {
   }
 }
 
-std::string csv_field(const std::string& s) {
+}  // namespace
+
+std::string csv_cell(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
 
-std::string markdown_field(std::string s) {
+std::string markdown_cell(std::string s) {
   std::string out;
   for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c == '\n' ? ' ' : c);
   return out;
 }
-
-}  // namespace
 
 SweepTables gather_tables(const SweepPlan& plan, const std::vector<CaseRun>& runs) {
   SweepTables t;
@@ -93,7 +90,7 @@ SweepTables gather_tables(const SweepPlan& plan, const std::vector<CaseRun>& run
   for (const char* k : kReportKeys) t.header.push_back(k);
   for (const char* k : kOwnKeys) t.header.push_back(k);
   if (plan.reference >= 0)
-    for (const char* k : kReferenceKeys) t.header.push_back(k);
+    for (const char* k : kReferenceColumns) t.header.push_back(k);
   const analysis::FrameChoice& frame = plan.spec.frame;
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const SweepCase& c = plan.cases[i];
@@ -114,7 +111,7 @@ SweepTables gather_tables(const SweepPlan& plan, const std::vector<CaseRun>& run
       row.push_back(v && v.IsScalar() && v.Scalar() != "null" ? number(v.as<double>())
                                                               : number(NAN));
     }
-    std::vector<double> own(std::size(kOwnKeys), NAN), ref(std::size(kReferenceKeys), NAN);
+    std::vector<double> own(std::size(kOwnKeys), NAN), ref(std::size(kReferenceColumns), NAN);
     if (completed) {
       try {
         const analysis::RunFigures f = analysis::run_figures(dump_of(plan, c), frame);
@@ -154,7 +151,7 @@ void write_tables(const SweepPlan& plan, const SweepTables& t) {
   auto csv_line = [&](const std::vector<std::string>& cells) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
       if (i > 0) csv += ',';
-      csv += csv_field(cells[i]);
+      csv += csv_cell(cells[i]);
     }
     csv += "\n";
   };
@@ -162,7 +159,7 @@ void write_tables(const SweepPlan& plan, const SweepTables& t) {
     md += "|";
     for (const std::string& c : cells) {
       md += ' ';
-      md += markdown_field(c);
+      md += markdown_cell(c);
       md += " |";
     }
     md += "\n";

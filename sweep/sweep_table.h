@@ -11,6 +11,11 @@
 
 namespace gs::sweep {
 
+// The columns of the metrics against the reference case (analysis/run_comparison.h), in order.
+inline constexpr const char* kReferenceColumns[] = {
+    "hausdorff_m",       "mean_distance_m", "volume_fraction_l2",   "temperature_l2_degC",
+    "split_time_diff_s", "spike_diff_m",    "image_mean_error_255", "image_failing_fraction"};
+
 struct CaseRun {
   int rank = -1;         // [-] the MPI rank (0 without MPI) that ran it now; -1: not run now
   bool resumed = false;  // finished by an earlier sweep, not run again
@@ -26,5 +31,10 @@ SweepTables gather_tables(const SweepPlan& plan, const std::vector<CaseRun>& run
 
 // <out>/sweep.csv and <out>/sweep.md, each written atomically.
 void write_tables(const SweepPlan& plan, const SweepTables& tables);
+
+// One CSV field (RFC 4180: quoted when it holds a comma, quote or newline) and one Markdown table
+// cell (| escaped, newlines as spaces).
+std::string csv_cell(const std::string& s);
+std::string markdown_cell(std::string s);
 
 }  // namespace gs::sweep

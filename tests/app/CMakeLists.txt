@@ -10,6 +10,7 @@ add_executable(glasssim_app_tests
   resume_test.cpp
   shipped_scenes_test.cpp
   sweep_test.cpp
+  tradeoff_test.cpp
 )
 target_link_libraries(glasssim_app_tests PRIVATE glasssim_app glasssim_test_headers GTest::gtest_main
   glasssim_warnings)

@@ -42,7 +42,7 @@ TEST(Cli, MistypedSubcommandGetsASuggestion) {
   r = run_glasssim("frobnicate");
   EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(
-                "(subcommands: run, validate, replay, live, render, sweep, compare, bench, info)"),
+                "(subcommands: run, validate, replay, live, render, sweep, tradeoff, compare, bench, info)"),
             std::string::npos)
       << r.output;
 }

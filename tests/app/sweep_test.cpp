@@ -14,43 +14,11 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/app/csv_rows.h"
 #include "tests/app/run_glasssim.h"
 
 namespace gs::test {
 namespace fs = std::filesystem;
-
-using Row = std::map<std::string, std::string>;
-
-// RFC 4180 rows: quoted fields may hold commas, "" is a quote.
-std::vector<Row> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> lines;
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells(1);
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      if (line[i] == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (line[i] == '"') {
-        quoted = !quoted;
-      } else if (line[i] == ',' && !quoted) {
-        cells.emplace_back();
-      } else {
-        cells.back() += line[i];
-      }
-    }
-    lines.push_back(cells);
-  }
-  std::vector<Row> rows;
-  for (std::size_t r = 1; r < lines.size(); ++r) {
-    Row row;
-    for (std::size_t c = 0; c < lines[0].size() && c < lines[r].size(); ++c)
-      row[lines[0][c]] = lines[r][c];
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 std::string sweep_file(const fs::path& dir) {
   return write_file(dir / "tiny-sweep.yaml",
