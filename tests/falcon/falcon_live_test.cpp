@@ -112,15 +112,18 @@ TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
   Rig r = rig(dev, opt);
   r.session->start();
   // What the simulation saw live, polled at its own pace.
+  // On a loaded machine this loop may be descheduled for many milliseconds: it polls for 0.3 s of
+  // device time and for at least 60 polls, whichever is longer.
   std::vector<std::pair<FalconSample, ToolCommands>> seen;
-  while (r.session->status().elapsed < 0.3) {
+  while (r.session->status().elapsed < 0.3 || seen.size() < 60) {
     FalconSample sample;
     const ToolCommands live = r.session->latest(&sample);
     seen.emplace_back(sample, live);
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
   r.session->stop();
-  const FalconDriver replay(read_falcon_log(opt.record_path), opt.spec);
+  const FalconLog log = read_falcon_log(opt.record_path);
+  const FalconDriver replay(log, opt.spec);
   int compared = 0;
   for (const auto& [sample, live] : seen) {
     if (sample.time <= 0) continue;
@@ -131,11 +134,19 @@ TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
     ++compared;
   }
   EXPECT_GT(compared, 50);
-  // The grip closes in the replay when the scripted hand pressed, to within a few loop periods.
+  // The grip closes in the replay between the last recorded sample before the scripted press
+  // (t = 0.1 s) and the first one after it: the device loop's period, or longer where the machine
+  // delayed that loop.
   double closed_at = -1;
-  for (double t = 0; t < 0.3 && closed_at < 0; t += 1e-4)
+  for (double t = 0; t < 0.3 && closed_at < 0; t += 1e-5)
     if (replay.at(t).tweezers[0].grip) closed_at = t;
-  EXPECT_NEAR(closed_at, 0.1, 0.005);
+  double before = 0, after = 1e9;
+  for (const FalconSample& s : log.samples) {
+    if (s.time < 0.1) before = s.time;
+    if (s.time >= 0.1 && after > 1e8) after = s.time;
+  }
+  EXPECT_GE(closed_at, before - 1e-5);
+  EXPECT_LE(closed_at, after + 1e-5);
 }
 
 TEST(FalconLive, UnplugEndsCleanlyAndKeepsTheLog) {
