@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs paraview_series_test.py under ParaView's pvpython on a virtual X display (Debian's ParaView
+# renders through GLX only). Xvfb sometimes is not yet accepting connections when pvpython starts
+# on a loaded machine ("bad X server connection"): that start is retried, nothing else is.
+set -uo pipefail
+here=$(dirname "$0")
+for tool in pvpython xvfb-run; do
+  command -v $tool > /dev/null || { echo "SKIP: $tool not installed (apt-get install paraview python3-paraview xvfb xauth)"; exit 77; }
+done
+for try in 1 2 3; do
+  log=$(xvfb-run -a -s "-screen 0 640x480x24" pvpython "$here/paraview_series_test.py" "$@" 2>&1)
+  rc=$?
+  if [ $rc -eq 0 ] || ! grep -q "bad X server connection" <<< "$log"; then
+    printf '%s\n' "$log" | head -40
+    exit $rc
+  fi
+  echo "try $try: Xvfb was not ready, starting it again"
+done
+printf '%s\n' "$log" | head -40
+exit 1
