@@ -90,29 +90,29 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
   for (int l = 0; l < W; ++l) acting |= GlassForces::acting(sp.glass_forces, sp, p, b.slot[l]);
   const unsigned reads = GlassForces::reads(acting);
   ForceOperand<V> a;
-  if (reads & read::kPressure) a.pressure = gather<V, W>(p.pressure, b.slot);
-  if (reads & read::kDensity) a.density = gather<V, W>(p.density, b.slot);
-  if (reads & read::kViscosity) a.viscosity = gather<V, W>(p.viscosity, b.slot);
+  if (reads & read::kPressure) a.pressure = lanes_of<V, W>(p.pressure, b.slot);
+  if (reads & read::kDensity) a.density = lanes_of<V, W>(p.density, b.slot);
+  if (reads & read::kViscosity) a.viscosity = lanes_of<V, W>(p.viscosity, b.slot);
   if (reads & read::kVelocity) {
-    a.vx = gather<V, W>(p.vx, b.slot);
-    a.vy = gather<V, W>(p.vy, b.slot);
-    a.vz = gather<V, W>(p.vz, b.slot);
+    a.vx = lanes_of<V, W>(p.vx, b.slot);
+    a.vy = lanes_of<V, W>(p.vy, b.slot);
+    a.vz = lanes_of<V, W>(p.vz, b.slot);
   }
-  if (reads & read::kColor) a.color = gather<V, W>(p.color, b.slot);
+  if (reads & read::kColor) a.color = lanes_of<V, W>(p.color, b.slot);
   GlassSums<V> s;
   for_each_neighbor_record_lanes<L>(
       nb, p, records, b,
       [&](const int* j, auto keep, const V* rec, V dx, V dy, V dz, V r2)
           __attribute__((always_inline)) {
-            // The recorded fields from the records, the others gathered.
+            // The recorded fields from the records, the others loaded (lanes_of).
             ForceOperand<V> o;
             o.pressure = rec[record::kPressure];
             o.density = rec[record::kDensity];
             o.vx = rec[record::kVx];
             o.vy = rec[record::kVy];
             o.vz = rec[record::kVz];
-            if (reads & read::kViscosity) o.viscosity = gather<V, W>(p.viscosity, j);
-            if (reads & read::kColor) o.color = gather<V, W>(p.color, j);
+            if (reads & read::kViscosity) o.viscosity = lanes_of<V, W>(p.viscosity, j);
+            if (reads & read::kColor) o.color = lanes_of<V, W>(p.color, j);
             V r;
             for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
             GlassForces::add(s, acting, sp.glass_forces, sp, a, o,

@@ -29,6 +29,7 @@
 #include "core/simulation.h"
 #include "core/stability_limits.h"
 #include "core/surface_tension_morris2000.h"
+#include "core/term_list.h"
 #include "core/tweezers_constriction.h"
 #include "core/vec3.h"
 #include "core/viscosity_muller2003.h"
@@ -56,20 +57,17 @@ struct PairSums {
 
 template <typename... Terms>
 struct ForceList {
-  // Every term's Params, one base each: StepParams holds one of these.
+  // Every term's Params, one base each (core/term_list.h): StepParams holds one of these.
   template <typename Real>
-  struct Params : Terms::template Params<Real>... {};
+  using Params = TermParams<Real, Terms...>;
+  template <typename Real>
+  static Params<Real> make(const SimulationSetup& s) {
+    return Params<Real>::make(s);
+  }
 
   // Every pair term's sums for one particle.
   template <typename V>
   struct Sums : PairSums<Terms, V>... {};
-
-  template <typename Real>
-  static Params<Real> make(const SimulationSetup& s) {
-    Params<Real> q;
-    ((static_cast<typename Terms::template Params<Real>&>(q) = Terms::template make<Real>(s)), ...);
-    return q;
-  }
 
   // Bit k set: term k of the list acts on particle i (it depends on that particle alone).
   template <typename Real, typename SP>

@@ -20,14 +20,14 @@ namespace gs {
 // The lanes of V from a[j[0]], a[j[1]], ...: one brace list, which the compiler builds in
 // registers (lane-by-lane stores through memory would stall on store forwarding).
 template <typename V, typename Real, int... L>
-[[gnu::always_inline]] inline V gather(const Real* a, const int* j,
-                                       std::integer_sequence<int, L...>) {
+[[gnu::always_inline]] inline V lanes_of(const Real* a, const int* j,
+                                         std::integer_sequence<int, L...>) {
   return V{a[j[L]]...};
 }
 
 template <typename V, int W, typename Real>
-[[gnu::always_inline]] inline V gather(const Real* a, const int* j) {
-  return gather<V>(a, j, std::make_integer_sequence<int, W>{});
+[[gnu::always_inline]] inline V lanes_of(const Real* a, const int* j) {
+  return lanes_of<V>(a, j, std::make_integer_sequence<int, W>{});
 }
 
 // For each mask of 8 candidates: the positions of its set bits in ascending order and their number,
@@ -192,12 +192,12 @@ template <typename Real, typename V, typename M, int W, typename Fn>
 [[gnu::always_inline]] inline void for_each_neighbor_lanes(const NeighborView<Real>& nb,
                                                            const ParticleView<Real>& p,
                                                            const LaneBlock<W>& b, Fn&& fn) {
-  const V xi = gather<V, W>(p.x, b.slot), yi = gather<V, W>(p.y, b.slot),
-          zi = gather<V, W>(p.z, b.slot);
+  const V xi = lanes_of<V, W>(p.x, b.slot), yi = lanes_of<V, W>(p.y, b.slot),
+          zi = lanes_of<V, W>(p.z, b.slot);
   for_each_neighbor_slot_lanes<M>(
       nb, b, [&](const int* j, auto keep) __attribute__((always_inline)) {
-        const V dx = xi - gather<V, W>(p.x, j), dy = yi - gather<V, W>(p.y, j),
-                dz = zi - gather<V, W>(p.z, j);
+        const V dx = xi - lanes_of<V, W>(p.x, j), dy = yi - lanes_of<V, W>(p.y, j),
+                dz = zi - lanes_of<V, W>(p.z, j);
         fn(j, keep, dx, dy, dz, dx * dx + dy * dy + dz * dz);
       });
 }
@@ -216,9 +216,9 @@ enum : int { kX, kY, kZ, kDensity, kPressure, kVx, kVy, kVz };
 }
 inline constexpr int kRecordFields = 8;
 
+// The recorded fields of particle i, in record order.
 template <typename Real>
-[[gnu::always_inline]] inline void write_record(const ParticleView<Real>& p, Real* records, int i) {
-  Real* const r = records + static_cast<long long>(i) * kRecordFields;
+[[gnu::always_inline]] inline void record_fields(const ParticleView<Real>& p, int i, Real* r) {
   r[record::kX] = p.x[i];
   r[record::kY] = p.y[i];
   r[record::kZ] = p.z[i];
@@ -229,19 +229,17 @@ template <typename Real>
   r[record::kVz] = p.vz[i];
 }
 
+template <typename Real>
+[[gnu::always_inline]] inline void write_record(const ParticleView<Real>& p, Real* records, int i) {
+  record_fields(p, i, records + static_cast<long long>(i) * kRecordFields);
+}
+
 // Whether the record of particle i still holds its fields, bit for bit (a NaN equals itself).
 template <typename Real>
 [[gnu::always_inline]] inline bool record_current(const ParticleView<Real>& p, const Real* records,
                                                   int i) {
   Real now[kRecordFields];
-  now[record::kX] = p.x[i];
-  now[record::kY] = p.y[i];
-  now[record::kZ] = p.z[i];
-  now[record::kDensity] = p.density[i];
-  now[record::kPressure] = p.pressure[i];
-  now[record::kVx] = p.vx[i];
-  now[record::kVy] = p.vy[i];
-  now[record::kVz] = p.vz[i];
+  record_fields(p, i, now);
   return std::memcmp(now, records + static_cast<long long>(i) * kRecordFields, sizeof now) == 0;
 }
 
@@ -269,8 +267,8 @@ template <typename L, typename Real, int W, typename Fn>
                                                                   const LaneBlock<W>& b, Fn&& fn) {
   using V = typename L::value;
   static_assert(kRecordFields == 8, "Lanes::load_records transposes records of 8 fields");
-  const V xi = gather<V, W>(p.x, b.slot), yi = gather<V, W>(p.y, b.slot),
-          zi = gather<V, W>(p.z, b.slot);
+  const V xi = lanes_of<V, W>(p.x, b.slot), yi = lanes_of<V, W>(p.y, b.slot),
+          zi = lanes_of<V, W>(p.z, b.slot);
   for_each_neighbor_slot_lanes<typename L::mask>(
       nb, b, [&](const int* j, auto keep) __attribute__((always_inline)) {
         V f[kRecordFields];

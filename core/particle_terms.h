@@ -12,21 +12,19 @@
 #include "core/gs_hd.h"
 #include "core/particle_state.h"
 #include "core/simulation.h"
+#include "core/term_list.h"
 #include "core/tweezers_constriction.h"
 
 namespace gs {
 
 template <typename... Terms>
 struct ParticleList {
-  // Every term's Params, one base each: StepParams holds one of these.
+  // Every term's Params, one base each (core/term_list.h): StepParams holds one of these.
   template <typename Real>
-  struct Params : Terms::template Params<Real>... {};
-
+  using Params = TermParams<Real, Terms...>;
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    Params<Real> q;
-    ((static_cast<typename Terms::template Params<Real>&>(q) = Terms::template make<Real>(s)), ...);
-    return q;
+    return Params<Real>::make(s);
   }
 
   // Whether any term acts this run.

@@ -184,7 +184,7 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
     exec.parallel_for_blocks(
         tools ? "color+temperature+viscosity+tools" : label, p.n, W, [=](int i0) {
           const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
-          const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
+          const V t = heat ? lanes_of<V, W>(p.temperature, b.slot) : V{};
           V csum{}, tsum{};
           for_each_neighbor_record_lanes<L>(
               nb, p, records, b,
@@ -195,8 +195,9 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
                   csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
                               : csum;
                 if (heat)
-                  tsum = keep ? tsum + HeatConductionOda::pair(t, gather<V, W>(p.temperature, j), w)
-                              : tsum;
+                  tsum =
+                      keep ? tsum + HeatConductionOda::pair(t, lanes_of<V, W>(p.temperature, j), w)
+                           : tsum;
               });
           for (int l = 0; l < b.lanes; ++l) {
             const int i = b.slot[l];

@@ -17,20 +17,18 @@
 #include "core/gs_hd.h"
 #include "core/radiation_stefan_boltzmann.h"
 #include "core/simulation.h"
+#include "core/term_list.h"
 
 namespace gs {
 
 template <typename... Terms>
 struct SurfaceHeatList {
-  // Every term's Params, one base each: StepParams holds one of these.
+  // Every term's Params, one base each (core/term_list.h): StepParams holds one of these.
   template <typename Real>
-  struct Params : Terms::template Params<Real>... {};
-
+  using Params = TermParams<Real, Terms...>;
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    Params<Real> p;
-    ((static_cast<typename Terms::template Params<Real>&>(p) = Terms::template make<Real>(s)), ...);
-    return p;
+    return Params<Real>::make(s);
   }
 
   // The sum of the terms' changes for a surface particle at (x, y, z), temperature t, in list

@@ -14,6 +14,7 @@ add_executable(glasssim_core_tests
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
+  surface_tension_morris2000_test.cpp
   terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp

@@ -7,6 +7,7 @@
 
 #include "core/cpu/simulation_cpu.h"
 #include "core/vec3.h"
+#include "tests/core/pulled_block.h"
 
 namespace gs {
 namespace {
@@ -27,30 +28,15 @@ struct PullResult {
   int gripped = 0;
 };
 
-// A 10^3 block (1 mm spacing), its two lowest layers held, at 1000 degC with heat off; the
-// tweezers (radius 2 mm) close 1 mm under the middle of the top face and move along `direction`.
+// The pulled block (tests/core/pulled_block.h) pulled along `direction`.
 PullResult pull(const Pull& p) {
-  SimulationSetup s;
-  s.body.particles_per_side = 10;
-  s.body.center = {0, 0, 0.0105};
-  s.body.temperature = 1000;
-  s.body.holder = {HolderKind::kBottomLayer, 2, 0, 0};
-  s.physics.heat = false;
-  s.physics.surface_tension = false;
+  SimulationSetup s = test::pulled_block_setup(p.viscosity);
   s.physics.gravity = p.gravity;
-  s.physics.viscosity_min = s.physics.viscosity_max = p.viscosity;
-  s.physics.attraction = 0;
-  s.solver.dt = 1e-5;
-  s.solver.backend = BackendKind::kCpu;
   auto sim = cpu::make_simulation(s);
-  const Vec3d m0 = {0, 0, s.body.center.z + 4.5e-3 - 1e-3};
   PullResult r;
   const int steps = static_cast<int>(std::lround(p.seconds / s.solver.dt));
-  for (int k = 1; k <= steps; ++k) {
-    ToolCommands c;
-    c.tweezers.push_back({m0 + p.direction * (p.speed * k * s.solver.dt), 2e-3, true});
-    sim->step(c);
-  }
+  for (int k = 1; k <= steps; ++k)
+    sim->step(test::pulled_block_commands(s, p.direction, p.speed, k));
   const StepStats st = sim->stats();
   EXPECT_EQ(st.grip_reaction.size(), 1u);
   r.reaction = st.grip_reaction.at(0);

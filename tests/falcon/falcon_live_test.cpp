@@ -10,6 +10,7 @@
 #include "io/falcon/falcon_force_feedback.h"
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_simulated.h"
+#include "tests/core/pulled_block.h"
 
 namespace gs::falcon {
 namespace {
@@ -195,16 +196,7 @@ TEST(FalconLive, TheSimulatedGlassPullReachesTheMotors) {
   // The grip reaction of a simulation (core/grip_reaction.h), handed to the session after every
   // step as `live` does, drives the simulated Falcon's motors: a 10^3 block held by its two
   // lowest layers, gripped 1 mm under its top and pulled up at 15 mm/s through 25 Pa s.
-  SimulationSetup s;
-  s.body.particles_per_side = 10;
-  s.body.center = {0, 0, 0.0105};
-  s.body.temperature = 1000;
-  s.body.holder = {HolderKind::kBottomLayer, 2, 0, 0};
-  s.physics.heat = false;
-  s.physics.surface_tension = false;
-  s.physics.viscosity_min = s.physics.viscosity_max = 25;
-  s.solver.dt = 1e-5;
-  s.solver.backend = BackendKind::kCpu;
+  const SimulationSetup s = test::pulled_block_setup();
   auto sim = make_simulation(s);
 
   SimulatedFalconOptions dev;
@@ -217,11 +209,8 @@ TEST(FalconLive, TheSimulatedGlassPullReachesTheMotors) {
   opt.spec.force_scale = 100;
   Rig r = rig(dev, opt);
   r.session->start();
-  const Vec3d m0 = {0, 0, 0.014};
   for (int k = 1; k <= 1000; ++k) {
-    ToolCommands c;
-    c.tweezers.push_back({m0 + Vec3d{0, 0, 0.015 * k * s.solver.dt}, 2e-3, true});
-    sim->step(c);
+    sim->step(test::pulled_block_commands(s, {0, 0, 1}, 0.015, k));
     r.session->set_grip_reaction(sim->grip_reactions().at(0));
   }
   const Vec3d reaction = sim->grip_reactions().at(0);
