@@ -3,7 +3,8 @@
 // The law diverges at T0 and explicit SPH cannot step glass at working viscosities, so: particles
 // colder than the freeze temperature (where mu reaches freeze_viscosity; T <= T0 included) are
 // frozen rigid, and the rest are clamped to [mu_min, mu_max], the explicit step's working range.
-// A per-particle term (core/particle_terms.h).
+// A constant viscosity (mu_constant > 0, for validation cases) replaces the law: every particle has
+// it at any temperature and none freezes. A per-particle term (core/particle_terms.h).
 #pragma once
 
 #include <cmath>
@@ -25,6 +26,7 @@ struct GlassViscosityVft {
     Real vft_t0 = 0;              // [degC]
     Real freeze_temperature = 0;  // [degC] below it the VFT viscosity exceeds freeze_viscosity
     Real mu_min = 0, mu_max = 0;  // [Pa s] clamp of the working range
+    Real mu_constant = 0;         // [Pa s] > 0: the viscosity of every particle, VFT and freezing off
   };
 
   template <typename Real>
@@ -44,6 +46,7 @@ struct GlassViscosityVft {
                                : std::numeric_limits<Real>::max();
     q.mu_min = r(ph.viscosity_min);
     q.mu_max = r(ph.viscosity_max);
+    q.mu_constant = r(ph.viscosity_constant);
     return q;
   }
   template <typename Real>
@@ -57,7 +60,9 @@ struct GlassViscosityVft {
     const Real t = p.temperature[i];
     std::uint32_t f = p.flags[i] & ~(flag::kFrozen | flag::kClamped);
     Real mu = q.mu_max;
-    if (!(t > q.freeze_temperature)) {
+    if (q.mu_constant > 0) {
+      mu = q.mu_constant;
+    } else if (!(t > q.freeze_temperature)) {
       f |= flag::kFrozen | flag::kClamped;
     } else {
       const Real ln10 = Real(2.302585092994046);
