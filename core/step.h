@@ -1,17 +1,18 @@
 // The step recipe (SPEC.md "Per-step order" 2.8), written once for every backend. A backend
 // supplies an executor `exec` satisfying Executor (core/executor.h: parallel_for, sort_by_cell,
-// parallel_reduce). An executor that also offers SIMD lanes (LaneExecutor, the CPU) runs the
-// neighbour passes in their lane forms (one particle per lane, each lane summing its own
-// neighbours in list order): the same pair functions, the same results bit for bit. One that
-// offers lane groups instead (GroupExecutor, the GPU) splits each particle's neighbour loop over
-// the group's lanes and adds up their sums; without either, the passes run the scalar loops (a
-// group of one lane).
+// parallel_reduce). The neighbour passes (core/neighbor_passes.h, core/force_pass.h) are written
+// once as the loop body of one particle; run_neighbor_pass below is the one hook where an
+// executor's parallel forms come in: SIMD lanes (LaneExecutor, the CPU; core/cpu/lane_passes.h:
+// one particle per lane, each lane summing its own neighbours in list order, the same results bit
+// for bit) or lane groups (GroupExecutor, the GPU: each particle's neighbour loop split over the
+// group's lanes, their sums added up); without either, a group of one lane (the scalar loops).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 
+#include "core/cpu/lane_passes.h"
 #include "core/density_sph.h"
 #include "core/domain_box.h"
 #include "core/executor.h"
@@ -20,7 +21,7 @@
 #include "core/integrate_symplectic_euler.h"
 #include "core/neighbor_grid.h"
 #include "core/neighbor_groups.h"
-#include "core/neighbor_lanes.h"
+#include "core/neighbor_passes.h"
 #include "core/particle_state.h"
 #include "core/particle_terms.h"
 #include "core/pressure_wcsph.h"
@@ -74,151 +75,56 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
                       [=] GS_HD(int i, LaneGroup g) { build_neighbor_list_group(nb, p, i, g); });
 }
 
-// Per particle, with no neighbour reads: the per-particle terms (VFT viscosity from the
-// temperature, the tweezers' grip; core/particle_terms.h).
-template <typename Real>
-GS_HD GS_INLINE void particle_terms(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                    int i) {
-  ParticleTerms::apply(sp.particle_terms, sp, p, i);
+// The loop body of `pass` for every particle over the executor's lane groups (a named function:
+// nvcc wants the parent of a device lambda to have a stated return type).
+template <Executor Exec, typename Pass>
+void run_groups(Exec& exec, const char* label, const Pass& pass) {
+  parallel_for_groups(exec, label, pass.p.n, [=] GS_HD(int i, LaneGroup g) { pass(i, g); });
 }
 
-// (2.15) pressure and the surface flag of particle i from its density.
-template <typename Real>
-GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
-                                 Real rho) {
-  p.density[i] = rho;
-  p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, rho);
-  p.flags[i] =
-      is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
-}
-
-// Neighbour lists, then (2.13, 2.15) density, pressure and the surface flag in the same loop: the
-// density reads positions only, and the list it walks was just written. With lanes (the CPU): the
-// lists of a block, then its densities one particle per lane, then the records of its particles
-// (write_record) for the colour and force passes.
-template <typename Real, Executor Exec>
-void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
-                            const StepParams<Real>& sp) {
+// The one place a neighbour pass meets the executor: an executor with SIMD lanes (LaneExecutor,
+// the CPU) runs the pass's lane form (core/cpu/lane_passes.h), any other runs its loop body for
+// every particle over the executor's lane groups, or one lane per particle (GroupExecutor, the
+// GPU; parallel_for_groups). `records` is what the passes before handed on (NoRecords, or the
+// lanes' LaneRecords of this step's density pass); returns what this one hands on.
+template <Executor Exec, typename Pass, typename Records>
+auto run_neighbor_pass(Exec& exec, const char* label, const Pass& pass, Records records) {
+  using Real = typename Pass::real;
   if constexpr (kHasLanes<Real, Exec>) {
     static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
-    using L = typename Exec::template Lanes<Real>;
-    using V = typename L::value;
-    Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
-    exec.parallel_for_blocks("neighbors+density", p.n, L::width, [=](int i0) {
-      build_neighbor_lists_lanes<Real, L>(nb, p, i0, i0 + L::width < p.n ? i0 + L::width : p.n);
-      const LaneBlock<L::width> b = lane_block<L::width>(nb, p.n, i0);
-      V sum{};
-      for_each_neighbor_lanes<Real, V, typename L::mask>(
-          nb, p, b, [&](const int*, auto keep, V, V, V, V r2) __attribute__((always_inline)) {
-            sum = keep ? sum + poly6(sp.kernel, r2) : sum;
-          });
-      for (int l = 0; l < b.lanes; ++l) {
-        const int i = b.slot[l];
-        set_density(p, sp, i, b.count[l] ? sp.mass * sum[l] : density_sph(nb, p, sp, i));
-        write_record(p, records, i);
-      }
-    });
+    return run_lanes(exec, label, pass, records);
   } else {
-    parallel_for_groups(exec, "neighbors+density", p.n, [=] GS_HD(int i, LaneGroup g) {
-      build_neighbor_list_group(nb, p, i, g);
-      g.sync();
-      const Real rho = density_sph(nb, p, sp, i, g);
-      if (g.rank == 0) set_density(p, sp, i, rho);
-    });
+    run_groups(exec, label, pass);
+    return records;
   }
 }
 
-// The end of color_temperature_pass for particle i at temperature t with its sums.
-template <typename Real>
-GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                           int i, Real t, Real csum, Real tsum) {
-  if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
-  if (!sp.heat) return;
-  Real dt = sp.conduction.conduction * tsum;
-  if (p.flags[i] & flag::kSurface)
-    dt += SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
-  p.temperature_next[i] = t + dt;
-}
-
-// Colour field and next temperature of particle i from all its neighbours, or from a group's lanes
-// (core/neighbor_groups.h; lane 0 stores).
-template <typename Real>
-GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
-                                             const ParticleView<Real>& p,
-                                             const StepParams<Real>& sp, int i, LaneGroup g = {}) {
-  const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
-  const Real t = heat ? p.temperature[i] : Real(0);
-  Real csum = 0, tsum = 0;
-  for_each_neighbor_group(nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
-    const Real w = poly6(sp.kernel, r2);
-    if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
-    if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
-  });
-  csum = g.sum(csum);
-  tsum = g.sum(tsum);
-  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum);
-}
-
-// (2.21) colour field and (2.18-2.20) next temperature from conduction and the surface heat terms,
-// in one loop over the neighbours sharing W_poly6; then the next temperature becomes current.
-// Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
-// for bit. With both terms on, the same loop also does particle_terms for each particle after its
-// new temperature (it reads nothing of the neighbours), on every executor: one loop and one
-// barrier fewer. Returns whether it did.
+// Neighbour lists, then density, pressure and the surface flag (DensityPass); returns the records
+// for the passes after it.
 template <typename Real, Executor Exec>
-bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
+auto neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
+  return run_neighbor_pass(exec, "neighbors+density", DensityPass<Real>{p, nb, sp}, NoRecords{});
+}
+
+// Colour field and next temperature (ColorTemperaturePass); then the next temperature becomes
+// current. Each term keeps its own sum, so the results equal those of separate loops bit for
+// bit. With both on, the same loop also does particle_terms for each particle after its new
+// temperature, on every executor: one loop and one barrier fewer. Returns whether it did.
+template <typename Real, Executor Exec, typename Records>
+bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
+                            const StepParams<Real>& sp, Records records) {
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   if (!color && !heat) return false;
-  const ParticleView<Real> p = state;
-  const char* const label = color ? (heat ? "color+temperature" : "color") : "temperature";
   const bool tools = color && heat && ParticleTerms::any(sp.particle_terms);
-  ParticleView<Real> after = p;  // the state once this pass is done
-  if (heat) after.temperature = p.temperature_next;
-  if constexpr (kHasLanes<Real, Exec>) {
-    static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
-    using L = typename Exec::template Lanes<Real>;
-    using V = typename L::value;
-    constexpr int W = L::width;
-    const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
-    exec.parallel_for_blocks(
-        tools ? "color+temperature+viscosity+tools" : label, p.n, W, [=](int i0) {
-          const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
-          const V t = heat ? lanes_of<V, W>(p.temperature, b.slot) : V{};
-          V csum{}, tsum{};
-          for_each_neighbor_record_lanes<L>(
-              nb, p, records, b,
-              [&](const int* j, auto keep, const V* f, V, V, V,
-                  V r2) __attribute__((always_inline)) {
-                const V w = poly6(sp.kernel, r2);
-                if (color)
-                  csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
-                              : csum;
-                if (heat)
-                  tsum =
-                      keep ? tsum + HeatConductionOda::pair(t, lanes_of<V, W>(p.temperature, j), w)
-                           : tsum;
-              });
-          for (int l = 0; l < b.lanes; ++l) {
-            const int i = b.slot[l];
-            if (b.count[l])
-              set_color_temperature(p, sp, i, t[l], csum[l], tsum[l]);
-            else
-              color_temperature_alone(nb, p, sp, i);
-            if (tools) particle_terms(after, sp, i);
-          }
-        });
-    if (heat) std::swap(state.temperature, state.temperature_next);
-    return tools;
-  } else {
-    parallel_for_groups(exec, tools ? "color+temperature+viscosity+tools" : label, p.n,
-                        [=] GS_HD(int i, LaneGroup g) {
-                          color_temperature_alone(nb, p, sp, i, g);
-                          if (tools && g.rank == 0) particle_terms(after, sp, i);
-                        });
-    if (heat) std::swap(state.temperature, state.temperature_next);
-    return tools;
-  }
+  const char* const label = tools   ? "color+temperature+viscosity+tools"
+                            : color ? (heat ? "color+temperature" : "color")
+                                    : "temperature";
+  ParticleView<Real> after = state;  // the state once this pass is done
+  if (heat) after.temperature = state.temperature_next;
+  run_neighbor_pass(exec, label, ColorTemperaturePass<Real>{state, after, nb, sp, tools}, records);
+  if (heat) std::swap(state.temperature, state.temperature_next);
+  return tools;
 }
 
 // One step: grid -> neighbour lists + density -> colour field + temperature -> viscosity from T +
@@ -229,12 +135,13 @@ template <typename Real, Executor Exec>
 void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   sort_and_reorder(exec, b);
   const NeighborView<Real> nb = b.neighbors;
-  neighbors_density_pass(exec, b.particles, nb, sp);
-  const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp);
+  // The lanes' records of this step's density pass are handed to the passes that read them.
+  const auto records = neighbors_density_pass(exec, b.particles, nb, sp);
+  const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp, records);
   const ParticleView<Real> p = b.particles;
   if (!tools_done && ParticleTerms::any(sp.particle_terms))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
-  force_pass(exec, p, nb, sp);
+  run_neighbor_pass(exec, "forces", ForcePass<Real>{p, nb, sp}, records);
   if (sp.viscosity_implicit)
     b.viscosity_result =
         viscosity_weiler2018(exec, ListPairs<Real>{nb, p}, p, sp, b.viscosity_solver,

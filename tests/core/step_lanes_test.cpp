@@ -1,5 +1,5 @@
-// The CPU executor runs the neighbour passes over SIMD lanes (core/neighbor_lanes.h,
-// core/force_pass.h); an executor without lanes runs the scalar loops the CUDA backend runs. Both
+// The CPU executor runs the neighbour passes over SIMD lanes (core/cpu/lane_passes.h,
+// core/cpu/neighbor_lanes.h); an executor without lanes runs the scalar loops the CUDA backend runs. Both
 // must give the same state bit for bit, including blocks cut short at n and overflowing lists.
 #include <gtest/gtest.h>
 

@@ -252,7 +252,7 @@ inline void check_records(const ParticleView<Real>& p, const Real* records, cons
       std::fprintf(stderr,
                    "glasssim: internal error: the lane record of slot %d no longer holds its "
                    "particle: a pass after the density pass changed a recorded field without "
-                   "write_record (core/neighbor_lanes.h)\n",
+                   "write_record (core/cpu/neighbor_lanes.h)\n",
                    b.slot[l]);
       std::abort();
     }
