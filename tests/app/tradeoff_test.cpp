@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sweep/sweep_cases.h"
 #include "tests/app/csv_rows.h"
 #include "tests/app/run_glasssim.h"
 
@@ -87,6 +88,20 @@ TEST(Tradeoff, ASweepWithoutAReferenceIsBadInput) {
   const Result bad = run_glasssim("tradeoff " + file + " --error speed");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.output.find("hausdorff_m"), std::string::npos) << bad.output;
+}
+
+// The shipped trade-off sweep plans: every case validates (the explicit rows within the viscous
+// limit), and its reference is the double run at the smallest step.
+TEST(Tradeoff, TheShippedCoolingCubeSweepPlansItsCasesAndReference) {
+  const sweep::SweepPlan plan = sweep::plan_sweep(sweep::load_sweep(
+      std::string(GS_SOURCE_DIR) + "/scenarios/sweeps/cooling-cube-tradeoff.yaml"));
+  ASSERT_EQ(plan.cases.size(), 8u);
+  ASSERT_GE(plan.reference, 0);
+  const sweep::SweepCase& ref = plan.cases[plan.reference];
+  EXPECT_EQ(ref.scenario.solver.precision, Precision::kDouble);
+  EXPECT_EQ(ref.scenario.solver.dt, 2.5e-6);
+  for (const sweep::SweepCase& c : plan.cases)
+    EXPECT_EQ(c.scenario.solver.steps, std::llround(0.15 / c.scenario.solver.dt)) << c.id;
 }
 
 }  // namespace gs::test
