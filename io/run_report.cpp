@@ -8,7 +8,6 @@
 
 namespace gs {
 
-
 RunReport report_run(const Simulation& sim, const RunRecord& record) {
   RunReport r;
   r.scenario = record.scenario;

@@ -41,8 +41,8 @@ TEST(Cli, MistypedSubcommandGetsASuggestion) {
   EXPECT_NE(r.output.find("did you mean 'render'?"), std::string::npos) << r.output;
   r = run_glasssim("frobnicate");
   EXPECT_EQ(r.output.find("did you mean"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(
-                "(subcommands: run, validate, replay, live, render, sweep, tradeoff, compare, bench, info)"),
+  EXPECT_NE(r.output.find("(subcommands: run, validate, replay, live, render, sweep, tradeoff, "
+                          "compare, bench, info)"),
             std::string::npos)
       << r.output;
 }
