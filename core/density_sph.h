@@ -13,9 +13,9 @@ namespace gs {
 
 // (2.13) rho_i = sum_j m W_poly6(r_i - r_j, h), the particle itself included.
 // A group's lanes (core/neighbor_groups.h) each sum their share; every lane gets rho_i.
-template <typename Real>
+template <typename Real, LaneGroup G = OneLane>
 GS_HD GS_INLINE Real density_sph(const NeighborView<Real>& nb, const ParticleView<Real>& p,
-                                 const StepParams<Real>& sp, int i, LaneGroup g = {}) {
+                                 const StepParams<Real>& sp, int i, G g = {}) {
   Real sum = 0;
   for_each_neighbor_group(nb, p, i, g,
                           [&](int, Real, Real, Real, Real r2) { sum += poly6(sp.kernel, r2); });

@@ -47,7 +47,8 @@ struct Combine {
   GS_HD double operator()(double a, double b) const { return a + b; }
 };
 struct Group {
-  GS_HD void operator()(int, LaneGroup) const {}
+  template <LaneGroup G>
+  GS_HD void operator()(int, G) const {}
 };
 }  // namespace probe
 
@@ -76,10 +77,11 @@ concept LaneExecutor = Executor<E> &&
   { e.template lane_scratch<Real>(std::size_t{1}) } -> std::same_as<Real*>;
 };
 
-// Warp lane groups (the GPU, core/cuda/cuda_executor.h): kLaneGroups = true and
-//   exec.parallel_for_groups(label, n, fn)  fn(int i, LaneGroup g) for i in [0, n), GS_HD
+// Lane groups (the GPU's warp lane groups, core/cuda/): `Group`, a LaneGroup
+// (core/neighbor_groups.h), and
+//   exec.parallel_for_groups(label, n, fn)  fn(int i, Group g) for i in [0, n), GS_HD
 template <typename E>
-concept GroupExecutor = Executor<E> && E::kLaneGroups && requires(E& e) {
+concept GroupExecutor = Executor<E> && LaneGroup<typename E::Group> && requires(E& e) {
   e.parallel_for_groups("label", 1, probe::Group{});
 };
 
@@ -91,18 +93,31 @@ inline constexpr bool kHasLanes = requires {
 };
 template <typename Exec>
 inline constexpr bool kHasGroups = requires {
-  requires Exec::kLaneGroups;
+  typename Exec::Group;
 };
 
-// fn(i, group) for i in [0, n): the executor's groups, or one lane per particle.
+// The group type parallel_for_groups hands its body: the executor's Group, or OneLane.
+template <typename Exec>
+struct GroupTypeOf {
+  using type = OneLane;
+};
+template <typename Exec>
+requires kHasGroups<Exec>
+struct GroupTypeOf<Exec> {
+  using type = typename Exec::Group;
+};
+template <typename Exec>
+using GroupOf = typename GroupTypeOf<Exec>::type;
+
+// fn(i, group) for i in [0, n), group a GroupOf<Exec>: the executor's groups, or one lane per
+// particle.
 template <Executor Exec, typename Fn>
 void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
   if constexpr (kHasGroups<Exec>) {
-    static_assert(GroupExecutor<Exec>,
-                  "an executor with kLaneGroups must offer parallel_for_groups");
+    static_assert(GroupExecutor<Exec>, "an executor with a Group must offer parallel_for_groups");
     exec.parallel_for_groups(label, n, fn);
   } else {
-    exec.parallel_for(label, n, [=](int i) { fn(i, LaneGroup{}); });
+    exec.parallel_for(label, n, [=](int i) { fn(i, OneLane{}); });
   }
 }
 

@@ -23,10 +23,10 @@ using GlassSums = GlassForces::Sums<V>;
 // Pair sums of particle i over its neighbours for the glass force terms among `acting`: all of
 // them, or the share of lane g.rank of a group (core/neighbor_groups.h; GlassForces::group_sum
 // then adds up the lanes).
-template <typename Real>
+template <typename Real, LaneGroup G = OneLane>
 GS_HD GS_INLINE GlassSums<Real> glass_sums(const ParticleView<Real>& p,
                                            const NeighborView<Real>& nb, const StepParams<Real>& sp,
-                                           unsigned acting, int i, LaneGroup g = {}) {
+                                           unsigned acting, int i, G g = {}) {
   const unsigned reads = GlassForces::reads(acting);
   const ForceOperand<Real> a = force_operand(p, reads, i);
   GlassSums<Real> s;
@@ -85,7 +85,8 @@ struct ForcePass {
   NeighborView<Real> nb;
   StepParams<Real> sp;
 
-  GS_HD void operator()(int i, LaneGroup g) const {
+  template <LaneGroup G>
+  GS_HD void operator()(int i, G g) const {
     const Vec3<Real> a = particle_acceleration(p, sp, i, [&](unsigned acting) {
       GlassSums<Real> s = glass_sums(p, nb, sp, acting, i, g);
       GlassForces::group_sum(s, acting, g);

@@ -97,8 +97,8 @@ struct ForceList {
 
   // The group's total of every lane's sums, for the pair terms among `acting`
   // (core/neighbor_groups.h; all lanes of the group take part).
-  template <typename Real>
-  GS_HD static void group_sum(Sums<Real>& s, unsigned acting, LaneGroup g) {
+  template <typename Real, LaneGroup G>
+  GS_HD static void group_sum(Sums<Real>& s, unsigned acting, G g) {
     unsigned bit = 1;
     ((group_sum_term<Terms>(s, acting & bit, g), bit <<= 1), ...);
   }
@@ -160,8 +160,8 @@ struct ForceList {
     if constexpr (is_pair_term<Term>())
       if (on) Term::add(static_cast<PairSums<Term, V>&>(s).s, q, sp, a, b, d, keep);
   }
-  template <typename Term, typename Real>
-  GS_HD static void group_sum_term(Sums<Real>& s, unsigned on, LaneGroup g) {
+  template <typename Term, typename Real, LaneGroup G>
+  GS_HD static void group_sum_term(Sums<Real>& s, unsigned on, G g) {
     if constexpr (is_pair_term<Term>())
       if (on)
         for (Real& v : static_cast<PairSums<Term, Real>&>(s).s) v = g.sum(v);

@@ -2,11 +2,12 @@
 // thousand particles give a GPU too few threads to hide its memory latency when each walks its
 // ~30 neighbours alone; with G lanes per particle, lane r takes list entries r, r + G, r + 2G, ...
 // and the group adds up the lanes' partial sums. Only the order of the additions changes: a group
-// of one lane (what every executor without groups gets) runs the scalar loop exactly.
-// An executor may offer exec.parallel_for_groups(label, n, fn) (GroupExecutor, core/executor.h):
-// fn(i, LaneGroup) for every particle i, the executor choosing the group size; all lanes of a group
-// run the same loops.
+// of one lane (OneLane, what every executor without groups gets) runs the scalar loop exactly.
+// An executor may offer groups of its own (GroupExecutor, core/executor.h: the GPU's warp lane
+// groups, core/cuda/warp_lane_group.h); all lanes of a group run the same loops.
 #pragma once
+
+#include <concepts>
 
 #include "core/gs_hd.h"
 #include "core/neighbor_grid.h"
@@ -14,50 +15,43 @@
 
 namespace gs {
 
-// Lanes (threads) rank = 0 .. size - 1 of a warp sharing one particle: lanes first .. first + size
-// - 1 of their warp, `mask` their bits. Sums are butterfly shuffles, so every lane of the group
-// ends with the same bits (each step adds the same two values, and float addition commutes
-// exactly). On the host a group is always the one lane it is built with.
-struct LaneGroup {
-  int size = 1;  // [-] a power of two up to 32
-  int rank = 0;
-  int first = 0;
-  unsigned mask = 1;
+// A group of lanes sharing one particle: `size` lanes (a power of two), this one `rank`;
+// sum(v): the group's total of v, the same bits on every lane; kept_below(keep, &total): how many
+// lanes below this one keep, and in total how many of the group keep; sync(): makes the group's
+// global writes visible to the whole group.
+template <typename G>
+concept LaneGroup = requires(const G g, bool keep, int* total) {
+  { g.size } -> std::convertible_to<int>;
+  { g.rank } -> std::convertible_to<int>;
+  { g.sum(1.0f) } -> std::same_as<float>;
+  { g.sum(1.0) } -> std::same_as<double>;
+  { g.kept_below(keep, total) } -> std::same_as<int>;
+  g.sync();
+};
+
+// The group of one lane: the scalar loops.
+struct OneLane {
+  static constexpr int size = 1;
+  static constexpr int rank = 0;
 
   template <typename T>
   GS_HD T sum(T v) const {
-#if defined(__CUDA_ARCH__)
-    for (int offset = size / 2; offset > 0; offset /= 2)
-      v += __shfl_xor_sync(mask, v, offset, size);
-#endif
     return v;
   }
-  // How many lanes below this one keep, and in *total how many of the group keep.
   GS_HD int kept_below(bool keep, int* total) const {
-#if defined(__CUDA_ARCH__)
-    if (size > 1) {
-      const unsigned kept = __ballot_sync(mask, keep) >> first;
-      *total = __popc(kept);
-      return __popc(kept & ((1u << rank) - 1));
-    }
-#endif
     *total = keep ? 1 : 0;
     return 0;
   }
-  // Makes the group's global writes visible to the whole group.
-  GS_HD void sync() const {
-#if defined(__CUDA_ARCH__)
-    if (size > 1) __syncwarp(mask);
-#endif
-  }
+  GS_HD void sync() const {}
 };
+static_assert(LaneGroup<OneLane>);
 
 // Stores the neighbours of slot i (itself included) in for_each_neighbor order, and their count.
 // A group tests `size` consecutive candidates per round, one per lane, and stores the kept ones in
 // candidate order, so its list is the one-lane list entry for entry.
-template <typename Real>
+template <typename Real, LaneGroup G>
 GS_HD GS_INLINE void build_neighbor_list_group(const NeighborView<Real>& nb,
-                                               const ParticleView<Real>& p, int i, LaneGroup g) {
+                                               const ParticleView<Real>& p, int i, G g) {
   int* const out = nb.list + static_cast<long long>(i) * nb.row_stride;
   const int last = nb.capacity - 1, stride = nb.col_stride, rank = g.rank;
   const Real* const px = p.x;
@@ -84,10 +78,9 @@ GS_HD GS_INLINE void build_neighbor_list_group(const NeighborView<Real>& nb,
 
 // for_each_neighbor(NeighborView...) over this lane's share of the neighbours: list entries rank,
 // rank + size, ..., or past capacity the same share of each row's grid candidates.
-template <typename Real, typename Fn>
+template <typename Real, LaneGroup G, typename Fn>
 GS_HD GS_INLINE void for_each_neighbor_group(const NeighborView<Real>& nb,
-                                             const ParticleView<Real>& p, int i, LaneGroup g,
-                                             Fn&& fn) {
+                                             const ParticleView<Real>& p, int i, G g, Fn&& fn) {
   const int count = nb.count[i];
   const Real xi = p.x[i], yi = p.y[i], zi = p.z[i];
   if (count >= nb.capacity) {

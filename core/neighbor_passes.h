@@ -49,7 +49,8 @@ struct DensityPass {
   NeighborView<Real> nb;
   StepParams<Real> sp;
 
-  GS_HD void operator()(int i, LaneGroup g) const {
+  template <LaneGroup G>
+  GS_HD void operator()(int i, G g) const {
     build_neighbor_list_group(nb, p, i, g);
     g.sync();
     const Real rho = density_sph(nb, p, sp, i, g);
@@ -71,10 +72,10 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
 
 // Colour field and next temperature of particle i from all its neighbours, or from a group's lanes
 // (core/neighbor_groups.h; lane 0 stores).
-template <typename Real>
+template <typename Real, LaneGroup G = OneLane>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
                                              const ParticleView<Real>& p,
-                                             const StepParams<Real>& sp, int i, LaneGroup g = {}) {
+                                             const StepParams<Real>& sp, int i, G g = {}) {
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   const Real t = heat ? p.temperature[i] : Real(0);
   Real csum = 0, tsum = 0;
@@ -100,7 +101,8 @@ struct ColorTemperaturePass {
   StepParams<Real> sp;
   bool tools = false;
 
-  GS_HD void operator()(int i, LaneGroup g) const {
+  template <LaneGroup G>
+  GS_HD void operator()(int i, G g) const {
     color_temperature_alone(nb, p, sp, i, g);
     if (tools && g.rank == 0) particle_terms(after, sp, i);
   }

@@ -71,15 +71,16 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
   sort_and_reorder(exec, b);
   const ParticleView<Real> p = b.particles;
   const NeighborView<Real> nb = b.neighbors;
-  parallel_for_groups(exec, "neighbors", p.n,
-                      [=] GS_HD(int i, LaneGroup g) { build_neighbor_list_group(nb, p, i, g); });
+  parallel_for_groups(exec, "neighbors", p.n, [=] GS_HD(int i, GroupOf<Exec> g) {
+    build_neighbor_list_group(nb, p, i, g);
+  });
 }
 
 // The loop body of `pass` for every particle over the executor's lane groups (a named function:
 // nvcc wants the parent of a device lambda to have a stated return type).
 template <Executor Exec, typename Pass>
 void run_groups(Exec& exec, const char* label, const Pass& pass) {
-  parallel_for_groups(exec, label, pass.p.n, [=] GS_HD(int i, LaneGroup g) { pass(i, g); });
+  parallel_for_groups(exec, label, pass.p.n, [=] GS_HD(int i, GroupOf<Exec> g) { pass(i, g); });
 }
 
 // The one place a neighbour pass meets the executor: an executor with SIMD lanes (LaneExecutor,

@@ -65,7 +65,7 @@ void build_neighbor_lists_lanes(const NeighborView<Real>& nb, const ParticleView
   constexpr int W = L::width, kGroup = 8;
   static_assert(kGroup % W == 0);
   if (nb.col_stride != 1) {
-    for (int i = first; i < end; ++i) build_neighbor_list_group(nb, p, i, LaneGroup{});
+    for (int i = first; i < end; ++i) build_neighbor_list_group(nb, p, i, OneLane{});
     return;
   }
   const GridView<Real> g = nb.grid;

@@ -20,7 +20,7 @@
 #include "core/cuda/cuda_check.h"
 #include "core/cuda/device_buffer.h"
 #include "core/cuda/pass_timer.h"
-#include "core/neighbor_groups.h"
+#include "core/cuda/warp_lane_group.h"
 
 namespace gs::cuda {
 
@@ -61,8 +61,8 @@ struct LoadPartial {
 
 // The group of `lanes` consecutive threads (a power of two up to 32) that global thread t belongs
 // to. Blocks are whole warps, so a group never straddles one.
-__device__ inline LaneGroup lane_group_of(int t, int lanes) {
-  LaneGroup g;
+__device__ inline WarpLaneGroup lane_group_of(int t, int lanes) {
+  WarpLaneGroup g;
   g.size = lanes;
   g.rank = t & (lanes - 1);
   g.first = (t & 31) & ~(lanes - 1);
@@ -104,15 +104,15 @@ class CudaExecutor {
     if (timed) end_timing();
   }
 
-  static constexpr bool kLaneGroups = true;
-  // fn(i, group) for i in [0, n), `lanes_for(n)` lanes per particle (core/neighbor_groups.h).
+  // fn(i, group) for i in [0, n), `lanes_for(n)` lanes per particle (core/cuda/warp_lane_group.h).
+  using Group = WarpLaneGroup;
   template <typename Fn>
   void parallel_for_groups(const char* label, int n, Fn fn) {
     const bool timed = begin_timing(label);
     const int lanes = lanes_for(n);
     // One lane: a literal group, so the compiler sees size 1 and emits the plain serial loops.
     if (lanes == 1)
-      launch(n, [=] __device__(int i) { fn(i, LaneGroup{}); });
+      launch(n, [=] __device__(int i) { fn(i, WarpLaneGroup{}); });
     else
       launch(n * lanes, [=] __device__(int t) { fn(t / lanes, lane_group_of(t, lanes)); });
     if (timed) end_timing();
