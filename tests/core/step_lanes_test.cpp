@@ -1,6 +1,7 @@
 // The CPU executor runs the neighbour passes over SIMD lanes (core/cpu/lane_passes.h,
-// core/cpu/neighbor_lanes.h); an executor without lanes runs the scalar loops the CUDA backend runs. Both
-// must give the same state bit for bit, including blocks cut short at n and overflowing lists.
+// core/cpu/neighbor_lanes.h); an executor without lanes runs the scalar loops the CUDA backend
+// runs. Both must give the same state bit for bit, including blocks cut short at n and overflowing
+// lists.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -51,6 +52,32 @@ struct NoReduce {
 };
 static_assert(!Executor<NoReduce>);
 
+// An executor that offers lane groups (of one lane, as a host can): the neighbour passes go
+// through its parallel_for_groups, with its Group.
+struct OneLaneGroups : ScalarExecutor {
+  using Group = OneLane;
+  int group_loops = 0;
+  template <typename Fn>
+  void parallel_for_groups(const char* label, int n, const Fn& fn) {
+    ++group_loops;
+    inner.parallel_for(label, n, [&](int i) { fn(i, Group{}); });
+  }
+};
+static_assert(GroupExecutor<OneLaneGroups> && !LaneExecutor<OneLaneGroups, float>);
+
+// A Group that cannot sum is no LaneGroup, so its executor is no GroupExecutor: step() refuses it.
+struct NoSum {
+  int size = 1, rank = 0;
+  int kept_below(bool, int*) const { return 0; }
+  void sync() const {}
+};
+struct NoSumGroups : ScalarExecutor {
+  using Group = NoSum;
+  template <typename Fn>
+  void parallel_for_groups(const char*, int, const Fn&) {}
+};
+static_assert(!LaneGroup<NoSum> && !GroupExecutor<NoSumGroups>);
+
 constexpr int kCount = 1001;   // not a multiple of any lane width
 constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
 
@@ -79,6 +106,27 @@ test::TestCloud<Real> hot_cloud(const SimulationSetup& s, bool border) {
   return cloud;
 }
 
+// The state of a and b is the same bit for bit, and forces acted (equal zeros would prove nothing).
+template <typename Real>
+void expect_same_state(const ParticleView<Real>& a, const ParticleView<Real>& b) {
+  EXPECT_EQ(std::memcmp(a.id, b.id, sizeof(std::int32_t) * kCount), 0);
+  EXPECT_EQ(std::memcmp(a.flags, b.flags, sizeof(std::uint32_t) * kCount), 0);
+  struct Field {
+    const char* name;
+    const Real *a, *b;
+  };
+  for (const Field& f :
+       {Field{"x", a.x, b.x}, Field{"y", a.y, b.y}, Field{"z", a.z, b.z}, Field{"vx", a.vx, b.vx},
+        Field{"vy", a.vy, b.vy}, Field{"vz", a.vz, b.vz}, Field{"ax", a.ax, b.ax},
+        Field{"ay", a.ay, b.ay}, Field{"az", a.az, b.az}, Field{"density", a.density, b.density},
+        Field{"pressure", a.pressure, b.pressure}, Field{"viscosity", a.viscosity, b.viscosity},
+        Field{"temperature", a.temperature, b.temperature}, Field{"color", a.color, b.color}})
+    EXPECT_EQ(std::memcmp(f.a, f.b, sizeof(Real) * kCount), 0) << f.name;
+  double amax = 0;
+  for (int i = 0; i < kCount; ++i) amax = std::max(amax, std::abs(double(a.ax[i])));
+  EXPECT_GT(amax, 0.0);
+}
+
 template <typename Real>
 void expect_lanes_equal_scalar(bool border) {
   Scene sc = bench_scene(10);
@@ -95,23 +143,7 @@ void expect_lanes_equal_scalar(bool border) {
     for (int i = 0; i < kCount; ++i) overflowed += lanes.neighbors().count[i] >= kCapacity;
   }
   EXPECT_GT(overflowed, 0);
-  const ParticleView<Real> a = lanes.view(), b = scalar.view();
-  EXPECT_EQ(std::memcmp(a.id, b.id, sizeof(std::int32_t) * kCount), 0);
-  EXPECT_EQ(std::memcmp(a.flags, b.flags, sizeof(std::uint32_t) * kCount), 0);
-  struct Field {
-    const char* name;
-    const Real *lanes, *scalar;
-  };
-  for (const Field& f :
-       {Field{"x", a.x, b.x}, Field{"y", a.y, b.y}, Field{"z", a.z, b.z}, Field{"vx", a.vx, b.vx},
-        Field{"vy", a.vy, b.vy}, Field{"vz", a.vz, b.vz}, Field{"ax", a.ax, b.ax},
-        Field{"ay", a.ay, b.ay}, Field{"az", a.az, b.az}, Field{"density", a.density, b.density},
-        Field{"pressure", a.pressure, b.pressure}, Field{"viscosity", a.viscosity, b.viscosity},
-        Field{"temperature", a.temperature, b.temperature}, Field{"color", a.color, b.color}})
-    EXPECT_EQ(std::memcmp(f.lanes, f.scalar, sizeof(Real) * kCount), 0) << f.name;
-  double amax = 0;
-  for (int i = 0; i < kCount; ++i) amax = std::max(amax, std::abs(double(a.ax[i])));
-  EXPECT_GT(amax, 0.0);  // forces acted: equal zeros would prove nothing
+  expect_same_state(lanes.view(), scalar.view());
 }
 
 // The force pass's lanes read velocities, positions, densities and pressures from the records the
@@ -127,6 +159,26 @@ TEST(StepLanesDeathTest, AStaleRecordStopsTheRun) {
   check_records(p, records.data(), b);  // current: returns
   p.vy[10] += 1e-3f;
   EXPECT_DEATH(check_records(p, records.data(), b), "lane record of slot 10 no longer holds");
+}
+
+// The recipe hands the neighbour passes to an executor's groups: density, colour + temperature and
+// forces, one loop each per step, with the scalar loops' bits for groups of one lane.
+TEST(StepLanes, AGroupExecutorRunsTheNeighbourPassesInItsGroups) {
+  Scene sc = bench_scene(10);
+  const SimulationSetup& s = sc.setup;
+  StepParams<double> sp = make_step_params<double>(s, rest_density(s));
+  ToolState tools;
+  test::TestCloud<double> grouped = hot_cloud<double>(s, false),
+                          scalar = hot_cloud<double>(s, false);
+  OneLaneGroups groups;
+  ScalarExecutor plain;
+  for (int k = 0; k < 4; ++k) {
+    set_tool_params(sp, tools, sc.commands_at((k + 1) * s.solver.dt));
+    step(groups, grouped.buffers(), sp);
+    step(plain, scalar.buffers(), sp);
+  }
+  EXPECT_EQ(groups.group_loops, 3 * 4);
+  expect_same_state(grouped.view(), scalar.view());
 }
 
 TEST(StepLanes, FloatLanesEqualScalarLoops) {
