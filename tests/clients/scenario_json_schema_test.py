@@ -82,8 +82,9 @@ for key in documented:
         gc.check(node is not None, f"docs/scenario.md key {key} is not in the JSON Schema")
 
 # Every scene under scenarios/ is valid, and every one of those and of tests/ that validate
-# accepts, the schema accepts.
-shipped = sorted((ctx.source / "scenarios").rglob("*.yaml"))
+# accepts, the schema accepts. scenarios/sweeps/ holds sweep files (docs/sweep.md), not scenes.
+shipped = sorted(p for p in (ctx.source / "scenarios").rglob("*.yaml")
+                 if p.parent != ctx.source / "scenarios" / "sweeps")
 gc.check(len(shipped) >= 5, f"only {len(shipped)} scenes under scenarios/")
 accepted = 0
 for path in shipped + sorted((ctx.source / "tests").rglob("*.yaml")):
