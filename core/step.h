@@ -1,17 +1,18 @@
 // The step recipe (SPEC.md "Per-step order" 2.8), written once for every backend. A backend
 // supplies an executor `exec` satisfying Executor (core/executor.h: parallel_for, sort_by_cell,
-// parallel_reduce). An executor that also offers SIMD lanes (LaneExecutor, the CPU) runs the
-// neighbour passes in their lane forms (one particle per lane, each lane summing its own
-// neighbours in list order): the same pair functions, the same results bit for bit. One that
-// offers lane groups instead (GroupExecutor, the GPU) splits each particle's neighbour loop over
-// the group's lanes and adds up their sums; without either, the passes run the scalar loops (a
-// group of one lane).
+// parallel_reduce). The neighbour passes (core/neighbor_passes.h, core/force_pass.h) are written
+// once as the loop body of one particle; run_neighbor_pass below is the one hook where an
+// executor's parallel forms come in: SIMD lanes (LaneExecutor, the CPU; core/cpu/lane_passes.h:
+// one particle per lane, each lane summing its own neighbours in list order, the same results bit
+// for bit) or lane groups (GroupExecutor, the GPU: each particle's neighbour loop split over the
+// group's lanes, their sums added up); without either, a group of one lane (the scalar loops).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <utility>
 
+#include "core/cpu/lane_passes.h"
 #include "core/density_sph.h"
 #include "core/domain_box.h"
 #include "core/executor.h"
@@ -20,14 +21,13 @@
 #include "core/integrate_symplectic_euler.h"
 #include "core/neighbor_grid.h"
 #include "core/neighbor_groups.h"
-#include "core/neighbor_lanes.h"
+#include "core/neighbor_passes.h"
 #include "core/particle_state.h"
 #include "core/particle_terms.h"
 #include "core/pressure_wcsph.h"
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
-#include "core/surface_tension_akinci2013.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/viscosity_weiler2018.h"
 
@@ -71,199 +71,65 @@ void sort_into_cells(Exec& exec, StepBuffers<Real>& b) {
   sort_and_reorder(exec, b);
   const ParticleView<Real> p = b.particles;
   const NeighborView<Real> nb = b.neighbors;
-  parallel_for_groups(exec, "neighbors", p.n,
-                      [=] GS_HD(int i, LaneGroup g) { build_neighbor_list_group(nb, p, i, g); });
+  parallel_for_groups(exec, "neighbors", p.n, [=] GS_HD(int i, GroupOf<Exec> g) {
+    build_neighbor_list_group(nb, p, i, g);
+  });
 }
 
-// Per particle, with no neighbour reads: the per-particle terms (VFT viscosity from the
-// temperature, the tweezers' grip; core/particle_terms.h).
-template <typename Real>
-GS_HD GS_INLINE void particle_terms(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                    int i) {
-  ParticleTerms::apply(sp.particle_terms, sp, p, i);
+// The loop body of `pass` for every particle over the executor's lane groups (a named function:
+// nvcc wants the parent of a device lambda to have a stated return type).
+template <Executor Exec, typename Pass>
+void run_groups(Exec& exec, const char* label, const Pass& pass) {
+  parallel_for_groups(exec, label, pass.p.n, [=] GS_HD(int i, GroupOf<Exec> g) { pass(i, g); });
 }
 
-// (2.15) pressure and (density detection) the surface flag of particle i from its density.
-template <typename Real>
-GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
-                                 Real rho) {
-  p.density[i] = rho;
-  p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, rho);
-  if (sp.surface_offset) return;  // the colour pass sets the flag
-  p.flags[i] =
-      is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
-}
-
-// Neighbour lists, then (2.13, 2.15) density, pressure and the surface flag in the same loop: the
-// density reads positions only, and the list it walks was just written. With lanes (the CPU): the
-// lists of a block, then its densities one particle per lane, then the records of its particles
-// (write_record) for the colour and force passes.
-template <typename Real, Executor Exec>
-void neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
-                            const StepParams<Real>& sp) {
+// The one place a neighbour pass meets the executor: an executor with SIMD lanes (LaneExecutor,
+// the CPU) runs the pass's lane form (core/cpu/lane_passes.h), any other runs its loop body for
+// every particle over the executor's lane groups, or one lane per particle (GroupExecutor, the
+// GPU; parallel_for_groups). `records` is what the passes before handed on (NoRecords, or the
+// lanes' LaneRecords of this step's density pass); returns what this one hands on.
+template <Executor Exec, typename Pass, typename Records>
+auto run_neighbor_pass(Exec& exec, const char* label, const Pass& pass, Records records) {
+  using Real = typename Pass::real;
   if constexpr (kHasLanes<Real, Exec>) {
     static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
-    using L = typename Exec::template Lanes<Real>;
-    using V = typename L::value;
-    Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
-    exec.parallel_for_blocks("neighbors+density", p.n, L::width, [=](int i0) {
-      build_neighbor_lists_lanes<Real, L>(nb, p, i0, i0 + L::width < p.n ? i0 + L::width : p.n);
-      const LaneBlock<L::width> b = lane_block<L::width>(nb, p.n, i0);
-      V sum{};
-      for_each_neighbor_lanes<Real, V, typename L::mask>(
-          nb, p, b, [&](const int*, auto keep, V, V, V, V r2) __attribute__((always_inline)) {
-            sum = keep ? sum + poly6(sp.kernel, r2) : sum;
-          });
-      for (int l = 0; l < b.lanes; ++l) {
-        const int i = b.slot[l];
-        set_density(p, sp, i, b.count[l] ? sp.mass * sum[l] : density_sph(nb, p, sp, i));
-        write_record(p, records, i);
-      }
-    });
+    return run_lanes(exec, label, pass, records);
   } else {
-    parallel_for_groups(exec, "neighbors+density", p.n, [=] GS_HD(int i, LaneGroup g) {
-      build_neighbor_list_group(nb, p, i, g);
-      g.sync();
-      const Real rho = density_sph(nb, p, sp, i, g);
-      if (g.rank == 0) set_density(p, sp, i, rho);
-    });
+    run_groups(exec, label, pass);
+    return records;
   }
 }
 
-// The colour pass's sums besides colour and conduction: the neighbourhood offset (surface
-// detection, core/surface_particles.h) and the Akinci normal (core/surface_tension_akinci2013.h).
-template <typename V>
-struct SurfaceSums {
-  Vec3<V> offset, normal;
-};
-
-template <typename Real, typename V, typename Keep>
-GS_HD GS_INLINE void surface_sums_add(SurfaceSums<V>& s, const StepParams<Real>& sp, Keep keep, V w,
-                                      V rhoj, V dx, V dy, V dz, V r2) {
-  if (sp.surface_offset) surface_offset_add(s.offset, keep, w, dx, dy, dz);
-  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
-    SurfaceTensionAkinci2013::normal_add(s.normal, sp.kernel, keep, rhoj, dx, dy, dz, r2);
-}
-
-// The end of color_temperature_pass for particle i at temperature t with its sums: the colour,
-// the normal, the surface flag (offset detection) and the next temperature, whose surface heat
-// terms act on the particle's exposed area.
-template <typename Real>
-GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                           int i, Real t, Real csum, Real tsum,
-                                           const SurfaceSums<Real>& ss) {
-  if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
-  if (SurfaceTensionAkinci2013::on(sp.glass_forces)) {
-    const Real f = sp.kernel.h * sp.mass;
-    p.normal_x[i] = f * ss.normal.x;
-    p.normal_y[i] = f * ss.normal.y;
-    p.normal_z[i] = f * ss.normal.z;
-  }
-  Real area = 1;  // [s^2] exposed area
-  if (sp.surface_offset) {
-    area = exposed_area_ratio(sp, ss.offset);
-    p.flags[i] = area > 0 ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
-  }
-  if (!sp.heat) return;
-  Real dt = sp.conduction.conduction * tsum;
-  if (p.flags[i] & flag::kSurface) {
-    const Real change = SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
-    dt += sp.surface_offset ? area * change : change;
-  }
-  p.temperature_next[i] = t + dt;
-}
-
-// Colour field, normal, surface flag and next temperature of particle i from all its neighbours,
-// or from a group's lanes (core/neighbor_groups.h; lane 0 stores).
-template <typename Real>
-GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
-                                             const ParticleView<Real>& p,
-                                             const StepParams<Real>& sp, int i, LaneGroup g = {}) {
-  const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
-  const Real t = heat ? p.temperature[i] : Real(0);
-  Real csum = 0, tsum = 0;
-  SurfaceSums<Real> ss;
-  for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
-    const Real w = poly6(sp.kernel, r2);
-    if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
-    if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
-    surface_sums_add(ss, sp, true, w, p.density[j], dx, dy, dz, r2);
-  });
-  csum = g.sum(csum);
-  tsum = g.sum(tsum);
-  if (sp.surface_offset) ss.offset = {g.sum(ss.offset.x), g.sum(ss.offset.y), g.sum(ss.offset.z)};
-  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
-    ss.normal = {g.sum(ss.normal.x), g.sum(ss.normal.y), g.sum(ss.normal.z)};
-  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum, ss);
-}
-
-// (2.21) colour field, Akinci normals, surface flags (offset detection) and (2.18-2.20) next
-// temperature from conduction and the surface heat terms, in one loop over the neighbours sharing
-// W_poly6; then the next temperature becomes current.
-// Each keeps its own sum, so the results equal those of separate loops (heat_conduction_oda) bit
-// for bit. With both terms on, the same loop also does particle_terms for each particle after its
-// new temperature (it reads nothing of the neighbours), on every executor: one loop and one
-// barrier fewer. Returns whether it did.
+// Neighbour lists, then density, pressure and the surface flag (DensityPass); returns the records
+// for the passes after it.
 template <typename Real, Executor Exec>
-bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
+auto neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp) {
+  return run_neighbor_pass(exec, "neighbors+density", DensityPass<Real>{p, nb, sp}, NoRecords{});
+}
+
+// Colour field, Akinci normals, offset surface flags and next temperature
+// (ColorTemperaturePass); then the next temperature becomes
+// current. Each term keeps its own sum, so the results equal those of separate loops bit for
+// bit. With both on, the same loop also does particle_terms for each particle after its new
+// temperature, on every executor: one loop and one barrier fewer. Returns whether it did.
+template <typename Real, Executor Exec, typename Records>
+bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
+                            const StepParams<Real>& sp, Records records) {
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   const bool normal = SurfaceTensionAkinci2013::on(sp.glass_forces);
   if (!color && !normal && !heat) return false;
-  const ParticleView<Real> p = state;
-  const char* const label = color    ? (heat ? "color+temperature" : "color")
-                            : normal ? (heat ? "normal+temperature" : "normal")
-                                     : "temperature";
   const bool tools = (color || normal) && heat && ParticleTerms::any(sp.particle_terms);
-  const char* const tools_label =
-      color ? "color+temperature+viscosity+tools" : "normal+temperature+viscosity+tools";
-  ParticleView<Real> after = p;  // the state once this pass is done
-  if (heat) after.temperature = p.temperature_next;
-  if constexpr (kHasLanes<Real, Exec>) {
-    static_assert(LaneExecutor<Exec, Real>, "an executor with Lanes<Real> must offer all of them");
-    using L = typename Exec::template Lanes<Real>;
-    using V = typename L::value;
-    constexpr int W = L::width;
-    const Real* const records = exec.template lane_scratch<Real>(std::size_t(kRecordFields) * p.n);
-    exec.parallel_for_blocks(tools ? tools_label : label, p.n, W, [=](int i0) {
-      const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
-      const V t = heat ? gather<V, W>(p.temperature, b.slot) : V{};
-      V csum{}, tsum{};
-      SurfaceSums<V> ss;
-      for_each_neighbor_record_lanes<L>(
-          nb, p, records, b,
-          [&](const int* j, auto keep, const V* f, V dx, V dy, V dz, V r2)
-              __attribute__((always_inline)) {
-                const V w = poly6(sp.kernel, r2);
-                if (color)
-                  csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
-                              : csum;
-                if (heat)
-                  tsum = keep ? tsum + HeatConductionOda::pair(t, gather<V, W>(p.temperature, j), w)
-                              : tsum;
-                surface_sums_add(ss, sp, keep, w, f[record::kDensity], dx, dy, dz, r2);
-              });
-      for (int l = 0; l < b.lanes; ++l) {
-        const int i = b.slot[l];
-        const SurfaceSums<Real> si{{ss.offset.x[l], ss.offset.y[l], ss.offset.z[l]},
-                                   {ss.normal.x[l], ss.normal.y[l], ss.normal.z[l]}};
-        if (b.count[l])
-          set_color_temperature(p, sp, i, t[l], csum[l], tsum[l], si);
-        else
-          color_temperature_alone(nb, p, sp, i);
-        if (tools) particle_terms(after, sp, i);
-      }
-    });
-    if (heat) std::swap(state.temperature, state.temperature_next);
-    return tools;
-  } else {
-    parallel_for_groups(exec, tools ? tools_label : label, p.n, [=] GS_HD(int i, LaneGroup g) {
-      color_temperature_alone(nb, p, sp, i, g);
-      if (tools && g.rank == 0) particle_terms(after, sp, i);
-    });
-    if (heat) std::swap(state.temperature, state.temperature_next);
-    return tools;
-  }
+  const char* const label =
+      tools   ? (color ? "color+temperature+viscosity+tools" : "normal+temperature+viscosity+tools")
+      : color ? (heat ? "color+temperature" : "color")
+      : normal ? (heat ? "normal+temperature" : "normal")
+               : "temperature";
+  ParticleView<Real> after = state;  // the state once this pass is done
+  if (heat) after.temperature = state.temperature_next;
+  run_neighbor_pass(exec, label, ColorTemperaturePass<Real>{state, after, nb, sp, tools}, records);
+  if (heat) std::swap(state.temperature, state.temperature_next);
+  return tools;
 }
 
 // One step: grid -> neighbour lists + density -> colour field + temperature -> viscosity from T +
@@ -274,12 +140,13 @@ template <typename Real, Executor Exec>
 void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   sort_and_reorder(exec, b);
   const NeighborView<Real> nb = b.neighbors;
-  neighbors_density_pass(exec, b.particles, nb, sp);
-  const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp);
+  // The lanes' records of this step's density pass are handed to the passes that read them.
+  const auto records = neighbors_density_pass(exec, b.particles, nb, sp);
+  const bool tools_done = color_temperature_pass(exec, b.particles, nb, sp, records);
   const ParticleView<Real> p = b.particles;
   if (!tools_done && ParticleTerms::any(sp.particle_terms))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
-  force_pass(exec, p, nb, sp);
+  run_neighbor_pass(exec, "forces", ForcePass<Real>{p, nb, sp}, records);
   if (sp.viscosity_implicit)
     b.viscosity_result =
         viscosity_weiler2018(exec, ListPairs<Real>{nb, p}, p, sp, b.viscosity_solver,
