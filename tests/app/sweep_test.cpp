@@ -1,7 +1,7 @@
 // `glasssim sweep`: four cases of tiny.yaml (a grid of two temperatures times two zipped time
 // steps), the values of their CSV rows against what the cases must give, a resumed sweep that runs
 // only the unfinished case, a sweep killed (SIGKILL) between cases whose finished cases are not run
-// again, file:line:col errors, and (with MPI built) two ranks sharing the cases.
+// again, file:line:col errors, and (with MPI built) two ranks sharing the cases as a work queue.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -170,6 +170,27 @@ TEST(Sweep, TwoMpiRanksShareTheCases) {
   for (const Row& row : rows) ++by_rank[std::stoi(row.at("rank"))];
   EXPECT_GT(by_rank[0], 0) << r.output;
   EXPECT_GT(by_rank[1], 0) << r.output;
+}
+
+// A work queue, not a fixed split: while one rank runs the slow first case (100 times the steps
+// of each other), the other rank takes every other case.
+TEST(Sweep, ASlowCaseHoldsUpNoOtherCaseUnderMpi) {
+  const fs::path dir = scratch_dir("sweep-mpi-queue");
+  const std::string file = write_file(
+      dir / "queue.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                              "out: " + (dir / "out").string() + "\n" +
+                              "set: {outputs.frame_every: 0, outputs.dump_every: 0, "
+                              "solver.backend: cpu}\n"
+                              "zip:\n"
+                              "  solver.steps: [2000, 20, 20, 20]\n"
+                              "  body.temperature: [1300, 1301, 1302, 1303]\n");
+  const Result r =
+      run_glasssim_with(std::string(GS_MPIRUN) + " -n 2 --oversubscribe ", "sweep " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  const std::string slow_rank = rows[0].at("rank");
+  for (int i = 1; i < 4; ++i) EXPECT_NE(rows[i].at("rank"), slow_rank) << r.output;
 }
 #endif
 
