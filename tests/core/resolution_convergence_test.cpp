@@ -12,9 +12,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "backends/backends.h"
 #include "core/density_sph.h"
 #include "core/initial_state.h"
 #include "test_cloud.h"
@@ -58,6 +60,62 @@ double relative_mode_rate(int n, double ratio) {
   return -rate_dot / amplitude_dot / (diffusivity * kPi * kPi / (kSide * kSide));
 }
 
+// The same mode in the whole simulation (backends' CPU step, double): conduction on, air cooling,
+// gravity, viscosity, surface tension and tools off, the pressure so soft (c = 0.01 m/s) that no
+// particle moves by more than 1e-3 spacings (checked); the mode's amplitude decays over 500 steps
+// of 2 us and its rate, -ln(a(t) / a(0)) / t, over D (pi / L)^2. Conductivity raised to D = 4e-3
+// m^2/s so that the mode decays by a quarter in 1 ms.
+double simulated_relative_mode_rate(int n) {
+  SimulationSetup s;
+  s.body.particles_per_side = n;
+  s.body.spacing = kSide / n;
+  s.body.center = {0, 0, 0.02};
+  s.body.holder.kind = HolderKind::kNone;
+  s.physics.gravity = false;
+  s.physics.viscosity = false;
+  s.physics.surface_tension = false;
+  s.physics.tweezers = false;
+  s.physics.speed_of_sound = 0.01;
+  s.physics.air_heat_transfer = 0;
+  const double diffusivity = 4e-3;  // [m^2/s]
+  s.material.conductivity = diffusivity * s.material.density * s.material.heat_capacity;
+  s.solver.dt = 2e-6;
+  s.solver.precision = Precision::kDouble;
+  s.solver.backend = BackendKind::kCpu;
+  s.solver.threads = 1;
+  const std::unique_ptr<Simulation> sim = make_simulation(s);
+  const double lo = s.body.center.x - 0.5 * kSide;
+  // The mode's amplitude in a snapshot, by each particle's own place (the snapshot's order).
+  auto amplitude = [&](const Snapshot& snap) {
+    const std::vector<double>& x = snap.find("position")->f64;
+    const std::vector<double>& t = snap.find("temperature")->f64;
+    double dot = 0, norm = 0;
+    for (int i = 0; i < snap.count; ++i) {
+      const double c = std::cos(kPi * (x[3 * i] - lo) / kSide);
+      dot += (t[i] - 1000) * c;
+      norm += c * c;
+    }
+    return dot / norm;
+  };
+  Snapshot start = sim->snapshot();
+  {
+    const std::vector<double>& x = start.find("position")->f64;
+    std::vector<double>* t = nullptr;
+    for (SnapshotField& f : start.fields)
+      if (f.name == "temperature") t = &f.f64;
+    for (int i = 0; i < start.count; ++i)
+      (*t)[i] = 1000 + 10 * std::cos(kPi * (x[3 * i] - lo) / kSide);
+  }
+  sim->restore(start);
+  const int steps = 500;
+  for (int k = 0; k < steps; ++k) sim->step({});
+  // The soft pressure only accelerates from rest: the final speed bounds the distance moved.
+  EXPECT_LT(sim->stats().max_speed * steps * s.solver.dt, 1e-3 * s.body.spacing);
+  const double rate =
+      -std::log(amplitude(sim->snapshot()) / amplitude(start)) / (steps * s.solver.dt);
+  return rate / (diffusivity * kPi * kPi / (kSide * kSide));
+}
+
 // Observed order of errors e(n), e(2n).
 double order(double coarse, double fine) {
   return std::log2(coarse / fine);
@@ -93,6 +151,24 @@ TEST(ResolutionConvergence, AtTheDefaultSupportTheModeRateConvergesFivePercentFa
   std::printf(
       "h = 2 spacings: %d, %d, %d per side: mode rate errors %+.4f, %+.4f, %+.4f; "
       "order %.3f, limit %+.4f\n",
+      sides[0], sides[1], sides[2], error[0], error[1], error[2], p, limit);
+  RecordProperty("order", std::to_string(p));
+  RecordProperty("limit", std::to_string(limit));
+  EXPECT_GT(p, 0.85);
+  EXPECT_LT(p, 1.35);
+  EXPECT_NEAR(limit, 0.05, 0.01);
+}
+
+// The step itself converges as its conduction term does: first order to the same limit.
+TEST(ResolutionConvergence, TheSimulatedModeRateConvergesAtFirstOrderToo) {
+  const int sides[] = {8, 16, 32};
+  double error[3];
+  for (int k = 0; k < 3; ++k) error[k] = simulated_relative_mode_rate(sides[k]) - 1;
+  const double p = order(error[0] - error[1], error[1] - error[2]);
+  const double limit = error[2] + (error[2] - error[1]) / (std::pow(2.0, p) - 1);
+  std::printf(
+      "simulated, h = 2 spacings: %d, %d, %d per side: mode rate errors %+.4f, %+.4f, "
+      "%+.4f; order %.3f, limit %+.4f\n",
       sides[0], sides[1], sides[2], error[0], error[1], error[2], p, limit);
   RecordProperty("order", std::to_string(p));
   RecordProperty("limit", std::to_string(limit));
