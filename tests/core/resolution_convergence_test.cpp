@@ -161,7 +161,7 @@ TEST(ResolutionConvergence, AtTheDefaultSupportTheModeRateConvergesFivePercentFa
 
 // The step itself converges as its conduction term does: first order to the same limit.
 TEST(ResolutionConvergence, TheSimulatedModeRateConvergesAtFirstOrderToo) {
-  const int sides[] = {8, 16, 32};
+  const int sides[] = {6, 12, 24};
   double error[3];
   for (int k = 0; k < 3; ++k) error[k] = simulated_relative_mode_rate(sides[k]) - 1;
   const double p = order(error[0] - error[1], error[1] - error[2]);
