@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "io/file_name.h"
+#include "io/scenario_checks.h"
 #include "io/scenario_fields.h"
 #include "io/scenario_yaml.h"
 
@@ -39,9 +40,10 @@ struct ProblemLines {
   }
 };
 
-// The loader's "--set key=value: message" lines, placed where the sweep file gave the value.
+// The loader's "--set key=value: message" lines, placed where the sweep file gave the value; each
+// line ends in `suffix`.
 void add_case_problems(const std::string& text, const std::vector<Setting>& settings,
-                       ProblemLines& lines) {
+                       const std::string& suffix, ProblemLines& lines) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     for (const Setting& s : settings) {
@@ -51,7 +53,7 @@ void add_case_problems(const std::string& text, const std::vector<Setting>& sett
         break;
       }
     }
-    lines.insert(line);
+    lines.insert(line + suffix);
   }
 }
 
@@ -92,10 +94,19 @@ SweepPlan plan_sweep(const SweepSpec& spec) {
       for (const Setting& s : all) c.overrides.push_back(s.key + "=" + s.value);
       // The table reads each case's report.
       c.overrides.push_back("outputs.report=true");
+      bool loaded = false;
       try {
         c.scenario = load_scenario(spec.base, c.overrides);
+        loaded = true;
       } catch (const InputError& e) {
-        add_case_problems(e.what(), all, problems);
+        add_case_problems(e.what(), all, "", problems);
+      }
+      // What validate checks beyond the values: stability limits and the body in the domain come
+      // from the case's values together (dt against the spacing), so the line names the case.
+      try {
+        if (loaded) check_setup_located(c.scenario);
+      } catch (const InputError& e) {
+        add_case_problems(e.what(), all, " (case " + c.id + ")", problems);
       }
       plan.cases.push_back(std::move(c));
     }

@@ -155,6 +155,19 @@ TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
                                                                 "  solver.dt: [1.0e-5, -1]\n"));
   EXPECT_EQ(v.exit_code, 2) << v.output;
   EXPECT_NE(v.output.find("bad2.yaml:3:23: solver.dt=-1: "), std::string::npos) << v.output;
+  // A step that only the finer case's spacing makes unstable stops the sweep before any case runs.
+  const fs::path out = dir / "unstable-out";
+  const Result u =
+      run_glasssim("sweep " + write_file(dir / "unstable.yaml",
+                                         "base: " + std::string(GS_SOURCE_DIR) +
+                                             "/tests/app/tiny.yaml\nout: " + out.string() +
+                                             "\ngrid:\n  body.spacing: [1.0e-3, "
+                                             "5.0e-4]\n"));
+  EXPECT_EQ(u.exit_code, 2) << u.output;
+  EXPECT_NE(u.output.find("exceeds the viscous limit"), std::string::npos) << u.output;
+  EXPECT_NE(u.output.find("(case body.spacing=5.0e-4)"), std::string::npos) << u.output;
+  EXPECT_EQ(u.output.find("(case body.spacing=1.0e-3)"), std::string::npos) << u.output;
+  EXPECT_FALSE(fs::exists(out)) << u.output;
 }
 
 #ifdef GS_MPIRUN
