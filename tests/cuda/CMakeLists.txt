@@ -22,7 +22,7 @@ add_executable(glasssim_cuda_tests
 get_target_property(glasssim_cuda_architectures glasssim_core_cuda CUDA_ARCHITECTURES)
 set_target_properties(glasssim_cuda_tests PROPERTIES CUDA_ARCHITECTURES "${glasssim_cuda_architectures}")
 target_link_libraries(glasssim_cuda_tests PRIVATE glasssim_backends glasssim_core_cuda glasssim_render
-  glasssim_io glasssim_test_headers GTest::gmock GTest::gtest_main glasssim_warnings)
+  glasssim_io glasssim_analysis glasssim_test_headers GTest::gmock GTest::gtest_main glasssim_warnings)
 target_compile_definitions(glasssim_cuda_tests PRIVATE
   GLASSSIM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(glasssim_cuda_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
