@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """docs/dump-format.md lists what a dump holds: its Layout block names exactly the root
-attributes, frame attributes and frame datasets of a real dump with every physics module on."""
+attributes, frame attributes and frame datasets of real dumps with every physics module on."""
 import re
 
 import glasssim_client as gc
@@ -32,11 +32,16 @@ def documented_layout(markdown):
 
 
 doc = documented_layout((ctx.source / "docs" / "dump-format.md").read_text())
-dump = ctx.run("--set", "physics.heat.enabled=true", "--set", "physics.viscosity.enabled=true",
-               "--set", "physics.surface_tension.enabled=true")
-with h5py.File(dump, "r") as f:
-    frame = f["frames"]["000000"]
-    real = (set(f.attrs), set(f), set(frame.attrs), set(frame))
+# Each surface tension model writes its own field (color, normal): the union of both dumps.
+real = (set(), set(), set(), set())
+for model in ("morris2000", "akinci2013"):
+    dump = ctx.run("--set", "physics.heat.enabled=true", "--set", "physics.viscosity.enabled=true",
+                   "--set", "physics.surface_tension.enabled=true",
+                   "--set", f"physics.surface_tension.model={model}")
+    with h5py.File(dump, "r") as f:
+        frame = f["frames"]["000000"]
+        for got, more in zip(real, (set(f.attrs), set(f), set(frame.attrs), set(frame))):
+            got |= more
 names = ("root attributes", "root groups", "frame attributes", "frame datasets")
 for name, documented, written in zip(names, doc, real):
     gc.check(documented == written,
