@@ -15,6 +15,7 @@ add_library(glasssim_app STATIC
   frame_writer.cpp
   interrupt.cpp
   openmp_wait.cpp
+  output_schedule.cpp
   progress.cpp
   run_loop.cpp
   scene_warnings.cpp

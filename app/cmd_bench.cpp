@@ -89,7 +89,7 @@ void bench_render_cuda(const RenderSpec& spec) {
   SimulationSetup setup = scene.setup;
   setup.solver.backend = BackendKind::kCuda;
   std::unique_ptr<Simulation> sim = make_simulation(setup);
-  for (int s = 0; s < 300; ++s) sim->step(scene.commands_at(sim->time() + setup.solver.dt));
+  for (int s = 0; s < 300; ++s) sim->step(scene.commands_at(sim->time() + sim->next_dt()));
   const double h = support_radius(setup);
   render::SnapshotParticles particles;
   const render::ParticlesView view =
@@ -120,7 +120,7 @@ void bench_render_cuda(const RenderSpec& spec) {
   std::printf("%s", render::format_bench(render::bench_render(egl, 10, draw, source)).c_str());
   // As `run` with a frame every step: the pull goes on between frames.
   const render::BenchBetween step{
-      "one simulation step", [&] { sim->step(scene.commands_at(sim->time() + setup.solver.dt)); }};
+      "one simulation step", [&] { sim->step(scene.commands_at(sim->time() + sim->next_dt())); }};
   std::printf("%s",
               render::format_bench(render::bench_render(egl, 100, draw, source, step)).c_str());
   const auto t = std::chrono::steady_clock::now();

@@ -78,8 +78,17 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
     chosen = [vargs] {
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);
       check_setup_located(s);
-      std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
-                  particle_count(s.body), s.solver.steps, s.solver.dt);
+      if (s.solver.dt_auto && s.solver.end_time > 0)
+        std::printf("%s: ok (%d particles, to t = %g s with dt auto in %g..%g s)\n",
+                    vargs->scenario.c_str(), particle_count(s.body), s.solver.end_time,
+                    s.solver.dt_min, s.solver.dt_max);
+      else if (s.solver.dt_auto)
+        std::printf("%s: ok (%d particles, %lld steps of dt auto in %g..%g s)\n",
+                    vargs->scenario.c_str(), particle_count(s.body), s.solver.steps,
+                    s.solver.dt_min, s.solver.dt_max);
+      else
+        std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
+                    particle_count(s.body), s.solver.steps, s.solver.dt);
       return 0;
     };
   });

@@ -41,7 +41,7 @@ double measured_capacity(const Scenario& s) {
   BenchResult r = run_bench(setup, 3, 10);
   const int steps = static_cast<int>(std::clamp(0.25 * r.steps_per_s, 10.0, 20000.0));
   if (steps > 10) r = run_bench(setup, 3, steps);
-  return r.steps_per_s * setup.solver.dt;
+  return r.simulated_s_per_s;
 }
 
 }  // namespace

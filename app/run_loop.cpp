@@ -7,6 +7,7 @@
 
 #include "app/frame_writer.h"
 #include "app/interrupt.h"
+#include "app/output_schedule.h"
 #include "app/progress.h"
 #include "app/scene_warnings.h"
 #include "app/version.h"
@@ -82,7 +83,9 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   }
 
   const OutputSpec& outs = scenario.outputs;
-  const bool frames_on = scenario.render.enabled && outs.frame_every > 0;
+  const bool frames_on =
+      scenario.render.enabled && (outs.frame_every > 0 || outs.frame_interval > 0);
+  const OutputSchedule schedule(outs, scenario.solver, frames_on);
   std::unique_ptr<render::FrameMaker> frames;
   if (frames_on) {
     ensure_output_directory((out_dir / "frames").string());
@@ -113,8 +116,9 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   GripWatch grip_watch;
 
   const long long first = record.first_step;
-  const long long last = scenario.solver.steps;
-  Progress progress(first, last, options.quiet);
+  // A run that ends at solver.end_time (dt auto) counts its progress in time.
+  const double end_time = scenario.solver.dt_auto ? scenario.solver.end_time : 0;
+  Progress progress(first, scenario.solver.steps, sim->time(), end_time, options.quiet);
   // Every PNG of a step before a dump frame is on disk when that frame is: a run killed after it
   // and resumed from it (which redraws the frame of the resumed step) loses no frame.
   auto drain_frames = [&] {
@@ -127,12 +131,12 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     const long long step = sim->step_index();
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
     if (!resumed_frame && step != dumped_step &&
-        (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0))) {
+        (final_state || schedule.dump_due(step, sim->time()))) {
       drain_frames();
       dump->write_frame(sim->snapshot());
       dumped_step = step;
     }
-    if (frames && step != drawn_step && step % outs.frame_every == 0) {
+    if (frames && step != drawn_step && schedule.frame_due(step, sim->time())) {
       drawn_step = step;
       write_frame(frames->submit(*sim));
       pending_frame = (out_dir / "frames" / frame_filename(step)).string();
@@ -147,8 +151,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   const InterruptGuard interrupt;
   std::string interruption;  // the warning of an interrupted run
   try {
-    if (first == 0 || !options.resume_dump.empty()) emit_outputs(first == last);
-    while (sim->step_index() < last) {
+    if (first == 0 || !options.resume_dump.empty()) emit_outputs(schedule.done(first, sim->time()));
+    while (!schedule.done(sim->step_index(), sim->time())) {
       if (interrupt.signal() != 0) {
         record.interrupted = true;
         interruption = std::string("interrupted by ") +
@@ -166,13 +170,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         break;
       }
       if (sim->step_index() == first) steps_start = std::chrono::steady_clock::now();
+      sim->set_landing(schedule.next_landing(sim->time()));
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
-      const ToolCommands commands = driver.commands(sim->time() + scenario.solver.dt);
+      const ToolCommands commands = driver.commands(sim->time() + sim->next_dt());
       const bool closing = grip_watch.closes(commands);
       sim->step(commands);
       steps_end = std::chrono::steady_clock::now();
       if (driver.after_step) driver.after_step(*sim);
-      const bool progress_due = progress.due(sim->step_index());
+      const bool progress_due = progress.due(sim->step_index(), sim->time());
       StepStats stats;
       if (progress_due || closing) stats = sim->stats();
       if (closing) {
@@ -180,10 +185,10 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
             grip_watch.after_closing(stats, sim->time(), scenario.physics.grip_temperature);
         if (!warning.empty()) warn(warning);
       }
-      const bool final_state = sim->step_index() == last;
       const long long step = sim->step_index();
-      if (final_state || (outs.dump_every > 0 && step % outs.dump_every == 0) ||
-          (frames && step % outs.frame_every == 0))
+      const bool final_state = schedule.done(step, sim->time());
+      if (final_state || schedule.dump_due(step, sim->time()) ||
+          (frames && schedule.frame_due(step, sim->time())))
         emit_outputs(final_state);
       if (progress_due) progress.update(step, sim->time(), stats);
     }
@@ -219,8 +224,11 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     std::fprintf(stderr, "glasssim: then: %s\n", e.what());
   }
   if (!options.quiet) {
-    std::fprintf(stderr, "glasssim: %lld steps in %.2f s (%.0f steps/s) on %s\n", report.steps,
-                 report.wall_time_s, report.steps_per_s, report.backend.c_str());
+    std::fprintf(stderr,
+                 "glasssim: %lld steps in %.2f s (%.0f steps/s, %.3g simulated s per wall s) on "
+                 "%s\n",
+                 report.steps, report.wall_time_s, report.steps_per_s, report.realtime_ratio,
+                 report.backend.c_str());
     if (driver.time_scale > 0)
       std::fprintf(stderr,
                    "glasssim: paced to %.3g simulated s per wall s (%s); achieved %.3g over the "
@@ -229,6 +237,8 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
                    report.realtime_ratio);
     const ViscositySolveStats solve = sim->stats().viscosity_solve;
     if (solve.solves > 0) std::fprintf(stderr, "glasssim: %s\n", describe(solve).c_str());
+    if (report.dt_auto)
+      std::fprintf(stderr, "glasssim: adaptive %s\n", report.time_steps.describe().c_str());
     std::fprintf(stderr, "glasssim: dump %s, %d frames in %s, report %s\n", dump_path.c_str(),
                  report.frames_written, (out_dir / "frames").string().c_str(),
                  (out_dir / "report.json").string().c_str());

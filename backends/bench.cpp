@@ -23,11 +23,11 @@ BenchResult run_bench(const SimulationSetup& setup, int warmup_steps, int steps)
 
 BenchResult run_bench(const Scene& scene, int warmup_steps, int steps) {
   std::unique_ptr<Simulation> sim = make_simulation(scene.setup);
-  const double dt = scene.setup.solver.dt;
-  for (int s = 0; s < warmup_steps; ++s) sim->step(scene.commands_at(sim->time() + dt));
+  for (int s = 0; s < warmup_steps; ++s) sim->step(scene.commands_at(sim->time() + sim->next_dt()));
   const std::vector<std::pair<std::string, double>> before = sim->pass_times();
+  const double t_before = sim->time();
   const auto t0 = std::chrono::steady_clock::now();
-  for (int s = 0; s < steps; ++s) sim->step(scene.commands_at(sim->time() + dt));
+  for (int s = 0; s < steps; ++s) sim->step(scene.commands_at(sim->time() + sim->next_dt()));
   // pass_times() waits for an asynchronous backend's queued work, so it comes before the clock.
   const std::vector<std::pair<std::string, double>> after = sim->pass_times();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -35,6 +35,7 @@ BenchResult run_bench(const Scene& scene, int warmup_steps, int steps) {
   r.particles = sim->count();
   r.steps_per_s = steps / wall;
   r.particle_steps_per_s = r.steps_per_s * r.particles;
+  r.simulated_s_per_s = (sim->time() - t_before) / wall;
   const StepStats stats = sim->stats();
   r.neighbor_pairs = stats.neighbor_pairs;
   r.viscosity_solve = stats.viscosity_solve;

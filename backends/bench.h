@@ -14,6 +14,7 @@ struct BenchResult {
   int particles = 0;
   double steps_per_s = 0;
   double particle_steps_per_s = 0;
+  double simulated_s_per_s = 0;                              // [-] simulated time per wall second
   long long neighbor_pairs = 0;                              // after the timed steps
   ViscositySolveStats viscosity_solve;                       // implicit viscosity, all steps
   std::vector<std::pair<std::string, double>> pass_seconds;  // [s] per pass over the timed steps

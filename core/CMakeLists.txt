@@ -8,6 +8,7 @@ add_library(glasssim_core STATIC
   stability_limits.cpp
   state_io.cpp
   step_params.cpp
+  time_step.cpp
   thesis_scenes.cpp
   tool_path.cpp
   viscosity_solve_stats.cpp

@@ -1,7 +1,7 @@
-// What a simulation is built from: the body, the material, the physics modules and the solver, all in
-// SI units (temperatures in degrees Celsius, as glass data and the VFT constants are given). io/ fills
-// this from a scenario; core/ never reads files. Host-side values in double; backends derive the
-// per-step constants they need in their working precision.
+// What a simulation is built from: the body, the material, the physics modules and the solver, all
+// in SI units (temperatures in degrees Celsius, as glass data and the VFT constants are given). io/
+// fills this from a scenario; core/ never reads files. Host-side values in double; backends derive
+// the per-step constants they need in their working precision.
 #pragma once
 
 #include <string>
@@ -23,16 +23,16 @@ enum class HolderKind {
 
 struct HolderSpec {
   HolderKind kind = HolderKind::kRod;
-  int layers = 1;           // [-] fixed layers for kBottomLayer
-  double radius = 3.0e-3;   // [m] rod radius for kRod
-  double height = 4.0e-3;   // [m] rod tip height above the body's lowest particle, for kRod
+  int layers = 1;          // [-] fixed layers for kBottomLayer
+  double radius = 3.0e-3;  // [m] rod radius for kRod
+  double height = 4.0e-3;  // [m] rod tip height above the body's lowest particle, for kRod
 };
 
 struct BodySpec {
-  int particles_per_side = 16;        // [-] cube of n^3 particles
-  double spacing = 1.0e-3;            // [m] lattice spacing
-  Vec3d center = {0, 0, 0.02};        // [m] centre of the cube
-  double temperature = 1500.0;        // [degC] initial temperature of every particle
+  int particles_per_side = 16;  // [-] cube of n^3 particles
+  double spacing = 1.0e-3;      // [m] lattice spacing
+  Vec3d center = {0, 0, 0.02};  // [m] centre of the cube
+  double temperature = 1500.0;  // [degC] initial temperature of every particle
   HolderSpec holder;
 };
 
@@ -60,23 +60,23 @@ struct PhysicsSpec {
   bool gravity = true;
   Vec3d gravity_vector = {0, 0, -9.81};  // [m/s^2]
 
-  double smoothing_length_ratio = 2.0;   // [-] kernel support h over lattice spacing
-  double speed_of_sound = 3.0;           // [m/s] WCSPH stiffness k_p = c^2 (2.15)
+  double smoothing_length_ratio = 2.0;  // [-] kernel support h over lattice spacing
+  double speed_of_sound = 3.0;          // [m/s] WCSPH stiffness k_p = c^2 (2.15)
 
-  bool viscosity = true;                 // VFT viscosity (2.16, 2.17)
-  double viscosity_min = 1.0;            // [Pa s] clamp below (hot end)
-  double viscosity_max = 25.0;           // [Pa s] clamp above: explicit step's working range; the
-                                         // viscous limit rho0 h^2/(15 mu) is 3.0e-5 s at 25 Pa s
-  double freeze_viscosity = 1.0e6;       // [Pa s] particles above this VFT viscosity are rigid
-  double viscosity_constant = 0.0;       // [Pa s] > 0: every particle has this viscosity at any
-                                         // temperature (no VFT, clamp or freezing); 0: VFT
+  bool viscosity = true;            // VFT viscosity (2.16, 2.17)
+  double viscosity_min = 1.0;       // [Pa s] clamp below (hot end)
+  double viscosity_max = 25.0;      // [Pa s] clamp above: explicit step's working range; the
+                                    // viscous limit rho0 h^2/(15 mu) is 3.0e-5 s at 25 Pa s
+  double freeze_viscosity = 1.0e6;  // [Pa s] particles above this VFT viscosity are rigid
+  double viscosity_constant = 0.0;  // [Pa s] > 0: every particle has this viscosity at any
+                                    // temperature (no VFT, clamp or freezing); 0: VFT
   ViscositySolver viscosity_solver = ViscositySolver::kExplicit;
-  double viscosity_tolerance = 1.0e-4;   // [-] implicit: CG stops at |r| <= tolerance |b|
-  int viscosity_max_iterations = 500;    // [-] implicit: CG iteration cap per step
-  bool viscosity_warm_start = true;      // implicit: start from the previous step's change
+  double viscosity_tolerance = 1.0e-4;          // [-] implicit: CG stops at |r| <= tolerance |b|
+  int viscosity_max_iterations = 500;           // [-] implicit: CG iteration cap per step
+  bool viscosity_warm_start = true;             // implicit: start from the previous step's change
   long long viscosity_unconverged_limit = 100;  // [-] implicit: capped solves before exit 1
 
-  bool heat = true;                      // conduction + air cooling + burner (2.18-2.20)
+  bool heat = true;  // conduction + air cooling + burner (2.18-2.20)
   HeatModel heat_model = HeatModel::kSi;
   double air_temperature = 40.0;         // [degC] T_r
   double air_heat_transfer = 150.0;      // [W/(m^2 K)] surface-to-air coefficient (kSi)
@@ -86,23 +86,33 @@ struct PhysicsSpec {
   double thesis_alpha = 0.0001;          // [-/step] air cooling (kThesisPerStep)
   double thesis_alpha_b = 0.001;         // [-/step] burner (kThesisPerStep)
 
-  bool surface_tension = true;           // Morris 2000 (2.21-2.25)
+  bool surface_tension = true;  // Morris 2000 (2.21-2.25)
 
-  bool tweezers = true;                  // constriction-corrected tweezers (2.39)
-  double attraction = 2.0;               // [m/s^2] attraction acceleration k_p of (2.39)
-  double grip_temperature = 900.0;       // [degC] particles colder than this are not gripped
+  bool tweezers = true;             // constriction-corrected tweezers (2.39)
+  double attraction = 2.0;          // [m/s^2] attraction acceleration k_p of (2.39)
+  double grip_temperature = 900.0;  // [degC] particles colder than this are not gripped
 
   Vec3d domain_min = {-0.05, -0.05, 0.0};  // [m] bounded box
   Vec3d domain_max = {0.05, 0.05, 0.1};    // [m]
   double wall_restitution = 0.0;           // [-] normal velocity kept on wall contact
 };
 
+// [-] The most steps a run may take (solver.steps; dt auto with solver.end_time runs up to it).
+constexpr long long kMaxRunSteps = 1000000000000;
+
 struct SolverSpec {
-  double dt = 2.0e-5;                 // [s]
-  long long steps = 1000;             // [-] length of the whole run
+  double dt = 2.0e-5;      // [s] the fixed step (dt_auto off)
+  bool dt_auto = false;    // each step's dt from the stability limits (core/time_step.h)
+  double dt_safety = 0.5;  // [-] auto: share of the tightest limit a step takes
+  double dt_min = 1.0e-8;  // [s] auto: a step that needs less stops the run (exit 1)
+  double dt_max = 1.0e-3;  // [s] auto: the largest step
+  long long steps = 1000;  // [-] length of the whole run
+  // [s] dt auto: the run ends at this simulated time (its last step lands on it); 0: at `steps`.
+  // With a fixed dt, solver.end_time becomes steps when the scenario is read.
+  double end_time = 0;
   BackendKind backend = BackendKind::kAuto;
   Precision precision = Precision::kFloat;
-  int threads = 0;                    // [-] CPU threads, 0 = all
+  int threads = 0;  // [-] CPU threads, 0 = all
 };
 
 }  // namespace gs

@@ -11,6 +11,7 @@
 
 #include "core/sim_spec.h"
 #include "core/snapshot.h"
+#include "core/time_step.h"
 #include "core/tool_command.h"
 #include "core/viscosity_solve_stats.h"
 
@@ -84,10 +85,22 @@ class Simulation {
   double time() const { return time_; }
   int count() const { return count_; }
 
+  // The dt the next step() takes: solver.dt, or with solver.dt: auto from the stability limits at
+  // the motion the last step left (core/time_step.h). Throws RunError when a limit needs less than
+  // solver.dt_min.
+  double next_dt() const { return stepper_.next(step_index_ + 1, time_).dt; }
+  bool dt_auto() const { return stepper_.adaptive(); }
+  // With solver.dt: auto, the next step ends no later than simulated time t, exactly on it if it
+  // would pass it (output times, solver.end_time); infinity: no bound.
+  void set_landing(double t) { stepper_.set_landing(t); }
+  // The dts of this object's steps and what set each.
+  const TimeStepRecord& time_steps() const { return stepper_.record(); }
+
  protected:
   long long step_index_ = 0;
   double time_ = 0;
   int count_ = 0;
+  TimeStepper stepper_;
 };
 
 }  // namespace gs

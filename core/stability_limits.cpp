@@ -1,6 +1,8 @@
 #include "core/stability_limits.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/error.h"
@@ -16,14 +18,19 @@ std::string limit_value(double v) {
 }
 
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,
-                                             double max_speed) {
+                                             double max_speed, double max_acceleration) {
   std::vector<StabilityLimit> out;
   GlassForces::add_limits(setup, rho0, max_speed, out);
   ToolForces::add_limits(setup, rho0, max_speed, out);
   const double body = GlassForces::body_acceleration(setup) + ToolForces::body_acceleration(setup);
-  if (body > 0)
+  const double h = support_radius(setup);
+  if (max_acceleration > body)
+    out.push_back({"body force", 0.25 * std::sqrt(h / max_acceleration),
+                   "0.25 sqrt(h / |a|) at the largest particle acceleration |a| = " +
+                       limit_value(max_acceleration) + " m/s^2"});
+  else if (body > 0)
     out.push_back(
-        {"body force", 0.25 * std::sqrt(support_radius(setup) / body),
+        {"body force", 0.25 * std::sqrt(h / body),
          "0.25 sqrt(h / |a|) at |a| = " + limit_value(body) + " m/s^2 (gravity + attraction)"});
   return out;
 }
@@ -47,7 +54,43 @@ void check_heat(const SimulationSetup& setup, double rho0) {
   if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
 }
 
+// solver.dt: auto: a dt range, heat rates that do not depend on the step, and room above dt_min
+// for the limits at rest.
+void check_adaptive_dt(const SimulationSetup& setup, double rho0) {
+  const SolverSpec& sv = setup.solver;
+  if (!(sv.dt_min > 0 && sv.dt_min <= sv.dt_max))
+    throw InputError("solver.dt_min = " + limit_value(sv.dt_min) + " s, solver.dt_max = " +
+                     limit_value(sv.dt_max) + " s (allowed: 0 < dt_min <= dt_max)");
+  if (!(sv.dt_safety > 0 && sv.dt_safety <= 1))
+    throw InputError("solver.dt_safety = " + limit_value(sv.dt_safety) +
+                     " (allowed: 0 < dt_safety <= 1)");
+  const PhysicsSpec& ph = setup.physics;
+  if (ph.heat && ph.heat_model != HeatModel::kSi)
+    throw InputError(
+        "solver.dt: auto needs physics.heat.model: si (the thesis's heat constants act once per "
+        "step, so a varying dt would change every heat rate); give a fixed solver.dt");
+  std::vector<StabilityLimit> limits = stability_limits(setup, rho0, 0.0);
+  limits.push_back({"heat", heat_dt_limit(setup, rho0), "the heat terms' factors at most 1"});
+  for (const StabilityLimit& l : limits)
+    if (sv.dt_safety * l.dt_max < sv.dt_min)
+      throw InputError("solver.dt_min = " + limit_value(sv.dt_min) + " s is above what the " +
+                       l.name + " limit allows at rest: dt_safety x " + limit_value(l.dt_max) +
+                       " s (" + l.detail + "); the largest workable dt_min is " +
+                       limit_value(sv.dt_safety * l.dt_max) + " s");
+}
+
 }  // namespace
+
+double heat_dt_limit(const SimulationSetup& setup, double rho0) {
+  const PhysicsSpec& ph = setup.physics;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!ph.heat || ph.heat_model != HeatModel::kSi) return inf;
+  const StepParams<double> p = make_step_params<double>(setup, rho0);
+  const double conduction =
+      HeatConductionOda::per_step_fraction(p.conduction, p.kernel, rho0, double(p.mass));
+  const double largest = std::max(conduction, SurfaceHeatTerms::per_step_fraction(setup).total);
+  return largest > 0 ? setup.solver.dt / largest : inf;
+}
 
 void check_setup(const SimulationSetup& setup, double rho0) {
   const BodySpec& b = setup.body;
@@ -67,6 +110,10 @@ void check_setup(const SimulationSetup& setup, double rho0) {
     throw InputError("the body (" + limit_value(lo.x) + ".." + limit_value(hi.x) + ", " +
                      limit_value(lo.y) + ".." + limit_value(hi.y) + ", " + limit_value(lo.z) +
                      ".." + limit_value(hi.z) + " m) does not fit inside physics.domain");
+  if (setup.solver.dt_auto) {
+    check_adaptive_dt(setup, rho0);
+    return;
+  }
   for (const StabilityLimit& l : stability_limits(setup, rho0, 0.0))
     if (setup.solver.dt > l.dt_max)
       throw InputError("solver.dt = " + limit_value(setup.solver.dt) + " s exceeds the " + l.name +
@@ -75,13 +122,19 @@ void check_setup(const SimulationSetup& setup, double rho0) {
   if (ph.heat) check_heat(setup, rho0);
 }
 
-std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed) {
+std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed,
+                                     double dt) {
   const std::vector<StabilityLimit> limits = stability_limits(setup, rho0, max_speed);
   const StabilityLimit* worst = &limits.front();
   for (const StabilityLimit& l : limits)
     if (l.dt_max < worst->dt_max) worst = &l;
-  return "dt = " + limit_value(setup.solver.dt) + " s against the " + worst->name + " limit " +
-         limit_value(worst->dt_max) + " s (" + worst->detail + ")";
+  const std::string remedy =
+      setup.solver.dt_auto
+          ? "a lower solver.dt_safety (now " + limit_value(setup.solver.dt_safety) + ")"
+          : "solver.dt below " + limit_value(0.5 * worst->dt_max) +
+                " s, or solver.dt: auto, which follows the limits as the glass speeds up";
+  return "dt = " + limit_value(dt) + " s against the " + worst->name + " limit " +
+         limit_value(worst->dt_max) + " s (" + worst->detail + "); remedy: " + remedy;
 }
 
 }  // namespace gs

@@ -22,15 +22,23 @@ struct StabilityLimit {
 // v as the limit messages write numbers (3 significant digits).
 std::string limit_value(double v);
 
-// The limits of a setup whose lattice has rest density rho0, at particle speed max_speed.
+// The limits of a setup whose lattice has rest density rho0, at particle speed max_speed; the body
+// force limit takes the larger of the body forces' bound and max_acceleration (the largest
+// particle acceleration of a step, for the adaptive dt).
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,
-                                             double max_speed);
+                                             double max_speed, double max_acceleration = 0);
+
+// [s] The largest dt at which the SI heat terms change T by at most the whole difference per
+// step (their factors scale with dt); infinite with heat off or the thesis's per-step model.
+double heat_dt_limit(const SimulationSetup& setup, double rho0);
 
 // Throws InputError naming the first limit solver.dt exceeds, its value and the largest stable dt;
 // also rejects a body that does not fit the domain and non-positive sizes.
 void check_setup(const SimulationSetup& setup, double rho0);
 
-// The limit closest to being exceeded at max_speed, as a sentence for a blow-up message.
-std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed);
+// The limit closest to being exceeded at max_speed by a step of dt, and the remedy, as a sentence
+// for a blow-up message.
+std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed,
+                                     double dt);
 
 }  // namespace gs

@@ -158,8 +158,8 @@ StepStats compute_stats(const ParticleView<Real>& p, const GridView<Real>& g,
 }
 
 template <typename Real>
-void check_finite(const ParticleView<Real>& p, long long step, const SimulationSetup& setup,
-                  double rho0) {
+void check_finite(const ParticleView<Real>& p, long long step, double dt,
+                  const SimulationSetup& setup, double rho0) {
   auto finite = [&](int i) {
     return std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] +
                          (p.temperature ? p.temperature[i] : Real(0)));
@@ -174,11 +174,15 @@ void check_finite(const ParticleView<Real>& p, long long step, const SimulationS
     if (finite(i))
       vmax = std::max(vmax, std::sqrt(double(p.vx[i]) * p.vx[i] + double(p.vy[i]) * p.vy[i] +
                                       double(p.vz[i]) * p.vz[i]));
+  const char* field = !std::isfinite(p.x[bad] + p.y[bad] + p.z[bad])      ? "position"
+                      : !std::isfinite(p.vx[bad] + p.vy[bad] + p.vz[bad]) ? "velocity"
+                                                                          : "temperature";
   std::ostringstream msg;
-  msg << "non-finite state at step " << step << ": particle " << p.id[bad] << " (position "
-      << p.x[bad] << ", " << p.y[bad] << ", " << p.z[bad] << " m, velocity " << p.vx[bad] << ", "
-      << p.vy[bad] << ", " << p.vz[bad]
-      << " m/s); likely cause: " << likely_instability_cause(setup, rho0, vmax);
+  msg << "non-finite state at step " << step << ": particle " << p.id[bad] << ", field " << field
+      << " (position " << p.x[bad] << ", " << p.y[bad] << ", " << p.z[bad] << " m, velocity "
+      << p.vx[bad] << ", " << p.vy[bad] << ", " << p.vz[bad] << " m/s";
+  if (p.temperature) msg << ", temperature " << p.temperature[bad] << " degC";
+  msg << "); likely cause: " << likely_instability_cause(setup, rho0, vmax, dt);
   throw RunError(msg.str());
 }
 
@@ -187,14 +191,14 @@ template Snapshot make_snapshot<float>(const ParticleView<float>&, long long, do
 template void load_snapshot<float>(const Snapshot&, const ParticleView<float>&, ToolState&);
 template StepStats compute_stats<float>(const ParticleView<float>&, const GridView<float>&,
                                         const StepParams<float>&, double);
-template void check_finite<float>(const ParticleView<float>&, long long, const SimulationSetup&,
-                                  double);
+template void check_finite<float>(const ParticleView<float>&, long long, double,
+                                  const SimulationSetup&, double);
 template Snapshot make_snapshot<double>(const ParticleView<double>&, long long, double,
                                         const ToolState&);
 template void load_snapshot<double>(const Snapshot&, const ParticleView<double>&, ToolState&);
 template StepStats compute_stats<double>(const ParticleView<double>&, const GridView<double>&,
                                          const StepParams<double>&, double);
-template void check_finite<double>(const ParticleView<double>&, long long, const SimulationSetup&,
-                                   double);
+template void check_finite<double>(const ParticleView<double>&, long long, double,
+                                   const SimulationSetup&, double);
 
 }  // namespace gs

@@ -27,10 +27,11 @@ template <typename Real>
 StepStats compute_stats(const ParticleView<Real>& p, const GridView<Real>& g,
                         const StepParams<Real>& sp, double body_temperature);
 
-// Throws RunError "non-finite state at step S: particle ID (...); likely cause: ..." naming the
-// lowest id with a non-finite position, velocity or temperature.
+// Throws RunError "non-finite state at step S: particle ID, field F (...); likely cause: ...;
+// remedy: ..." naming the lowest id with a non-finite position, velocity or temperature, the
+// first such field, the limit closest to the step's dt and what to change.
 template <typename Real>
-void check_finite(const ParticleView<Real>& p, long long step, const SimulationSetup& setup,
-                  double rho0);
+void check_finite(const ParticleView<Real>& p, long long step, double dt,
+                  const SimulationSetup& setup, double rho0);
 
 }  // namespace gs

@@ -50,6 +50,15 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   return p;
 }
 
+template <typename Real>
+void set_step_dt(StepParams<Real>& p, const SimulationSetup& setup, double rho0, double dt) {
+  SimulationSetup at = setup;  // the heat terms take dt from the setup
+  at.solver.dt = dt;
+  p.dt = static_cast<Real>(dt);
+  p.conduction = HeatConductionOda::make<Real>(at, rho0);
+  p.surface_heat = SurfaceHeatTerms::make<Real>(at);
+}
+
 namespace {
 
 constexpr double kToolStateVersion = 1;
@@ -140,6 +149,8 @@ void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolComma
   }
 }
 
+template void set_step_dt<float>(StepParams<float>&, const SimulationSetup&, double, double);
+template void set_step_dt<double>(StepParams<double>&, const SimulationSetup&, double, double);
 template StepParams<float> make_step_params<float>(const SimulationSetup&, double);
 template StepParams<double> make_step_params<double>(const SimulationSetup&, double);
 template void set_tool_params<float>(StepParams<float>&, ToolState&, const ToolCommands&);

@@ -74,6 +74,11 @@ ParticleFields particle_fields(const PhysicsSpec& physics);
 template <typename Real>
 StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0);
 
+// Sets the constants that scale with the step (dt, the heat terms' per-step factors) for a step
+// of dt; make_step_params sets them for solver.dt.
+template <typename Real>
+void set_step_dt(StepParams<Real>& p, const SimulationSetup& setup, double rho0, double dt);
+
 // What the tweezers remember between steps: whether each grip was closed, where its pull started
 // and where M was last step. Saved in Snapshot::tool_state.
 struct ToolState {

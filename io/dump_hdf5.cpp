@@ -414,6 +414,9 @@ Snapshot read_frame(hid_t file, int frame) {
   Snapshot s;
   s.step = read_int(group.get(), "step");
   s.time = read_double(group.get(), "time");
+  // Written since the adaptive dt; an older dump's frames are of fixed-dt runs, which ignore it.
+  if (H5Aexists(group.get(), "max_acceleration") > 0)
+    s.max_acceleration = read_double(group.get(), "max_acceleration");
   const long long count = read_int(group.get(), "count");
   if (count < 0 || count > std::numeric_limits<int>::max())
     throw Hdf5Failure(name + " count " + std::to_string(count) + " is out of range (allowed: 0.." +
@@ -607,6 +610,7 @@ void DumpWriter::write_frame(const Snapshot& s) {
                   static_cast<int>(s.tool_state.size()), 1);
     write_int(group.get(), "step", s.step);
     write_double(group.get(), "time", s.time);
+    write_double(group.get(), "max_acceleration", s.max_acceleration);
     write_int(group.get(), "count", s.count);
     write_string(group.get(), "precision", s.precision == Precision::kFloat ? "float" : "double");
     write_int(group.get(), "complete", 1);  // last: readers trust only groups marked complete

@@ -1,7 +1,8 @@
 // A dump resumes only the scenario it was written with: every schema field that decides the
-// trajectory (Field::decides_trajectory: body, material, physics, solver.dt and precision, tool
-// paths, heat passes) must match; the others (the run's length, backend, threads, camera, light,
-// render, outputs, falcon, name) may change.
+// trajectory (Field::decides_trajectory: body, material, physics, solver.dt, dt_safety, dt_max and
+// precision, tool paths, heat passes, the timed output cadences that adaptive steps land on) must
+// match; the others (the run's length, dt_min, backend, threads, camera, light, render, the other
+// outputs, falcon, name) may change.
 #pragma once
 
 #include <string>

@@ -156,6 +156,8 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
     r.warnings.push_back(std::to_string(stats.clamped) +
                          " particles had their VFT viscosity clamped to the explicit step's "
                          "working range [physics.viscosity.min, max]");
+  r.dt_auto = sim.dt_auto();
+  r.time_steps = sim.time_steps();
   r.pass_seconds = sim.pass_times();
   r.dump_path = record.dump_path;
   r.dump_frames = record.dump_frames;
@@ -197,6 +199,16 @@ std::string run_report_json(const RunReport& report) {
     json.value("final_residual", report.viscosity_residual);
     json.value("final_residual_max", report.viscosity_residual_max);
     json.value("unconverged", report.viscosity_unconverged);
+    json.end_object();
+  }
+  if (report.dt_auto) {
+    json.begin_object("adaptive_dt");
+    json.value("min_dt_s", report.time_steps.min_dt);
+    json.value("mean_dt_s", report.time_steps.mean_dt());
+    json.value("max_dt_s", report.time_steps.max_dt);
+    json.begin_object("governed_by");
+    for (const auto& [limit, steps] : report.time_steps.governed) json.value(limit.c_str(), steps);
+    json.end_object();
     json.end_object();
   }
   json.begin_array("pass_seconds");

@@ -38,6 +38,9 @@ struct RunReport {
   double viscosity_residual = 0;         // [-] final |r| / |b| of the last solve
   double viscosity_residual_max = 0;     // [-] the largest final |r| / |b|
   long long viscosity_unconverged = 0;   // [-] solves that stopped at max_iterations
+  // The steps' dt (solver.dt: auto); the object is left out with a fixed dt.
+  bool dt_auto = false;
+  TimeStepRecord time_steps;  // min / mean / max dt and how often each limit set it
   std::vector<std::pair<std::string, double>> pass_seconds;  // [s] per pass, in step order
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump

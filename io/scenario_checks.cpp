@@ -1,7 +1,9 @@
 #include "io/scenario_checks.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 #include "core/simulation.h"
@@ -147,6 +149,23 @@ void check_camera_light_outputs(const Scenario& s, const TreeNode& root, Problem
     p.add(locate(root, "outputs.frame_every"),
           "outputs.frame_every: " + std::to_string(s.outputs.frame_every) +
               " asks for frames but render.enabled is false (allowed: 0 when rendering is off)");
+  if (s.outputs.frame_interval > 0 && !s.render.enabled)
+    p.add(locate(root, "outputs.frame_interval"),
+          "outputs.frame_interval: " + format_short(s.outputs.frame_interval) +
+              " s asks for frames but render.enabled is false (allowed: 0 when rendering is off)");
+  // A fixed dt cannot land on an output time: the interval must be a whole number of steps.
+  for (const auto& [name, interval] :
+       {std::pair{"outputs.dump_interval", s.outputs.dump_interval},
+        std::pair{"outputs.frame_interval", s.outputs.frame_interval}}) {
+    if (interval <= 0 || s.solver.dt_auto) continue;
+    const double steps = std::round(interval / s.solver.dt);
+    if (steps < 1 || std::abs(steps * s.solver.dt - interval) > 1e-9 * interval)
+      p.add(locate(root, name),
+            std::string(name) + ": " + format_short(interval) +
+                " s is not a whole number of steps of solver.dt = " + format_short(s.solver.dt) +
+                " s (allowed: a multiple of solver.dt, e.g. " +
+                format_short(std::max(steps, 1.0) * s.solver.dt) + " s, or solver.dt: auto)");
+  }
   if (s.falcon.grip_button == s.falcon.mode_button)
     p.add(locate(root, "falcon.mode_button"),
           "falcon.mode_button: " + std::to_string(s.falcon.mode_button) +

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/initial_state.h"
+#include "io/input_file.h"
 #include "io/material_presets.h"
 
 namespace gs::schema {
@@ -31,19 +32,66 @@ Field<S> preset_field() {
   return f;
 }
 
-// end_time is another way to give steps; it is read after solver.dt and not written back.
+// solver.dt: a number, or auto (each step's dt from the stability limits, core/time_step.h).
+Field<S> dt_field() {
+  const Range range = above_to(0, 1);
+  Field<S> f = make_field<S>(
+      "solver.dt", "number or auto", "s", range.text() + ", or auto",
+      "time step; auto: each step's dt is dt_safety x the tightest stability limit at the current "
+      "largest speed and acceleration, within [dt_min, dt_max]");
+  f.read = [range](S& s, const TreeNode& n, const std::string& path, Problems& p) {
+    if (n.kind == TreeNode::Kind::kScalar && !n.quoted && n.scalar == "auto") {
+      s.solver.dt_auto = true;
+      return;
+    }
+    // A word other than auto is neither choice: say both.
+    Problems mine;
+    double dt = 0;
+    if (!read_number(n, path, range, dt, mine)) {
+      const bool number = mine.text().find("expected a number") == std::string::npos;
+      p.add(n.where, path + ": " +
+                         (number ? excerpt(n.scalar) + " is out of range"
+                                 : "expected a number or auto, got " + describe(n)) +
+                         " (allowed: " + range.text() + ", or auto)");
+      return;
+    }
+    s.solver.dt = dt;
+    s.solver.dt_auto = false;
+  };
+  Shape number_shape, auto_shape;
+  number_shape.kind = Shape::Kind::kNumber;
+  number_shape.range = range;
+  auto_shape.kind = Shape::Kind::kChoice;
+  auto_shape.choices = {"auto"};
+  f.shape.kind = Shape::Kind::kAnyOf;
+  f.shape.alternatives = {number_shape, auto_shape};
+  f.write = [](S& s) {
+    return std::optional<TreeNode>(
+        scalar_node(s.solver.dt_auto ? "auto" : format_number(s.solver.dt)));
+  };
+  return f;
+}
+
+// end_time is another way to give steps; it is read after solver.dt. With a fixed dt it becomes
+// steps and is not written back; with dt auto the run ends on it (core/sim_spec.h) and it is
+// written instead of steps.
 Field<S> end_time_field() {
   const Range range = above(0);
   Field<S> f = make_field<S>(
       "solver.end_time", "number", "s", range.text(),
-      "run length in simulated time: steps = round(end_time / dt); give steps or end_time, "
-      "not both");
+      "run length in simulated time: with a fixed dt, steps = round(end_time / dt); with dt auto "
+      "the last step lands on it; give steps or end_time, not both");
   f.doc_default = "none";
   f.shape.kind = Shape::Kind::kNumber;
   f.shape.range = range;
   f.read = [range](S& s, const TreeNode& n, const std::string& path, Problems& p) {
     double end_time = 0;
     if (!read_number(n, path, range, end_time, p)) return;
+    if (s.solver.dt_auto) {
+      s.solver.end_time = end_time;
+      s.solver.steps = kMaxRunSteps;  // the time ends the run
+      return;
+    }
     const double steps = std::round(end_time / s.solver.dt);
     if (steps < 1 || steps > 1e12) {
       p.add(n.where, path + ": " + n.scalar + " s gives " + format_short(steps) +
@@ -53,7 +101,10 @@ Field<S> end_time_field() {
     }
     s.solver.steps = static_cast<long long>(steps);
   };
-  f.write = [](S&) { return std::optional<TreeNode>(); };
+  f.write = [](S& s) {
+    if (s.solver.end_time <= 0) return std::optional<TreeNode>();
+    return std::optional<TreeNode>(scalar_node(format_number(s.solver.end_time)));
+  };
   return f;
 }
 
@@ -204,11 +255,26 @@ std::vector<Field<S>> make_scenario_fields() {
                         "share of the normal velocity kept on wall contact",
                         [](S& s) { return &s.physics.wall_restitution; }));
 
-  t.push_back(
-      number<S>("solver.dt", "s", above_to(0, 1), "time step", [](S& s) { return &s.solver.dt; }));
-  t.push_back(may_change_on_resume(number<S>("solver.steps", "-", between(0, 1e12),
+  t.push_back(dt_field());
+  t.push_back(number<S>("solver.dt_safety", "-", above_to(0, 1),
+                        "dt auto: share of the tightest stability limit each step takes",
+                        [](S& s) { return &s.solver.dt_safety; }));
+  // It stops a run, never changes a step: lowering it to resume a stopped run is its remedy.
+  t.push_back(may_change_on_resume(
+      number<S>("solver.dt_min", "s", above_to(0, 1),
+                "dt auto: a step whose limit needs less stops the run (exit 1)",
+                [](S& s) { return &s.solver.dt_min; })));
+  t.push_back(number<S>("solver.dt_max", "s", above_to(0, 1), "dt auto: the largest step",
+                        [](S& s) { return &s.solver.dt_max; }));
+  t.push_back(may_change_on_resume(number<S>("solver.steps", "-", between(0, kMaxRunSteps),
                                              "steps of the whole run",
                                              [](S& s) { return &s.solver.steps; })));
+  {
+    auto write_steps = t.back().write;
+    t.back().write = [write_steps](S& s) {  // solver.end_time stands for it (dt auto)
+      return s.solver.end_time > 0 ? std::optional<TreeNode>() : write_steps(s);
+    };
+  }
   t.push_back(may_change_on_resume(end_time_field()));
   t.push_back(may_change_on_resume(choice<S, BackendKind>(
       "solver.backend", "auto: CUDA when a device is usable, else the CPU",
@@ -251,7 +317,11 @@ const std::vector<Field<S>>& scenario_fields() {
   static const std::vector<Field<S>> table = [] {
     std::vector<Field<S>> t = make_scenario_fields();
     // How frames look, what is written and how a Falcon maps: never the trajectory.
-    for (Field<S>& f : render_output_falcon_fields()) t.push_back(may_change_on_resume(f));
+    // Except the timed cadences: dt auto lands its steps on their times.
+    for (Field<S>& f : render_output_falcon_fields())
+      t.push_back(f.key == "outputs.dump_interval" || f.key == "outputs.frame_interval"
+                      ? f
+                      : may_change_on_resume(f));
     return t;
   }();
   return table;

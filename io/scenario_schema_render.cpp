@@ -51,6 +51,14 @@ std::vector<Field<Scenario>> render_output_falcon_fields() {
   t.push_back(number<S>("outputs.frame_every", "steps", between(0, 1e12),
                         "PNG frame cadence; 0 = no frames; needs render.enabled",
                         [](S& s) { return &s.outputs.frame_every; }));
+  t.push_back(number<S>("outputs.dump_interval", "s", between(0, 1e6),
+                        "HDF5 dump cadence in simulated time, dumps at t = k x interval; 0 = by "
+                        "dump_every, which it replaces otherwise",
+                        [](S& s) { return &s.outputs.dump_interval; }));
+  t.push_back(number<S>("outputs.frame_interval", "s", between(0, 1e6),
+                        "PNG frame cadence in simulated time, frames at t = k x interval (a fixed "
+                        "rate); 0 = by frame_every, which it replaces otherwise",
+                        [](S& s) { return &s.outputs.frame_interval; }));
   t.push_back(flag<S>("outputs.report", "write the JSON run report",
                       [](S& s) { return &s.outputs.report; }));
 

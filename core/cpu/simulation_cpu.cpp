@@ -9,6 +9,7 @@
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
 #include "core/state_io.h"
+#include "core/time_step_motion.h"
 
 namespace gs::cpu {
 template <typename Real>
@@ -40,6 +41,7 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   params_ = make_step_params<Real>(setup, rho0_);
+  stepper_ = TimeStepper(setup_, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
   derive_fields(exec_, buffers_, params_);
 }
@@ -72,23 +74,27 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
 
 template <typename Real>
 void CpuSimulation<Real>::step(const ToolCommands& tools) {
+  const TimeStepper::Choice dt = stepper_.take(step_index_ + 1, time_);
+  if (stepper_.adaptive()) set_step_dt(params_, setup_, rho0_, dt.dt);
   set_tool_params(params_, tools_, tools);
   gs::step(exec_, buffers_, params_);
   ++step_index_;
-  time_ += setup_.solver.dt;
+  time_ = dt.lands ? stepper_.landing() : time_ + dt.dt;
   check_finite();
+  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles));
   if (params_.viscosity_implicit)
     record_viscosity_solve(solve_stats_, buffers_.viscosity_result, step_index_, setup_.physics);
 }
 
 template <typename Real>
 void CpuSimulation<Real>::check_finite() const {
-  gs::check_finite(buffers_.particles, step_index_, setup_, rho0_);
+  gs::check_finite(buffers_.particles, step_index_, stepper_.record().last_dt, setup_, rho0_);
 }
 
 template <typename Real>
 Snapshot CpuSimulation<Real>::snapshot() const {
   Snapshot s = make_snapshot(buffers_.particles, step_index_, time_, tools_);
+  s.max_acceleration = stepper_.motion().max_acceleration;
   if (!warm_start_.empty()) s.fields.push_back(warm_start_field(warm_start_));
   return s;
 }
@@ -100,6 +106,11 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   if (!warm_start_.empty()) load_warm_start(s, warm_start_);
   step_index_ = s.step;
   time_ = s.time;
+  if (stepper_.adaptive()) {
+    Motion m = measure_motion(exec_, buffers_.particles);
+    m.max_acceleration = s.max_acceleration;  // the restored velocities give the speed
+    stepper_.set_motion(m);
+  }
 }
 
 template <typename Real>

@@ -9,6 +9,7 @@
 #include "core/initial_state.h"
 #include "core/stability_limits.h"
 #include "core/state_io.h"
+#include "core/time_step_motion.h"
 
 namespace gs::cuda {
 
@@ -100,6 +101,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
+  stepper_ = TimeStepper(setup_, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
   derive_fields(exec_, buffers_, params_);
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
@@ -134,6 +136,8 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
 
 template <typename Real>
 void CudaSimulation<Real>::step(const ToolCommands& tools) {
+  const TimeStepper::Choice dt = stepper_.take(step_index_ + 1, time_);
+  if (stepper_.adaptive()) set_step_dt(params_, setup_, rho0_, dt.dt);
   set_tool_params(params_, tools_, tools);
   if (options_.time_passes || params_.viscosity_implicit) {
     gs::step(exec_, buffers_, params_);
@@ -155,7 +159,10 @@ void CudaSimulation<Real>::step(const ToolCommands& tools) {
     timer_.end(stream_.get());
   }
   ++step_index_;
-  time_ += setup_.solver.dt;
+  time_ = dt.lands ? stepper_.landing() : time_ + dt.dt;
+  // The next dt is needed on the host (the tools are placed at t + dt): one reduction and its
+  // copy to the host per step, only with solver.dt: auto.
+  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles));
   if (options_.finite_check_every > 0 && step_index_ % options_.finite_check_every == 0)
     check_finite_on_device();
 }
@@ -182,13 +189,14 @@ template <typename Real>
 void CudaSimulation<Real>::download() const {
   copy_fields(host_.view(), buffers_.particles, cudaMemcpyDeviceToHost, stream_.get());
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
-  check_finite(host_.view(), step_index_, setup_, rho0_);
+  check_finite(host_.view(), step_index_, stepper_.record().last_dt, setup_, rho0_);
 }
 
 template <typename Real>
 Snapshot CudaSimulation<Real>::snapshot() const {
   download();
   Snapshot s = make_snapshot(host_.view(), step_index_, time_, tools_);
+  s.max_acceleration = stepper_.motion().max_acceleration;
   if (warm_start_.size() > 0) {
     std::vector<Real> warm(warm_start_.size());
     warm_start_.download(warm.data(), warm.size(), stream_.get());
@@ -213,6 +221,11 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
   params_.tweezers_count = 0;  // no tool acts before the next step (its lists are stale too)
   step_index_ = snapshot.step;
   time_ = snapshot.time;
+  if (stepper_.adaptive()) {
+    Motion m = measure_motion(exec_, buffers_.particles);
+    m.max_acceleration = snapshot.max_acceleration;  // the restored velocities give the speed
+    stepper_.set_motion(m);
+  }
 }
 
 template <typename Real>

@@ -6,6 +6,7 @@ add_executable(glasssim_app_tests
   frame_writer_test.cpp
   hostile_cli_test.cpp
   live_pacing_test.cpp
+  output_schedule_test.cpp
   resume_test.cpp
   shipped_scenes_test.cpp
 )

@@ -13,6 +13,7 @@ add_executable(glasssim_core_tests
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
+  time_step_test.cpp
   step_lanes_test.cpp
   terms_test.cpp
   test_cloud.cpp

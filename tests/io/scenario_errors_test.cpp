@@ -66,7 +66,8 @@ const BadCase kBadCases[] = {
     {"string where a number goes", "body:\n  spacing: abc\n", 2, "abc",
      "body.spacing: expected a number, got 'abc' (allowed: 0 < x <= 0.1)"},
     {"quoted number", "solver:\n  dt: \"1e-5\"\n", 2, "\"1e-5\"",
-     "solver.dt: expected a number, got the string \"1e-5\" (allowed: 0 < x <= 1)"},
+     "solver.dt: expected a number or auto, got the string \"1e-5\" (allowed: 0 < x <= 1, or "
+     "auto)"},
     {"two elements for a vector", "body:\n  center: [0, 0]\n", 2, "[0, 0]",
      "body.center: expected a list of 3 numbers, got a list of 2 (allowed: [a, b, c], each any)"},
     {"integer out of range", "body:\n  particles_per_side: 900\n", 2, "900",
@@ -83,7 +84,7 @@ const BadCase kBadCases[] = {
     {"vector component out of range", "light:\n  color: [1, 2e3, 1]\n", 2, "2e3",
      "light.color.1: 2e3 is out of range (allowed: 0..100)"},
     {"empty value", "solver:\n  dt:\n", 2, "dt",
-     "solver.dt: expected a number, got no value (allowed: 0 < x <= 1)"},
+     "solver.dt: expected a number or auto, got no value (allowed: 0 < x <= 1, or auto)"},
     {"steps and end_time together", "solver:\n  steps: 10\n  end_time: 0.1\n", 3, "0.1",
      "solver.end_time: contradicts solver.steps given at bad.yaml:2:10 (allowed: steps or "
      "end_time, not both)"},
@@ -136,6 +137,13 @@ const BadCase kBadCases[] = {
      "body.holder.layers: 4 would fix all 4 layers of the body (allowed: 1..3)"},
     {"frames without rendering", "render: {enabled: false}\noutputs: {frame_every: 10}\n", 2, "10",
      "outputs.frame_every: 10 asks for frames but render.enabled is false"},
+    {"timed frames without rendering",
+     "render: {enabled: false}\noutputs: {frame_interval: 0.01}\n", 2, "0.01",
+     "outputs.frame_interval: 0.01 s asks for frames but render.enabled is false"},
+    {"interval not a whole number of fixed steps",
+     "solver: {dt: 2.0e-5}\noutputs:\n  dump_interval: 0.001033\n", 3, "0.001033",
+     "outputs.dump_interval: 0.001033 s is not a whole number of steps of solver.dt = 2e-05 s "
+     "(allowed: a multiple of solver.dt, e.g. 0.00104 s, or solver.dt: auto)"},
     {"same falcon button twice", "falcon:\n  grip_button: 1\n  mode_button: 1\n", 3, "1",
      "falcon.mode_button: 1 is also the grip_button (allowed: two different buttons)"},
     {"camera looking at itself",
@@ -173,7 +181,8 @@ TEST(ScenarioErrors, AllProblemsAreReportedInFileOrder) {
   ASSERT_EQ(lines.size(), 6u);
   EXPECT_EQ(lines[0].rfind("bad.yaml:2:23: body.particles_per_side: 1 is out of range", 0), 0u);
   EXPECT_EQ(lines[1].rfind("bad.yaml:3:3: unknown key 'body.spacng'", 0), 0u);
-  EXPECT_EQ(lines[2].rfind("bad.yaml:5:7: solver.dt: expected a number, got 'fast'", 0), 0u);
+  EXPECT_EQ(lines[2].rfind("bad.yaml:5:7: solver.dt: expected a number or auto, got 'fast'", 0),
+            0u);
   EXPECT_EQ(lines[3].rfind("bad.yaml:6:12: solver.backend: unknown choice 'gpu'", 0), 0u);
   EXPECT_EQ(lines[4].rfind("bad.yaml:8:15: render.background: expected a list of 3", 0), 0u);
   EXPECT_EQ(lines[5].rfind("bad.yaml:12:37: unknown key 'tools.0.keyframes.0.grip'", 0), 0u);

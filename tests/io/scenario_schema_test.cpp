@@ -55,6 +55,8 @@ std::vector<std::string> candidates(const schema::Field<Scenario>& f, const YAML
     const double d = now.as<double>();
     for (double v : {d + 1, d - 1, d * 0.5, d * 2, 0.5, 2.0})
       if (v != d) out.push_back(number(v));
+  } else if (f.type == "number or auto") {
+    out.push_back(now.as<std::string>() == "auto" ? "1e-5" : "auto");
   } else if (f.type == "bool") {
     out.push_back(now.as<bool>() ? "false" : "true");
   } else if (f.type == "choice") {

@@ -217,10 +217,11 @@ TEST(ScenarioYaml, OverridesSetScalarsVectorsAndListEntries) {
 
 TEST(ScenarioYaml, BadOverridesNameTheOverride) {
   EXPECT_EQ(problems_of("", {"solver.dt=abc"}),
-            "--set solver.dt=abc: solver.dt: expected a number, got 'abc' (allowed: 0 < x <= 1)");
+            "--set solver.dt=abc: solver.dt: expected a number or auto, got 'abc' (allowed: 0 < x "
+            "<= 1, or auto)");
   EXPECT_EQ(problems_of("", {"solver.dtt=1"}),
             "--set solver.dtt=1: unknown key 'solver.dtt' (did you mean 'dt'?) (allowed: dt, "
-            "steps, end_time, backend, precision, threads)");
+            "dt_safety, dt_min, dt_max, steps, end_time, backend, precision, threads)");
   EXPECT_EQ(problems_of("", {"solver.dt"}),
             "--set solver.dt: expected key.path=value (allowed: e.g. solver.dt=1e-5, "
             "body.center=[0,0,0.02])");
