@@ -3,6 +3,7 @@ add_executable(glasssim_app_tests
   bash_completion_test.cpp
   cli_test.cpp
   damaged_dump_test.cpp
+  extremes_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
   live_pacing_test.cpp
