@@ -29,6 +29,7 @@
 #include "core/simulation.h"
 #include "core/stability_limits.h"
 #include "core/surface_tension_morris2000.h"
+#include "core/term_list.h"
 #include "core/tweezers_constriction.h"
 #include "core/vec3.h"
 #include "core/viscosity_muller2003.h"
@@ -56,20 +57,17 @@ struct PairSums {
 
 template <typename... Terms>
 struct ForceList {
-  // Every term's Params, one base each: StepParams holds one of these.
+  // Every term's Params, one base each (core/term_list.h): StepParams holds one of these.
   template <typename Real>
-  struct Params : Terms::template Params<Real>... {};
+  using Params = TermParams<Real, Terms...>;
+  template <typename Real>
+  static Params<Real> make(const SimulationSetup& s) {
+    return Params<Real>::make(s);
+  }
 
   // Every pair term's sums for one particle.
   template <typename V>
   struct Sums : PairSums<Terms, V>... {};
-
-  template <typename Real>
-  static Params<Real> make(const SimulationSetup& s) {
-    Params<Real> q;
-    ((static_cast<typename Terms::template Params<Real>&>(q) = Terms::template make<Real>(s)), ...);
-    return q;
-  }
 
   // Bit k set: term k of the list acts on particle i (it depends on that particle alone).
   template <typename Real, typename SP>
@@ -99,8 +97,8 @@ struct ForceList {
 
   // The group's total of every lane's sums, for the pair terms among `acting`
   // (core/neighbor_groups.h; all lanes of the group take part).
-  template <typename Real>
-  GS_HD static void group_sum(Sums<Real>& s, unsigned acting, LaneGroup g) {
+  template <typename Real, LaneGroup G>
+  GS_HD static void group_sum(Sums<Real>& s, unsigned acting, G g) {
     unsigned bit = 1;
     ((group_sum_term<Terms>(s, acting & bit, g), bit <<= 1), ...);
   }
@@ -162,8 +160,8 @@ struct ForceList {
     if constexpr (is_pair_term<Term>())
       if (on) Term::add(static_cast<PairSums<Term, V>&>(s).s, q, sp, a, b, d, keep);
   }
-  template <typename Term, typename Real>
-  GS_HD static void group_sum_term(Sums<Real>& s, unsigned on, LaneGroup g) {
+  template <typename Term, typename Real, LaneGroup G>
+  GS_HD static void group_sum_term(Sums<Real>& s, unsigned on, G g) {
     if constexpr (is_pair_term<Term>())
       if (on)
         for (Real& v : static_cast<PairSums<Term, Real>&>(s).s) v = g.sum(v);

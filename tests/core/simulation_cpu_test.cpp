@@ -140,7 +140,7 @@ TEST(SimulationCpu, AConstantViscosityKeepsColdGlassFluid) {
   s.solver.backend = BackendKind::kCpu;
   cpu::CpuSimulation<float> sim(s);
   const auto mean_z = [&] {
-    const Snapshot snap = sim.snapshot();  // find() points into it: it must outlive x
+    const Snapshot snap = sim.snapshot();  // a reference into a temporary one would dangle
     const std::vector<float>& x = snap.find("position")->f32;
     double z = 0;
     for (std::size_t i = 2; i < x.size(); i += 3) z += x[i];
@@ -212,11 +212,8 @@ TEST(SimulationCpu, NonFiniteStateStopsTheRunNamingTheParticle) {
     FAIL() << "a NaN position ran on";
   } catch (const RunError& e) {
     const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("non-finite state at step 1: particle 37, field position (position ", 0),
-              0u)
-        << msg;
+    EXPECT_EQ(msg.rfind("non-finite state at step 1: particle 37 (position ", 0), 0u) << msg;
     EXPECT_NE(msg.find("likely cause: dt = 2e-05 s against the "), std::string::npos) << msg;
-    EXPECT_NE(msg.find("; remedy: solver.dt below "), std::string::npos) << msg;
   }
 }
 

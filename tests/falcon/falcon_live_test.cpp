@@ -10,6 +10,7 @@
 #include "io/falcon/falcon_force_feedback.h"
 #include "io/falcon/falcon_libusb.h"
 #include "io/falcon/falcon_simulated.h"
+#include "tests/core/pulled_block.h"
 
 namespace gs::falcon {
 namespace {
@@ -112,15 +113,18 @@ TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
   Rig r = rig(dev, opt);
   r.session->start();
   // What the simulation saw live, polled at its own pace.
+  // On a loaded machine this loop may be descheduled for many milliseconds: it polls for 0.3 s of
+  // device time and for at least 60 polls, whichever is longer.
   std::vector<std::pair<FalconSample, ToolCommands>> seen;
-  while (r.session->status().elapsed < 0.3) {
+  while (r.session->status().elapsed < 0.3 || seen.size() < 60) {
     FalconSample sample;
     const ToolCommands live = r.session->latest(&sample);
     seen.emplace_back(sample, live);
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
   }
   r.session->stop();
-  const FalconDriver replay(read_falcon_log(opt.record_path), opt.spec);
+  const FalconLog log = read_falcon_log(opt.record_path);
+  const FalconDriver replay(log, opt.spec);
   int compared = 0;
   for (const auto& [sample, live] : seen) {
     if (sample.time <= 0) continue;
@@ -131,11 +135,19 @@ TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
     ++compared;
   }
   EXPECT_GT(compared, 50);
-  // The grip closes in the replay when the scripted hand pressed, to within a few loop periods.
+  // The grip closes in the replay between the last recorded sample before the scripted press
+  // (t = 0.1 s) and the first one after it: the device loop's period, or longer where the machine
+  // delayed that loop.
   double closed_at = -1;
-  for (double t = 0; t < 0.3 && closed_at < 0; t += 1e-4)
+  for (double t = 0; t < 0.3 && closed_at < 0; t += 1e-5)
     if (replay.at(t).tweezers[0].grip) closed_at = t;
-  EXPECT_NEAR(closed_at, 0.1, 0.005);
+  double before = 0, after = 1e9;
+  for (const FalconSample& s : log.samples) {
+    if (s.time < 0.1) before = s.time;
+    if (s.time >= 0.1 && after > 1e8) after = s.time;
+  }
+  EXPECT_GE(closed_at, before - 1e-5);
+  EXPECT_LE(closed_at, after + 1e-5);
 }
 
 TEST(FalconLive, UnplugEndsCleanlyAndKeepsTheLog) {
@@ -195,16 +207,7 @@ TEST(FalconLive, TheSimulatedGlassPullReachesTheMotors) {
   // The grip reaction of a simulation (core/grip_reaction.h), handed to the session after every
   // step as `live` does, drives the simulated Falcon's motors: a 10^3 block held by its two
   // lowest layers, gripped 1 mm under its top and pulled up at 15 mm/s through 25 Pa s.
-  SimulationSetup s;
-  s.body.particles_per_side = 10;
-  s.body.center = {0, 0, 0.0105};
-  s.body.temperature = 1000;
-  s.body.holder = {HolderKind::kBottomLayer, 2, 0, 0};
-  s.physics.heat = false;
-  s.physics.surface_tension = false;
-  s.physics.viscosity_min = s.physics.viscosity_max = 25;
-  s.solver.dt = 1e-5;
-  s.solver.backend = BackendKind::kCpu;
+  const SimulationSetup s = test::pulled_block_setup();
   auto sim = make_simulation(s);
 
   SimulatedFalconOptions dev;
@@ -217,11 +220,8 @@ TEST(FalconLive, TheSimulatedGlassPullReachesTheMotors) {
   opt.spec.force_scale = 100;
   Rig r = rig(dev, opt);
   r.session->start();
-  const Vec3d m0 = {0, 0, 0.014};
   for (int k = 1; k <= 1000; ++k) {
-    ToolCommands c;
-    c.tweezers.push_back({m0 + Vec3d{0, 0, 0.015 * k * s.solver.dt}, 2e-3, true});
-    sim->step(c);
+    sim->step(test::pulled_block_commands(s, {0, 0, 1}, 0.015, k));
     r.session->set_grip_reaction(sim->grip_reactions().at(0));
   }
   const Vec3d reaction = sim->grip_reactions().at(0);
