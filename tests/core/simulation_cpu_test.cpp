@@ -212,8 +212,11 @@ TEST(SimulationCpu, NonFiniteStateStopsTheRunNamingTheParticle) {
     FAIL() << "a NaN position ran on";
   } catch (const RunError& e) {
     const std::string msg = e.what();
-    EXPECT_EQ(msg.rfind("non-finite state at step 1: particle 37 (position ", 0), 0u) << msg;
+    EXPECT_EQ(msg.rfind("non-finite state at step 1: particle 37, field position (position ", 0),
+              0u)
+        << msg;
     EXPECT_NE(msg.find("likely cause: dt = 2e-05 s against the "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("; remedy: solver.dt below "), std::string::npos) << msg;
   }
 }
 
