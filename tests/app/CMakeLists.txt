@@ -4,9 +4,11 @@ add_executable(glasssim_app_tests
   cli_test.cpp
   compare_test.cpp
   damaged_dump_test.cpp
+  extremes_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
   live_pacing_test.cpp
+  output_schedule_test.cpp
   resume_test.cpp
   shipped_scenes_test.cpp
   sweep_test.cpp
