@@ -31,8 +31,8 @@ std::string non_finite_at(const std::vector<T>& values, int components) {
 
 // Reads the whole dump; the child's body.
 void read_everything(const std::string& path) {
-  const DumpContents info = read_dump_info(path);
-  for (int frame = 0; frame < info.frames; ++frame) read_dump_frame(path, frame);
+  const DumpReader dump(path);
+  for (int frame = 0; frame < dump.contents().frames; ++frame) dump.frame(frame);
 }
 
 // Seconds a sound dump of `bytes` may take to read: generous, it only has to catch a hang.
@@ -88,6 +88,9 @@ std::string restart_problem(const Snapshot& s) {
 }
 
 void check_dump_in_child(const std::string& path, int limit_s) {
+  // What can be checked before libhdf5 sees the file needs no child.
+  const std::string problem = dump_file_problem(path);
+  if (!problem.empty()) throw InputError("cannot read dump '" + path + "': " + problem);
   int channel[2];
   if (::pipe(channel) != 0)
     throw RunError("cannot check dump '" + path + "': pipe: " + std::strerror(errno));

@@ -209,11 +209,11 @@ bool frame_complete(hid_t file, int frame) {
 // The first `keep` complete frames of `path` copied into a new dump that then replaces it: what a
 // resume does when a torn frame's link cannot be removed (HDF5 must read the object to unlink it).
 void rewrite_without_torn_frames(const std::string& path, int keep) {
-  const DumpContents info = read_dump_info(path);
+  const DumpReader original(path);
   const std::string rewritten = temporary_path(path);
   {
-    DumpWriter copy(rewritten, info.scenario_yaml, info.version);
-    for (int frame = 0; frame < keep; ++frame) copy.write_frame(read_dump_frame(path, frame));
+    DumpWriter copy(rewritten, original.contents().scenario_yaml, original.contents().version);
+    for (int frame = 0; frame < keep; ++frame) copy.write_frame(original.frame(frame));
     copy.close();
   }
   std::remove(xdmf_path(rewritten).c_str());  // append() writes the dump's own sidecar
@@ -628,38 +628,44 @@ void DumpWriter::write_frame(const Snapshot& s) {
   write_xdmf(path_, frames_);
 }
 
-DumpContents read_dump_info(const std::string& path) {
+DumpReader::DumpReader(const std::string& path) : path_(path) {
   const QuietHdf5 quiet;
-  const hid_t file = open_dump(path, H5F_ACC_RDONLY);
-  DumpContents contents;
+  file_ = open_dump(path, H5F_ACC_RDONLY);
   try {
-    contents.scenario_yaml = read_string(file, "scenario");
-    contents.version = read_string(file, "glasssim_version");
-    contents.frames = count_complete_frames(file);
+    contents_.scenario_yaml = read_string(file_, "scenario");
+    contents_.version = read_string(file_, "glasssim_version");
+    contents_.frames = count_complete_frames(file_);
   } catch (const Hdf5Failure& e) {
-    H5Fclose(file);
+    H5Fclose(file_);
     throw InputError("cannot read dump '" + path + "': " + e.what());
   }
-  H5Fclose(file);
-  return contents;
 }
 
-Snapshot read_dump_frame(const std::string& path, int frame) {
+DumpReader::~DumpReader() {
   const QuietHdf5 quiet;
-  const hid_t file = open_dump(path, H5F_ACC_RDONLY);
+  H5Fclose(file_);
+}
+
+Snapshot DumpReader::frame(int frame) const {
+  const QuietHdf5 quiet;
+  const int frames = contents_.frames;
   try {
-    const int frames = count_complete_frames(file);
     if (frame < -1 || frame >= frames || frames == 0)
       throw Hdf5Failure("frame " + std::to_string(frame) + " does not exist; the dump has " +
                         std::to_string(frames) + " complete frames (0.." +
                         std::to_string(frames - 1) + ", or -1 for the last)");
-    Snapshot s = read_frame(file, frame == -1 ? frames - 1 : frame);
-    H5Fclose(file);
-    return s;
+    return read_frame(file_, frame == -1 ? frames - 1 : frame);
   } catch (const Hdf5Failure& e) {
-    H5Fclose(file);
-    throw InputError("cannot read dump '" + path + "': " + e.what());
+    throw InputError("cannot read dump '" + path_ + "': " + e.what());
   }
+}
+
+DumpContents read_dump_info(const std::string& path) {
+  return DumpReader(path).contents();
+}
+
+Snapshot read_dump_frame(const std::string& path, int frame) {
+  return DumpReader(path).frame(frame);
 }
 
 }  // namespace gs

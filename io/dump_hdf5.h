@@ -57,9 +57,31 @@ struct DumpContents {
   int frames = 0;       // complete frames
 };
 
-// Throws InputError naming the file when it is missing, not HDF5, not a glasssim dump or damaged.
+// A dump open for reading: opened, and its complete frames counted, once for all the frames then
+// read (frames a running writer adds later are not seen; read_dump_info and read_dump_frame open
+// the file afresh for each call).
+class DumpReader {
+ public:
+  // Throws InputError naming the file when it is missing, not HDF5, not a glasssim dump or damaged.
+  explicit DumpReader(const std::string& path);
+  ~DumpReader();
+  DumpReader(const DumpReader&) = delete;
+  DumpReader& operator=(const DumpReader&) = delete;
+
+  const DumpContents& contents() const { return contents_; }
+  // Frame -1 is the last complete frame. Throws InputError naming the file and frame on any
+  // problem.
+  Snapshot frame(int frame) const;
+
+ private:
+  std::string path_;
+  hid_t file_ = H5I_INVALID_HID;
+  DumpContents contents_;
+};
+
+// DumpReader(path).contents().
 DumpContents read_dump_info(const std::string& path);
-// Frame -1 is the last complete frame. Throws InputError naming the file and frame on any problem.
+// DumpReader(path).frame(frame).
 Snapshot read_dump_frame(const std::string& path, int frame);
 
 }  // namespace gs
