@@ -21,21 +21,33 @@ struct Json {
   Kind kind = Kind::kNull;
   std::string text;  // bool ("true", "false"), number (as written) or string
   std::vector<Json> items;
-  std::vector<std::pair<std::string, Json>> members;
+  // Not std::pair<std::string, Json>: clang cannot instantiate that pair while Json is still being
+  // completed (its copy assignment asks whether Json is assignable).
+  struct Member;
+  std::vector<Member> members;
 
-  Json& operator[](const std::string& key) {  // the member, added (null) when absent
-    kind = Kind::kObject;
-    for (auto& [name, value] : members)
-      if (name == key) return value;
-    members.emplace_back(key, Json());
-    return members.back().second;
-  }
-  bool has(const std::string& key) const {
-    for (const auto& member : members)
-      if (member.first == key) return true;
-    return false;
-  }
+  Json& operator[](const std::string& key);  // the member, added (null) when absent
+  bool has(const std::string& key) const;
 };
+
+struct Json::Member {
+  std::string first;
+  Json second;
+};
+
+Json& Json::operator[](const std::string& key) {
+  kind = Kind::kObject;
+  for (Member& member : members)
+    if (member.first == key) return member.second;
+  members.push_back({key, Json()});
+  return members.back().second;
+}
+
+bool Json::has(const std::string& key) const {
+  for (const Member& member : members)
+    if (member.first == key) return true;
+  return false;
+}
 
 Json scalar(Json::Kind kind, std::string text) {
   Json j;
