@@ -7,12 +7,16 @@
 // Why not check_dump_in_child itself: a fork of this ASan process per input cost most of the
 // harness's time (page tables of some 60 MB, then copy-on-write faults), about 100 inputs a second.
 // The reader process is replaced when it crashes or hangs, and every 1000 inputs so that what
-// libhdf5 leaks on damaged files stays bounded. Its coverage does not reach libFuzzer (it is
+// libhdf5 leaks on damaged files stays bounded. A hang is told by CPU time (SIGPROF after 100 ms
+// of it), not by the clock: about one input in ten makes libhdf5 loop, and a limit of 1 s by the
+// clock cost half the harness's time on an idle machine, while on a busy one a sound read can
+// take a second by the clock. Its coverage does not reach libFuzzer (it is
 // another process): the read in this process is what guides the mutations.
 #include <poll.h>
 #include <sanitizer/common_interface_defs.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,7 +36,10 @@
 
 namespace {
 
-constexpr int kReadLimitMs = 1000;  // a sound small dump reads in a few ms
+// A sound small dump reads in about 5 ms of CPU time. The clock's limit only catches a reader
+// that blocks without using CPU time; it stays below libFuzzer's -timeout of 10 s.
+constexpr long kReadCpuLimitUs = 100'000;
+constexpr int kReadWallLimitMs = 5000;
 constexpr int kInputsPerReader = 1000;
 
 void read_dump(const std::string& path) {
@@ -48,10 +55,16 @@ void read_dump(const std::string& path) {
   __sanitizer_set_death_callback([] { ::_exit(70); });
   char request = 0;
   while (::read(requests, &request, 1) == 1) {
+    // SIGPROF's default action ends the process: a hang becomes a reader that died.
+    itimerval limit{};
+    limit.it_value.tv_usec = kReadCpuLimitUs;
+    ::setitimer(ITIMER_PROF, &limit, nullptr);
     try {
       read_dump(path);
     } catch (const std::exception&) {
     }
+    const itimerval off{};
+    ::setitimer(ITIMER_PROF, &off, nullptr);
     if (::write(replies, &request, 1) != 1) break;
   }
   ::_exit(0);
@@ -70,7 +83,7 @@ class Reader {
     pollfd reply{replies_, POLLIN, 0};
     int ready = 0;
     do {
-      ready = ::poll(&reply, 1, kReadLimitMs);  // libFuzzer's -timeout alarm interrupts it
+      ready = ::poll(&reply, 1, kReadWallLimitMs);  // libFuzzer's -timeout alarm interrupts it
     } while (ready < 0 && errno == EINTR);
     char answer = 0;
     if (ready != 1 || ::read(replies_, &answer, 1) != 1) return stop();
