@@ -10,19 +10,22 @@ add_executable(glasssim_core_tests
   particle_fields_test.cpp
   pressure_wcsph_test.cpp
   radiation_stefan_boltzmann_test.cpp
+  resolution_convergence_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
+  surface_tension_morris2000_test.cpp
   terms_test.cpp
   test_cloud.cpp
   thesis_scenes_test.cpp
+  time_step_convergence_test.cpp
   tweezers_constriction_test.cpp
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
 )
-target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
-  GTest::gtest_main glasssim_warnings)
+target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_analysis
+  glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
