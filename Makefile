@@ -36,23 +36,29 @@ test: build
 # any finding fails the test that made it (umockdev-run's LD_PRELOAD cannot come before ASan's
 # runtime: that test is left out). Only these targets are built, so that CI stays within its time.
 # Leaks inside libhdf5 itself are suppressed, and only those (tools/lsan-suppressions.txt says which
-# and why; allocation stacks are unwound in full, as libhdf5 has no frame pointers and the
-# suppression needs the frames inside it). SAN_TARGETS may add glasssim_app_tests or
-# glasssim_render_tests (minutes more).
+# and why). The suppression needs the frames inside libhdf5, which has no frame pointers, so the
+# gtest suites unwind allocation stacks in full (fast_unwind_on_malloc=0). The tests that run the
+# binary do not: it renders with llvmpipe, whose JIT registers unwind tables, and a full unwind
+# from malloc inside that registration deadlocks in libgcc (they never read a damaged dump, where
+# libhdf5 leaks). SAN_TARGETS may add glasssim_app_tests or glasssim_render_tests (minutes more).
 SAN_BUILD ?= build-sanitize
 SAN_TARGETS ?= glasssim glasssim_completion glasssim_man glasssim_core_tests glasssim_io_tests \
   glasssim_falcon_tests
 SAN_FLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
-SAN_ENV := ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:fast_unwind_on_malloc=0 \
-  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan-suppressions.txt:print_suppressions=0 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+SAN_ASAN := detect_leaks=1:strict_string_checks=1
+SAN_ENV := LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan-suppressions.txt:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_NUM_THREADS=1
+SAN_BINARY_TESTS := ^(clients|install)\.
 sanitize: deps
 	cmake -S . -B $(SAN_BUILD) -G Ninja -DGLASSSIM_CUDA=OFF -DCMAKE_BUILD_TYPE=Sanitize \
 	  -DCMAKE_CXX_FLAGS_SANITIZE="$(SAN_FLAGS)" -DCMAKE_C_FLAGS_SANITIZE="$(SAN_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" $(CMAKE_FLAGS)
 	cmake --build $(SAN_BUILD) -j $(JOBS) --target $(SAN_TARGETS)
-	cd $(SAN_BUILD) && OMP_NUM_THREADS=1 $(SAN_ENV) \
-	  ctest --output-on-failure -j $(JOBS) -L unit -E '_NOT_BUILT$$|UnderUmockdevRun' $(CTEST_FLAGS)
+	cd $(SAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=$(SAN_ASAN):fast_unwind_on_malloc=0 \
+	  ctest --output-on-failure -j $(JOBS) -L unit \
+	  -E '_NOT_BUILT$$|UnderUmockdevRun|$(SAN_BINARY_TESTS)' $(CTEST_FLAGS)
+	cd $(SAN_BUILD) && $(SAN_ENV) ASAN_OPTIONS=$(SAN_ASAN) \
+	  ctest --output-on-failure -j $(JOBS) -L unit -R '$(SAN_BINARY_TESTS)' $(CTEST_FLAGS)
 
 # libFuzzer harnesses (tests/fuzz/) built with clang, ASan and UBSan; each runs FUZZ_SECONDS from
 # the seed corpus in tests/fuzz/<harness>/. Findings (crash, leak, timeout) fail the target and
