@@ -50,8 +50,11 @@ void read_dump(const std::string& path) {
 
 // The reader process: reads `path` for each byte it is sent, answers one byte when done.
 [[noreturn]] void serve(int requests, int replies, const std::string& path) {
-  // A crash in libhdf5 is what this process is for, not a finding: exit as a crashed reader would,
-  // instead of running libFuzzer's crash report.
+  // A crash in libhdf5 is what this process is for, not a finding: die of the signal, without the
+  // sanitizer's report (symbolizing one costs a second, and most inputs that crash it crash it
+  // this way); a sanitizer report (libhdf5's memcpy of overlapping buffers, say) exits as a crashed
+  // reader would, instead of running libFuzzer's crash report.
+  for (const int number : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::signal(number, SIG_DFL);
   __sanitizer_set_death_callback([] { ::_exit(70); });
   char request = 0;
   while (::read(requests, &request, 1) == 1) {
