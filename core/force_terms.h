@@ -28,6 +28,7 @@
 #include "core/pressure_wcsph.h"
 #include "core/simulation.h"
 #include "core/stability_limits.h"
+#include "core/surface_tension_akinci2013.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/term_list.h"
 #include "core/tweezers_constriction.h"
@@ -196,6 +197,7 @@ using GlassForces = ForceList<
   , PressureWcsph
   , ViscosityMuller2003
   , SurfaceTensionMorris2000
+  , SurfaceTensionAkinci2013
 >;
 // The tools: all that acts on a gripped particle, added to the glass forces of the others.
 using ToolForces = ForceList<
