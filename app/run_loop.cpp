@@ -44,7 +44,10 @@ void restore_from_dump(const Scenario& scenario, const std::string& dump, Simula
   const Snapshot restart = read_dump_frame(dump, -1);
   const std::string frame =
       "--resume " + dump + ": its last frame (step " + std::to_string(restart.step) + "): ";
-  const std::string problem = restart_problem(restart);
+  std::string problem = restart_problem(restart);
+  if (problem.empty())
+    problem =
+        outside_domain_problem(restart, scenario.physics.domain_min, scenario.physics.domain_max);
   if (!problem.empty()) throw InputError(frame + problem);
   try {
     sim.restore(restart);

@@ -35,6 +35,20 @@ std::string TimeStepRecord::describe() const {
   return s;
 }
 
+namespace {
+
+// ", first bad particle 17, field acceleration" for the particle whose motion set the limit: the
+// most accelerated one for the body force limit, the fastest for the others (sound).
+std::string first_bad_particle(const StabilityLimit& limit, const Motion& m) {
+  const bool force = limit.name == "body force";
+  const int id = force ? m.most_accelerated : m.fastest;
+  if (id < 0) return "";
+  return ", first bad particle " + std::to_string(id) + ", field " +
+         (force ? "acceleration" : "velocity");
+}
+
+}  // namespace
+
 TimeStepper::TimeStepper(const SimulationSetup& setup, double rho0)
     : setup_(&setup),
       rho0_(rho0),
@@ -57,8 +71,9 @@ TimeStepper::Choice TimeStepper::next(long long step, double now) const {
                    "), below solver.dt_min = " + limit_value(sv.dt_min) +
                    " s; the glass moves too fast for the scene (largest speed " +
                    limit_value(motion_.max_speed) + " m/s, acceleration " +
-                   limit_value(motion_.max_acceleration) +
-                   " m/s^2): slow the tools, lower gravity or physics.pressure.speed_of_sound, or "
+                   limit_value(motion_.max_acceleration) + " m/s^2)" +
+                   first_bad_particle(*tightest, motion_) +
+                   "; remedy: slow the tools, lower gravity or physics.pressure.speed_of_sound, or "
                    "lower solver.dt_min");
   Choice c = dt > sv.dt_max ? Choice{sv.dt_max, "dt_max"} : Choice{dt, tightest->name};
   if (landing_ > now) {

@@ -26,6 +26,8 @@ struct SimulationSetup;
 struct Motion {
   double max_speed = 0;         // [m/s] over all particles
   double max_acceleration = 0;  // [m/s^2] over the particles that integrate (not held or frozen)
+  int fastest = -1;             // [-] id of a particle at max_speed; -1: unknown (a restored state)
+  int most_accelerated = -1;    // [-] id of a particle at max_acceleration; -1: unknown
 };
 
 // The dts a run took: min / mean / max and how often each limit set the step.

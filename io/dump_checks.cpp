@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <exception>
 
@@ -85,6 +86,50 @@ std::string restart_problem(const Snapshot& s) {
     return "tool_state holds " + bad_tool.substr(0, bad_tool.find(" at ")) +
            " (allowed: finite numbers)";
   return "";
+}
+
+namespace {
+
+// Coordinates as they are stored (9 significant digits tell floats apart).
+std::string coordinate(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", v);
+  return text;
+}
+
+template <typename T>
+std::string outside_at(const std::vector<T>& x, const Vec3d& lo, const Vec3d& hi) {
+  const double low[3] = {lo.x, lo.y, lo.z}, high[3] = {hi.x, hi.y, hi.z};
+  std::string first;
+  long long outside = 0;
+  for (std::size_t i = 0; i + 2 < x.size(); i += 3) {
+    bool out = false;
+    for (int c = 0; c < 3; ++c) {
+      const T v = x[i + c];
+      const bool below = v<static_cast<T>(low[c]), above = v> static_cast<T>(high[c]);
+      if (!below && !above) continue;
+      out = true;
+      if (!first.empty()) continue;
+      const std::string axis = c == 0 ? "x" : c == 1 ? "y" : "z";
+      first = "particle " + std::to_string(i / 3) + ": position " + axis + " = " + coordinate(v) +
+              " m is outside physics.domain (" + axis + " = " + coordinate(low[c]) + ".." +
+              coordinate(high[c]) + " m; the " + (below ? "smallest " : "largest ") + axis +
+              " that works is " + coordinate(below ? low[c] : high[c]) + " m)";
+    }
+    outside += out ? 1 : 0;
+  }
+  if (first.empty()) return "";
+  return first + "; " + std::to_string(outside) +
+         " particle(s) outside in all (allowed: every particle inside the box; move them in)";
+}
+
+}  // namespace
+
+std::string outside_domain_problem(const Snapshot& s, const Vec3d& lo, const Vec3d& hi) {
+  const SnapshotField* position = s.find("position");
+  if (position == nullptr) return "";
+  return position->f32.empty() ? outside_at(position->f64, lo, hi)
+                               : outside_at(position->f32, lo, hi);
 }
 
 void check_dump_in_child(const std::string& path, int limit_s) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/snapshot.h"
+#include "core/vec3.h"
 
 namespace gs {
 
@@ -22,6 +23,13 @@ std::string read_frame_problem(const Snapshot& s);
 // Names a non-finite value in a restart field or in tool_state, which a resumed run could not
 // continue from, or returns "".
 std::string restart_problem(const Snapshot& s);
+
+// Names the lowest-id particle whose position lies outside the box [lo, hi] (physics.domain), the
+// coordinate, the bound it passes (the largest, or smallest, value that would do) and how many lie
+// outside, or returns "". The bounds are compared in the frame's precision, as the walls put them
+// (core/domain_box.h), so a particle a wall holds is inside. A resumed run would otherwise put each
+// such particle on the wall it is beyond, silently changing the state it was given.
+std::string outside_domain_problem(const Snapshot& s, const Vec3d& lo, const Vec3d& hi);
 
 // Reads every complete frame of the dump (read_dump_info, then read_dump_frame for each) in a
 // forked child, so that a file damaged in a way that makes libhdf5 itself crash or hang costs the

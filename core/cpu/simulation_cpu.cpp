@@ -109,6 +109,7 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   if (stepper_.adaptive()) {
     Motion m = measure_motion(exec_, buffers_.particles);
     m.max_acceleration = s.max_acceleration;  // the restored velocities give the speed
+    m.most_accelerated = -1;  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);
   }
 }

@@ -224,6 +224,7 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
   if (stepper_.adaptive()) {
     Motion m = measure_motion(exec_, buffers_.particles);
     m.max_acceleration = snapshot.max_acceleration;  // the restored velocities give the speed
+    m.most_accelerated = -1;  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);
   }
 }

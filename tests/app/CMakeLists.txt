@@ -5,6 +5,7 @@ add_executable(glasssim_app_tests
   compare_test.cpp
   damaged_dump_test.cpp
   extremes_test.cpp
+  extremes_state_test.cpp
   frame_writer_test.cpp
   hostile_cli_test.cpp
   live_pacing_test.cpp
@@ -28,7 +29,8 @@ endif()
 gtest_discover_tests(glasssim_app_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Runs of the executable under a full disk and kill -9 (issue 17): tens of seconds, labelled slow.
-add_executable(glasssim_app_slow_tests disk_full_test.cpp kill_resume_test.cpp)
+add_executable(glasssim_app_slow_tests disk_full_test.cpp extremes_slow_test.cpp
+  kill_resume_test.cpp)
 target_link_libraries(glasssim_app_slow_tests PRIVATE glasssim_app glasssim_test_headers
   GTest::gtest_main glasssim_warnings)
 target_compile_definitions(glasssim_app_slow_tests PRIVATE

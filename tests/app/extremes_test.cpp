@@ -1,62 +1,30 @@
 // Stability at the extremes (issue 13, item 4), on the tiny scene (a hot 6^3 cube on a rod, heated,
 // gripped and pulled; 40 steps) with the implicit viscosity solver: each case either runs to the
 // end with a finite, bounded kinetic energy, or is refused by validate with exit 2 and a message
-// that gives the largest value that works. The bound is M c^2 / 2, every particle moving at the
-// speed of sound, past which weakly compressible SPH means nothing. The table of these cases and of
-// the ones that still fail is in docs/physics.md ("Stability at the extremes").
+// that gives the largest value that works. The bound is M (c + v_tool)^2 / 2, every particle
+// moving at the speed of sound relative to the fastest tool, past which weakly compressible SPH
+// means nothing. States a scenario cannot describe (coincident particles, the body at one point,
+// particles outside the box) are in extremes_state_test.cpp, 262,144 particles in
+// extremes_slow_test.cpp (label slow); the table is in docs/physics.md ("Stability at the
+// extremes").
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-
-#include "tests/app/run_glasssim.h"
+#include "tests/app/extremes_case.h"
 
 namespace gs::test {
 namespace {
 
-const std::string kTiny = std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml";
-
-struct ExtremeCase {
-  const char* name;
-  const char* sets;     // --set overrides on top of the implicit solver
-  int exit_code;        // 0: runs bounded; 2: refused by validate
-  const char* message;  // exit 2: part of the refusal, with the largest workable value
-};
-
-// The number after `"key": ` in the run report.
-double report_number(const std::filesystem::path& report, const std::string& key) {
-  std::ifstream in(report);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  const std::size_t at = s.find("\"" + key + "\":");
-  if (at == std::string::npos) return std::nan("");
-  return std::stod(s.substr(at + key.size() + 3));
-}
-
 class Extremes : public testing::TestWithParam<ExtremeCase> {};
 
 TEST_P(Extremes, RunsBoundedOrIsRefusedWithTheLargestWorkableValue) {
-  const ExtremeCase& c = GetParam();
-  const std::filesystem::path dir = scratch_dir(std::string("extremes-") + c.name);
-  const Result r = run_glasssim("run " + kTiny +
-                                " --quiet --backend cpu --set outputs.frame_every=0 --set "
-                                "outputs.dump_every=0 --set physics.viscosity.solver=implicit " +
-                                c.sets + " --out " + dir.string());
-  ASSERT_EQ(r.exit_code, c.exit_code) << r.output;
-  if (c.exit_code != 0) {
-    EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
-    return;
-  }
-  // 216 particles of 2230 kg/m^3 x (1 mm)^3, c = 3 m/s.
-  const double mass = 216 * 2230 * 1e-9, c_sound = 3;
-  const double energy = report_number(dir / "report.json", "kinetic_energy_J");
-  EXPECT_TRUE(std::isfinite(energy)) << r.output;
-  EXPECT_LT(energy, 0.5 * mass * c_sound * c_sound) << r.output;
+  expect_extreme_case(GetParam());
 }
+
+// Tweezers gripping from the start and pulling up from z = 12.5 mm to z_end within 1 ms, at
+// (z_end - 12.5 mm) / 1 ms (the run lasts 0.8 ms at the default dt).
+#define GS_PULL_TO(z_end)                                                                \
+  " --set 'tools.0.keyframes=[{t: 0, position: [0, 0, 0.0125], grip: true}, {t: 0.001, " \
+  "position: [0, 0, " z_end "], grip: true}]'"
 
 const ExtremeCase kCases[] = {
     {"viscosity_1e-2", "--set physics.viscosity.constant=1e-2", 0, ""},
@@ -85,15 +53,38 @@ const ExtremeCase kCases[] = {
     {"gravity_0", "--set solver.dt=auto --set physics.gravity.vector=[0,0,0]", 0, ""},
     {"gravity_1000", "--set solver.dt=auto --set physics.gravity.vector=[0,0,-1000]", 0, ""},
     {"gravity_1000_fixed_dt", "--set physics.gravity.vector=[0,0,-1000]", 0, ""},
+    // The VFT law unclamped up to freeze_above (1e6 Pa s): 500 and 800 degC freeze, 1000 degC is
+    // 4.9e4 Pa s, 1500 degC 85 Pa s.
+    {"temperature_500", "--set body.temperature=500 --set physics.viscosity.max=1e6", 0, ""},
+    {"temperature_800", "--set body.temperature=800 --set physics.viscosity.max=1e6", 0, ""},
+    {"temperature_1000", "--set body.temperature=1000 --set physics.viscosity.max=1e6", 0, ""},
+    {"temperature_1000_dt_auto",
+     "--set body.temperature=1000 --set physics.viscosity.max=1e6 --set solver.dt=auto", 0, ""},
+    {"temperature_1500", "--set body.temperature=1500 --set physics.viscosity.max=1e6", 0, ""},
+    {"temperature_1500_dt_auto",
+     "--set body.temperature=1500 --set physics.viscosity.max=1e6 --set solver.dt=auto", 0, ""},
+    // One particle has no neighbour to make a density of: not a body.
+    {"particles_1", "--set body.particles_per_side=1", 2,
+     "body.particles_per_side: 1 is out of range (allowed: 2..894)"},
+    {"particles_8", "--set body.particles_per_side=2", 0, ""},
+    {"particles_8_dt_auto", "--set body.particles_per_side=2 --set solver.dt=auto", 0, ""},
+    {"particles_4096", "--set body.particles_per_side=16", 0, ""},
+    {"tool_speed_1", GS_PULL_TO("0.0135"), 0, "", 1},
+    {"tool_speed_3", GS_PULL_TO("0.0155"), 0, "", 3},
+    {"tool_speed_10", GS_PULL_TO("0.0225"), 0, "", 10},
+    {"tool_speed_10_dt_auto", GS_PULL_TO("0.0225") " --set solver.dt=auto", 0, "", 10},
+    // A body of (almost) no size: 6^3 particles within 5 nm.
+    {"body_at_one_point_1e-9", "--set body.spacing=1e-9", 2,
+     "exceeds the sound (CFL) limit 2.67e-10 s (0.4 h / (c + v_max) with h = 2e-09 m, c = 3 m/s, "
+     "v_max = 0 m/s); the largest stable dt is 2.67e-10 s"},
+    {"body_at_one_point_1e-9_dt_auto", "--set body.spacing=1e-9 --set solver.dt=auto", 2,
+     "the largest workable dt_min is 1.33e-10 s"},
+    {"body_outside_the_box", "--set body.center=[0,0,0.2]", 2,
+     "body: the particles span z = 0.1975..0.2025 m, outside physics.domain z = 0..0.1 m"},
 };
+#undef GS_PULL_TO
 
-INSTANTIATE_TEST_SUITE_P(Cases, Extremes, testing::ValuesIn(kCases),
-                         [](const testing::TestParamInfo<ExtremeCase>& info) {
-                           std::string name = info.param.name;
-                           for (char& ch : name)
-                             if (ch == '-') ch = 'm';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Cases, Extremes, testing::ValuesIn(kCases), extreme_case_name);
 
 }  // namespace
 }  // namespace gs::test
