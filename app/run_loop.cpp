@@ -73,6 +73,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
   check_setup_located(scenario);  // make_simulation checks it too, without the location
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
+  sim->set_tool_speed(fastest_tweezers_motion(scenario.tools).speed);
 
   std::optional<DumpWriter> dump;
   std::string dump_path;

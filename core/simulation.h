@@ -93,6 +93,9 @@ class Simulation {
   // With solver.dt: auto, the next step ends no later than simulated time t, exactly on it if it
   // would pass it (output times, solver.end_time); infinity: no bound.
   void set_landing(double t) { stepper_.set_landing(t); }
+  // With solver.dt: auto, the sound limit holds at least at this speed [m/s] (the fastest
+  // scripted tweezers, which drag their gripped glass at their own speed).
+  void set_tool_speed(double v) { stepper_.set_tool_speed(v); }
   // The dts of this object's steps and what set each.
   const TimeStepRecord& time_steps() const { return stepper_.record(); }
 

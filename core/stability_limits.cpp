@@ -147,6 +147,25 @@ std::string likely_instability_cause(const SimulationSetup& setup, double rho0, 
 
 namespace gs {
 
+// The tools' speed (issue 13, the extremes): gripped glass moves at the tweezers' speed from the
+// step it is gripped in, before the state shows any speed.
+void check_dt_at_tool_speed(const SimulationSetup& setup, double rho0, double tool_speed,
+                            const std::string& tool) {
+  const SolverSpec& sv = setup.solver;
+  for (const StabilityLimit& l : stability_limits(setup, rho0, tool_speed)) {
+    if (!sv.dt_auto && sv.dt > l.dt_max)
+      throw InputError("solver.dt = " + limit_value(sv.dt) + " s exceeds the " + l.name +
+                       " limit " + limit_value(l.dt_max) + " s at the speed of " + tool + " (" +
+                       l.detail + "); the largest stable dt is " + limit_value(l.dt_max) + " s");
+    if (sv.dt_auto && sv.dt_safety * l.dt_max < sv.dt_min)
+      throw InputError("solver.dt_min = " + limit_value(sv.dt_min) + " s is above what the " +
+                       l.name + " limit allows at the speed of " + tool + ": dt_safety x " +
+                       limit_value(l.dt_max) + " s (" + l.detail +
+                       "); the largest workable dt_min is " + limit_value(sv.dt_safety * l.dt_max) +
+                       " s");
+  }
+}
+
 void check_setup(const SimulationSetup& setup) {
   check_setup(setup, rest_density(setup));
 }

@@ -36,6 +36,12 @@ double heat_dt_limit(const SimulationSetup& setup, double rho0);
 // also rejects a body that does not fit the domain and non-positive sizes.
 void check_setup(const SimulationSetup& setup, double rho0);
 
+// The limits at the speed of a tool that drags gripped glass (`tool` says which and when, for the
+// message): a fixed solver.dt must keep to them, and with solver.dt: auto dt_safety x each must
+// stay above dt_min. Throws InputError naming the limit, the tool and the largest workable value.
+void check_dt_at_tool_speed(const SimulationSetup& setup, double rho0, double tool_speed,
+                            const std::string& tool);
+
 // The limit closest to being exceeded at max_speed by a step of dt, and the remedy, as a sentence
 // for a blow-up message.
 std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed,

@@ -52,6 +52,9 @@ class TimeStepper {
   void set_landing(double t) { landing_ = t; }
   double landing() const { return landing_; }
   void set_motion(const Motion& m) { motion_ = m; }
+  // [m/s] The sound limit holds at least at this speed: the fastest scripted tweezers speed
+  // (core/tool_path.h), which gripped glass takes at once, before any particle shows it.
+  void set_tool_speed(double v) { tool_speed_ = v; }
   const Motion& motion() const { return motion_; }
 
   struct Choice {
@@ -72,6 +75,7 @@ class TimeStepper {
   double heat_limit_ = 0;  // [s] the heat terms' (constant) limit
   double landing_ = std::numeric_limits<double>::infinity();
   Motion motion_;
+  double tool_speed_ = 0;  // [m/s]
   TimeStepRecord record_;
 };
 

@@ -23,6 +23,20 @@ Vec3d position_at(const std::vector<ToolKeyframe>& keys, double t) {
 
 }  // namespace
 
+ToolMotion fastest_tweezers_motion(const std::vector<ToolTrack>& tracks) {
+  ToolMotion fastest;
+  for (const ToolTrack& track : tracks) {
+    if (track.kind != ToolKind::kTweezers) continue;
+    for (std::size_t i = 0; i + 1 < track.keyframes.size(); ++i) {
+      const ToolKeyframe& a = track.keyframes[i];
+      const ToolKeyframe& b = track.keyframes[i + 1];
+      const double speed = length(b.position - a.position) / (b.time - a.time);
+      if (speed > fastest.speed) fastest = {speed, track.name, a.time, b.time};
+    }
+  }
+  return fastest;
+}
+
 ToolCommands evaluate_tool_paths(const std::vector<ToolTrack>& tracks,
                                  const std::vector<HeatPass>& passes, double t) {
   ToolCommands out;

@@ -35,6 +35,15 @@ struct HeatPass {
   double temperature = 1500;   // [degC]
 };
 
+// The fastest straight segment of the tweezers' paths: gripped glass moves at the tool's speed, so
+// the sound (CFL) limit must hold at it (validate for a fixed dt, the adaptive dt from the start).
+struct ToolMotion {
+  double speed = 0;         // [m/s] 0: no tweezers move
+  std::string name;         // the track's name
+  double from = 0, to = 0;  // [s] the segment's keyframe times
+};
+ToolMotion fastest_tweezers_motion(const std::vector<ToolTrack>& tracks);
+
 // The commands of every track and pass at time t.
 ToolCommands evaluate_tool_paths(const std::vector<ToolTrack>& tracks,
                                  const std::vector<HeatPass>& passes, double t);

@@ -6,7 +6,10 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "core/simulation.h"
+#include "core/stability_limits.h"
+#include "core/tool_path.h"
 #include "io/file_name.h"
 #include "io/input_file.h"
 #include "io/scenario_fields.h"
@@ -195,6 +198,12 @@ std::vector<std::pair<std::string, std::string>> setup_origins(const TreeNode& r
 void check_setup_located(const Scenario& s) {
   try {
     check_setup(s);
+    const ToolMotion tool = fastest_tweezers_motion(s.tools);
+    if (tool.speed > 0)
+      check_dt_at_tool_speed(s, rest_density(s), tool.speed,
+                             "tweezers '" + tool.name + "' (" + format_short(tool.speed) +
+                                 " m/s from t = " + format_short(tool.from) + " to " +
+                                 format_short(tool.to) + " s)");
   } catch (const InputError& e) {
     const std::string message = e.what();
     // "solver.dt = ...", "body.spacing = ...", or "the body (...) does not fit the domain".

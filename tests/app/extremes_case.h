@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 
@@ -25,6 +26,11 @@ struct ExtremeCase {
   const char* message;      // exit 2: part of the refusal, with the largest workable value
   double tool_speed = 0.1;  // [m/s] the tweezers' speed (tiny.yaml: 1 mm in 0.01 s)
 };
+
+// gtest shows a case by its name.
+inline void PrintTo(const ExtremeCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 // The number after `"key": ` in the run report.
 inline double report_number(const std::filesystem::path& report, const std::string& key) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct StateCase {
   int exit_code;        // 0: runs bounded; 1: stops; 2: the resume is refused
   const char* message;  // exit 1 and 2: parts of the message, separated by '|'
 };
+
+void PrintTo(const StateCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 // Runs the tiny scene one step, applies `edit` to the positions of its last frame and writes that
 // frame as a new dump (what editing the dataset with h5py gives); returns its path.

@@ -73,6 +73,14 @@ const ExtremeCase kCases[] = {
     {"tool_speed_3", GS_PULL_TO("0.0155"), 0, "", 3},
     {"tool_speed_10", GS_PULL_TO("0.0225"), 0, "", 10},
     {"tool_speed_10_dt_auto", GS_PULL_TO("0.0225") " --set solver.dt=auto", 0, "", 10},
+    // Gripped glass moves at the tool's speed: the sound limit holds at it.
+    {"tool_speed_50", GS_PULL_TO("0.0625"), 2,
+     "solver.dt = 2e-05 s exceeds the sound (CFL) limit 1.51e-05 s at the speed of tweezers "
+     "'tweezers' (50 m/s from t = 0 to 0.001 s) (0.4 h / (c + v_max) with h = 0.002 m, c = 3 m/s, "
+     "v_max = 50 m/s); the largest stable dt is 1.51e-05 s"},
+    {"tool_speed_10_dt_min_5e-5",
+     GS_PULL_TO("0.0225") " --set solver.dt=auto --set solver.dt_min=5e-5", 2,
+     "the largest workable dt_min is 3.08e-05 s"},
     // A body of (almost) no size: 6^3 particles within 5 nm.
     {"body_at_one_point_1e-9", "--set body.spacing=1e-9", 2,
      "exceeds the sound (CFL) limit 2.67e-10 s (0.4 h / (c + v_max) with h = 2e-09 m, c = 3 m/s, "
