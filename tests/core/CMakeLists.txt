@@ -33,7 +33,9 @@ gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
         SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
-        SurfaceTensionAkinci2013.ADropAtRestStaysAtRest)
+        SurfaceTensionAkinci2013.ADropAtRestStaysAtRest
+        SurfaceTensionAkinci2013.LaplacePressureOfADropAtRestAndTheLatticeStiffness
+        SurfaceTensionAkinci2013.TheLatticeHoldsTheDropAtTwoSpacingsNotAtThree)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
   set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")

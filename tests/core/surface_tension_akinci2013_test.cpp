@@ -3,8 +3,9 @@
 // defaults' offset surface detection. Linear theory: a slightly prolate drop's l = 2 shape mode
 // decays at (20/19) sigma / (mu R) in the Stokes regime (the drop-in-vacuum limit of Rallison
 // 1980's 40 (lambda + 1) / ((2 lambda + 3)(19 lambda + 16)) sigma / (mu_out R); Lamb 1932 sec.
-// 355). Measured here (docs/physics.md): the drop relaxes at 0.24 of that rate at 16 and 24 across
-// (c = 3 m/s; the factor depends on c): what the linear rate needs is a follow-up.
+// 355). Measured here (docs/physics.md): at the default support h = 2 spacings the drop relaxes at
+// 0.24 of that rate and then stops, held by the particle lattice as by a soft solid, while its
+// static surface tension (the Laplace pressure) is right; at h = 3 spacings it rounds all the way.
 #include "core/surface_tension_akinci2013.h"
 
 #include <gtest/gtest.h>
@@ -30,8 +31,10 @@ constexpr double kDensity = 2230;  // [kg/m^3]
 constexpr double kDt = 5e-5;       // [s] explicit viscous limit rho0 h^2 / (15 mu) = 6.0e-5 s
 constexpr double kSound = 3.0;     // [m/s] the default; 2 sigma / R compresses by 4e-3
 
-SimulationSetup drop_setup(SurfaceTensionModel model) {
+// support_ratio: physics.smoothing_length_ratio (h over the spacing; 2, the default, or 3).
+SimulationSetup drop_setup(SurfaceTensionModel model, double support_ratio = 2) {
   SimulationSetup s;
+  s.physics.smoothing_length_ratio = support_ratio;
   s.body.spacing = kSpacing;
   s.material.density = kDensity;
   s.material.surface_tension = kSigma;
@@ -64,10 +67,12 @@ std::vector<Vec3d> prolate_drop(int d, double eps) {
 
 // The drop and its step.
 struct Drop {
-  Drop(const std::vector<Vec3d>& x, SurfaceTensionModel model)
-      : setup(drop_setup(model)),
+  Drop(const std::vector<Vec3d>& x, SurfaceTensionModel model, double support_ratio = 2)
+      : setup(drop_setup(model, support_ratio)),
         sp(make_step_params<double>(setup, rest_density(setup))),
-        cloud(x, {-0.03, -0.03, -0.03}, {0.03, 0.03, 0.03}, support_radius(setup)) {
+        // h = 3 spacings: ~120 neighbours, more where the cohesion compresses the drop
+        cloud(x, {-0.03, -0.03, -0.03}, {0.03, 0.03, 0.03}, support_radius(setup),
+              support_ratio > 2 ? 256 : 64) {
     const ParticleView<double> p = cloud.view();
     for (int i = 0; i < p.n; ++i) p.temperature[i] = 1500;
   }
@@ -195,6 +200,201 @@ TEST(SurfaceTensionAkinci2013, FreeDropConservesMomentum) {
   const double scale = drop.sp.mass * drop.cloud.view().n * drop.max_speed();
   EXPECT_GT(drop.max_speed(), 1e-5);
   EXPECT_LT(std::sqrt(m.x * m.x + m.y * m.y + m.z * m.z), 1e-12 * scale);
+}
+
+// The virial stress of every pair force (WCSPH pressure and Akinci's two forces; the drop is at
+// rest, so viscosity adds nothing), P_ab = (1/V) sum_pairs (x_i - x_j)_a F_ij,b over the pairs
+// whose midpoint lies within `inner` of the centre, V that ball's volume (pressure positive).
+// Densities, pressures and normals are recomputed at the current positions.
+struct Stress {
+  double p[3][3] = {};
+  double mean() const { return (p[0][0] + p[1][1] + p[2][2]) / 3; }
+  double deviator() const { return p[2][2] - 0.5 * (p[0][0] + p[1][1]); }  // P_zz - P_xx
+};
+Stress inner_stress(Drop& d, double inner) {
+  d.cloud.sort();
+  ParticleView<double> p = d.cloud.buffers().particles;
+  const NeighborView<double> nb = d.cloud.neighbors();
+  const auto records = neighbors_density_pass(d.cloud.exec(), p, nb, d.sp);
+  color_temperature_pass(d.cloud.exec(), p, nb, d.sp, records);
+  const SurfaceTensionAkinci2013::Params<double> q =
+      SurfaceTensionAkinci2013::make<double>(d.setup);
+  const KernelCoeffs<double>& k = d.sp.kernel;
+  const double m = d.sp.mass, cc = 32.0 / (kPi * std::pow(k.h, 9));
+  Vec3d c;
+  for (int i = 0; i < p.n; ++i) c = c + Vec3d{p.x[i], p.y[i], p.z[i]} * (1.0 / p.n);
+  Stress s;
+  for (int i = 0; i < p.n; ++i)
+    for (int j = i + 1; j < p.n; ++j) {
+      const double r[3] = {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+      const double r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      const Vec3d mid{0.5 * (p.x[i] + p.x[j]) - c.x, 0.5 * (p.y[i] + p.y[j]) - c.y,
+                      0.5 * (p.z[i] + p.z[j]) - c.z};
+      if (r2 >= k.h2 || dot(mid, mid) >= inner * inner) continue;
+      const double rr = std::sqrt(r2);
+      const double pressure = -m * m * (p.pressure[i] + p.pressure[j]) /
+                              (2 * p.density[i] * p.density[j]) * spiky_grad_factor(k, rr);
+      const double kij = 2 * d.sp.rho0 / (p.density[i] + p.density[j]);
+      const double coh = m * cc * SurfaceTensionAkinci2013::cohesion_shape(k, rr) / rr;
+      const double dn[3] = {p.normal_x[i] - p.normal_x[j], p.normal_y[i] - p.normal_y[j],
+                            p.normal_z[i] - p.normal_z[j]};
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          s.p[a][b] += r[a] * (pressure * r[b] - m * q.gamma * kij * (coh * r[b] + dn[b]));
+    }
+  const double volume = 4.0 / 3 * kPi * inner * inner * inner;
+  for (auto& row : s.p)
+    for (double& v : row) v /= volume;
+  return s;
+}
+
+// The drop's radius from its second moment, sqrt(5/3 <|x - c|^2>) (exact for a uniform ball).
+double moment_radius(const Drop& d) {
+  const ParticleView<double> p = d.cloud.view();
+  Vec3d c;
+  for (int i = 0; i < p.n; ++i) c = c + Vec3d{p.x[i], p.y[i], p.z[i]} * (1.0 / p.n);
+  double sum = 0;
+  for (int i = 0; i < p.n; ++i) {
+    const Vec3d r = Vec3d{p.x[i], p.y[i], p.z[i]} - c;
+    sum += dot(r, r);
+  }
+  return std::sqrt(5.0 / 3 * sum / p.n);
+}
+
+// Stretches the drop about its centre by 1 + e along z and 1/sqrt(1 + e) across (volume kept).
+void stretch(Drop& d, double e) {
+  const ParticleView<double> p = d.cloud.view();
+  Vec3d c;
+  for (int i = 0; i < p.n; ++i) c = c + Vec3d{p.x[i], p.y[i], p.z[i]} * (1.0 / p.n);
+  const double across = 1 / std::sqrt(1 + e);
+  for (int i = 0; i < p.n; ++i) {
+    p.x[i] = c.x + (p.x[i] - c.x) * across;
+    p.y[i] = c.y + (p.y[i] - c.y) * across;
+    p.z[i] = c.z + (p.z[i] - c.z) * (1 + e);
+  }
+}
+
+// The static surface tension, separated from the dynamics: a lattice sphere d across settles for
+// 0.1 s, then the mean virial pressure of all pair forces in its inner half (radius R/2, clear of
+// the surface layer) is its Laplace pressure 2 sigma_eff / R. Measured at h = 2 spacings: 1.21 x
+// 2 sigma / R at 16 across (R = 3.9 h: the surface is not flat on the kernel's scale), 1.002 at 24:
+// the flat-face calibration of gamma (sigma_per_gamma) holds on the compressed drop.
+// Then the lattice's resistance to a shape change: stretched by e = +-0.02 (volume kept), the
+// settled drop answers with P_zz - P_xx = -k e, k = 1160 Pa at 16 across; a soft solid of shear
+// modulus G = k / 3, whose elastic energy 1.5 G e^2 V is 12 x the surface energy the same
+// stretch costs (sigma 4 pi R^2 0.4 e^2, the l = 2 area (l - 1)(l + 2) / (2 (2l + 1)) e^2): the
+// lattice, not viscosity, sets the l = 2 rate.
+TEST(SurfaceTensionAkinci2013, LaplacePressureOfADropAtRestAndTheLatticeStiffness) {
+  if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
+  for (const int d : {16, 24}) {
+    Drop drop(prolate_drop(d, 0.0), SurfaceTensionModel::kAkinci2013);
+    drop.run(static_cast<int>(0.1 / kDt));
+    const double R = moment_radius(drop);
+    const double laplace = inner_stress(drop, 0.5 * R).mean() / (2 * kSigma / R);
+    double k = 0;
+    for (const double e : {0.02, -0.02}) {
+      stretch(drop, e);
+      k -= inner_stress(drop, 0.5 * R).deviator() / e / 2;
+      stretch(drop, 1 / (1 + e) - 1);
+    }
+    const double elastic_over_surface = 1.5 * (k / 3) * R / 3 / (kSigma * 0.4);
+    std::printf(
+        "[ laplace  ] %d across (R = %.2f mm): inner pressure %.3f x 2 sigma / R; lattice "
+        "stiffness k = %.0f Pa, elastic / surface energy of a stretch %.1f\n",
+        d, R * 1e3, laplace, k, elastic_over_surface);
+    EXPECT_NEAR(laplace, 1.0, d == 16 ? 0.3 : 0.05) << d;
+    if (d == 16) {
+      EXPECT_GT(elastic_over_surface, 3);  // the limit the docs describe
+    }
+  }
+}
+
+// The viscous power sum_i m v_i . a_i of linear velocity fields on a lattice sphere 12 across,
+// from the pair sums of the explicit force (Mueller 2003, (v_j - v_i) lap W_visc) and of the
+// implicit solver's operator (Weiler 2018, (v_ij . x_ij) x_ij with the rest-lattice scale), against
+// the dissipation -2 mu int D:D dV of a Newtonian fluid. Measured at h = 2 spacings: Mueller
+// dissipates 0.51 of it in extension and in shear and damps a rigid rotation as much as a shear
+// (its pair force is not central: at a free surface it is a Laplacian whose natural condition is
+// dv/dn = 0, which a rotating drop violates); Weiler gives 1.03 in shear (the lattice scale is
+// fitted to it), 2.27 in an extension along a lattice axis (26 neighbours: the cubic lattice's two
+// shear responses differ) and nothing for rotation. On the settled drop 16 across: Mueller 0.45 /
+// 0.45, Weiler 1.71 / 1.19; at h = 3 spacings Weiler 1.15 / 1.05.
+TEST(SurfaceTensionAkinci2013, ViscousPowerOfLinearFlowsOnAFreeSphere) {
+  Drop drop(prolate_drop(12, 0.0), SurfaceTensionModel::kAkinci2013);
+  inner_stress(drop, 0);  // densities at the lattice positions
+  const ParticleView<double> p = drop.cloud.view();
+  const KernelCoeffs<double>& k = drop.sp.kernel;
+  const double m = drop.sp.mass, R = moment_radius(drop), volume = 4.0 / 3 * kPi * R * R * R;
+  Vec3d c;
+  for (int i = 0; i < p.n; ++i) c = c + Vec3d{p.x[i], p.y[i], p.z[i]} * (1.0 / p.n);
+  struct Flow {
+    const char* name;
+    double dd;  // D:D per unit rate^2
+    Vec3d (*v)(Vec3d);
+  };
+  const Flow flows[] = {{"extension", 1.5,
+                         [](Vec3d r) {
+                           return Vec3d{-0.5 * r.x, -0.5 * r.y, r.z};
+                         }},
+                        {"shear", 2.0,
+                         [](Vec3d r) {
+                           return Vec3d{r.y, r.x, 0};
+                         }},
+                        {"rotation", 0.0, [](Vec3d r) {
+                           return Vec3d{-r.y, r.x, 0};
+                         }}};
+  for (const Flow& f : flows) {
+    std::vector<Vec3d> v(p.n);
+    for (int i = 0; i < p.n; ++i) v[i] = f.v(Vec3d{p.x[i], p.y[i], p.z[i]} - c);
+    double mueller = 0, weiler = 0;
+    for (int i = 0; i < p.n; ++i)
+      for (int j = 0; j < p.n; ++j) {
+        const Vec3d x{p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+        const double r2 = dot(x, x);
+        if (i == j || r2 >= k.h2) continue;
+        const double r = std::sqrt(r2), rr = m / (p.density[i] * p.density[j]);
+        mueller += m * kMu * rr * viscosity_laplacian(k, r) * dot(v[i], v[j] - v[i]);
+        weiler += m * drop.sp.weiler_scale * kMu * rr * dot(v[i] - v[j], x) / (r2 + 0.01 * k.h2) *
+                  spiky_grad_factor(k, r) * dot(v[i], x);
+      }
+    const double newtonian = -2 * kMu * f.dd * volume;
+    const double scale = -2 * kMu * 2.0 * volume;  // the shear's, for rotation
+    std::printf("[ viscous  ] %s: Mueller %.3f, Weiler %.3f of -2 mu D:D V%s\n", f.name,
+                mueller / (f.dd > 0 ? newtonian : scale), weiler / (f.dd > 0 ? newtonian : scale),
+                f.dd > 0 ? "" : " (rotation: of the shear's)");
+    if (f.dd == 2) {
+      EXPECT_NEAR(weiler / newtonian, 1.0, 0.1);  // the shear its lattice scale is fitted to
+    } else if (f.dd == 0) {
+      EXPECT_LT(std::fabs(weiler / scale), 1e-12);  // central pair forces: rotation is free
+    }
+  }
+}
+
+// The amplitude of the l = 2 mode after 1.5 / rate over its start, at h = 2 and 3 spacings (16
+// across, explicit viscosity). Measured: at h = 2 the drop falls from 0.157 to 0.118 by 1 / rate,
+// 0.114 by 1.5 / rate and then stays (a yield: the lattice stiffness above); at h = 3 it rounds
+// (0.026 and 0.021; faster than the linear rate, since there the Laplace pressure is 2.9 x
+// 2 sigma / R: docs/physics.md).
+TEST(SurfaceTensionAkinci2013, TheLatticeHoldsTheDropAtTwoSpacingsNotAtThree) {
+  if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
+  const std::vector<Vec3d> x = prolate_drop(16, 0.15);
+  const double rate = 20.0 / 19.0 * kSigma / (kMu * equivalent_radius(x.size()));
+  for (const double support : {2.0, 3.0}) {
+    Drop drop(x, SurfaceTensionModel::kAkinci2013, support);
+    const double start = drop.l2_amplitude();
+    drop.run(static_cast<int>(1.0 / rate / kDt));
+    const double at1 = drop.l2_amplitude();
+    drop.run(static_cast<int>(0.5 / rate / kDt));
+    const double at15 = drop.l2_amplitude();
+    std::printf(
+        "[ stall    ] h = %.0f spacings: amplitude %.4f, after 1 / rate %.4f, 1.5 / rate %.4f\n",
+        support, start, at1, at15);
+    if (support == 2) {
+      EXPECT_GT(at15, 0.6 * start);
+    } else {
+      EXPECT_LT(at15, 0.3 * start);
+    }
+  }
 }
 
 }  // namespace
