@@ -139,24 +139,31 @@ TEST(ResolutionConvergence, ConductionModeRateIsFirstOrderInParticlesPerSide) {
   }
 }
 
+// Richardson extrapolation of errors at n, 2n, 4n particles per side: the order from the
+// differences, the limit from the finest two. Prints and records both and checks first-order
+// convergence to a limit 5 % above the continuum's.
+void expect_first_order_to_five_percent_fast(const char* what, const int (&sides)[3],
+                                             const double (&error)[3]) {
+  const double p = order(error[0] - error[1], error[1] - error[2]);
+  const double limit = error[2] + (error[2] - error[1]) / (std::pow(2.0, p) - 1);
+  std::printf(
+      "%s: %d, %d, %d per side: mode rate errors %+.4f, %+.4f, %+.4f; order %.3f, limit "
+      "%+.4f\n",
+      what, sides[0], sides[1], sides[2], error[0], error[1], error[2], p, limit);
+  ::testing::Test::RecordProperty("order", std::to_string(p));
+  ::testing::Test::RecordProperty("limit", std::to_string(limit));
+  EXPECT_GT(p, 0.85);
+  EXPECT_LT(p, 1.35);
+  EXPECT_NEAR(limit, 0.05, 0.01);
+}
+
 // At the default h = 2 spacings the rate still converges at first order, but to a limit 5 % above
-// the continuum's: the known non-convergence of fixed-ratio SPH, measured by Richardson
-// extrapolation from n, 2n, 4n (order from the differences, limit from the finest two).
+// the continuum's: the known non-convergence of fixed-ratio SPH.
 TEST(ResolutionConvergence, AtTheDefaultSupportTheModeRateConvergesFivePercentFast) {
   const int sides[] = {8, 16, 32};
   double error[3];
   for (int k = 0; k < 3; ++k) error[k] = relative_mode_rate(sides[k], 2.0) - 1;
-  const double p = order(error[0] - error[1], error[1] - error[2]);
-  const double limit = error[2] + (error[2] - error[1]) / (std::pow(2.0, p) - 1);
-  std::printf(
-      "h = 2 spacings: %d, %d, %d per side: mode rate errors %+.4f, %+.4f, %+.4f; "
-      "order %.3f, limit %+.4f\n",
-      sides[0], sides[1], sides[2], error[0], error[1], error[2], p, limit);
-  RecordProperty("order", std::to_string(p));
-  RecordProperty("limit", std::to_string(limit));
-  EXPECT_GT(p, 0.85);
-  EXPECT_LT(p, 1.35);
-  EXPECT_NEAR(limit, 0.05, 0.01);
+  expect_first_order_to_five_percent_fast("h = 2 spacings", sides, error);
 }
 
 // The step itself converges as its conduction term does: first order to the same limit.
@@ -164,17 +171,7 @@ TEST(ResolutionConvergence, TheSimulatedModeRateConvergesAtFirstOrderToo) {
   const int sides[] = {6, 12, 24};
   double error[3];
   for (int k = 0; k < 3; ++k) error[k] = simulated_relative_mode_rate(sides[k]) - 1;
-  const double p = order(error[0] - error[1], error[1] - error[2]);
-  const double limit = error[2] + (error[2] - error[1]) / (std::pow(2.0, p) - 1);
-  std::printf(
-      "simulated, h = 2 spacings: %d, %d, %d per side: mode rate errors %+.4f, %+.4f, "
-      "%+.4f; order %.3f, limit %+.4f\n",
-      sides[0], sides[1], sides[2], error[0], error[1], error[2], p, limit);
-  RecordProperty("order", std::to_string(p));
-  RecordProperty("limit", std::to_string(limit));
-  EXPECT_GT(p, 0.85);
-  EXPECT_LT(p, 1.35);
-  EXPECT_NEAR(limit, 0.05, 0.01);
+  expect_first_order_to_five_percent_fast("simulated, h = 2 spacings", sides, error);
 }
 
 }  // namespace
