@@ -3,6 +3,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/version.h 
 # The app's pieces as a library, so tests drive the same run loop the executable does.
 add_library(glasssim_app STATIC
   bash_completion.cpp
+  case_process.cpp
   cli.cpp
   cli_suggest.cpp
   cmd_bench.cpp

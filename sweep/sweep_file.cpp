@@ -18,8 +18,8 @@ using schema::Range;
 using schema::read_integer;
 using schema::read_number;
 
-const std::vector<std::string> kKeys = {"base", "out",       "set",    "grid",
-                                        "zip",  "reference", "compare"};
+const std::vector<std::string> kKeys = {"base", "out",       "set",     "grid",
+                                        "zip",  "reference", "compare", "jobs"};
 
 bool is_scalar_or_flow_list(const TreeNode& v) {
   if (v.kind == TreeNode::Kind::kScalar) return true;
@@ -141,6 +141,10 @@ SweepSpec load_sweep_text(const std::string& yaml, const std::string& path) {
       spec.reference = read_values(v, "reference", problems);
     } else if (e.key == "compare") {
       read_compare(v, spec.frame, problems);
+    } else if (e.key == "jobs") {
+      long long jobs = 1;
+      if (read_integer(v, "jobs", Range{1, kMaxJobs}, jobs, problems))
+        spec.jobs = static_cast<int>(jobs);
     } else {
       problems.add(e.key_where, "unknown key '" + e.key + "'" + did_you_mean(e.key, kKeys) +
                                     " (allowed: " + join(kKeys, ", ") + ")");

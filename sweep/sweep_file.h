@@ -26,7 +26,10 @@ struct SweepSpec {
   std::vector<SweepAxis> zip;        // equal lengths, one more (innermost) axis
   std::vector<TreeEntry> reference;  // swept key -> value of the reference case; empty: none
   analysis::FrameChoice frame;       // compared frame of each case and the reference
+  int jobs = 1;                      // [-] cases run at the same time by each process (rank)
 };
+
+inline constexpr int kMaxJobs = 256;  // cases at a time per process: far above any GPU's need
 
 // Throws InputError listing every problem of the file, one per line, "FILE:LINE:COLUMN: message".
 SweepSpec load_sweep(const std::string& path);

@@ -1,5 +1,6 @@
 #include "sweep/sweep_run.h"
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -17,7 +18,7 @@ int run_sweep(const SweepPlan& plan, const CaseRunner& run_case, const SweepOpti
     runs[i].resumed = case_finished(plan, plan.cases[i]);
     if (!runs[i].resumed) todo.push_back(i);
   }
-  int interrupted_code = 0;
+  std::atomic<int> interrupted_code{0};
   auto run = [&](std::size_t k) {
     const SweepCase& c = plan.cases[todo[k]];
     const auto start = std::chrono::steady_clock::now();
@@ -41,7 +42,7 @@ int run_sweep(const SweepPlan& plan, const CaseRunner& run_case, const SweepOpti
   if (!options.quiet && todo.size() < plan.cases.size())
     std::fprintf(stderr, "glasssim sweep: %zu of %zu cases finished earlier, not run again\n",
                  plan.cases.size() - todo.size(), plan.cases.size());
-  const Dispatched d = dispatch_cases(todo.size(), run, options.start_worker);
+  const Dispatched d = dispatch_cases(todo.size(), options.jobs, run, options.start_worker);
   if (!d.root) return 0;
   for (std::size_t k = 0; k < todo.size(); ++k) runs[todo[k]].rank = d.ran_by[k];
   const SweepTables tables = gather_tables(plan, runs);
@@ -52,7 +53,7 @@ int run_sweep(const SweepPlan& plan, const CaseRunner& run_case, const SweepOpti
                  plan.cases.size(), (out / "sweep.csv").string().c_str(),
                  (out / "sweep.md").string().c_str());
   options.after_tables(tables);
-  if (d.interrupted) return interrupted_code > 0 ? interrupted_code : 130;
+  if (d.interrupted) return interrupted_code > 0 ? interrupted_code.load() : 130;
   return tables.completed == static_cast<int>(plan.cases.size()) ? 0 : 1;
 }
 

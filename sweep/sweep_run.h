@@ -1,5 +1,6 @@
-// `glasssim sweep`: runs the cases a previous sweep has not finished (in turn, or over MPI ranks),
-// then gathers the tables. How one case runs is the caller's (app/ wires the run loop).
+// `glasssim sweep`: runs the cases a previous sweep has not finished (in this process, `jobs` at a
+// time, or over MPI ranks, each `jobs` at a time), then gathers the tables. How one case runs is
+// the caller's (app/ wires the run loop).
 #pragma once
 
 #include <functional>
@@ -11,11 +12,13 @@
 
 namespace gs::sweep {
 
-// Runs one case with its outputs in `dir`; returns the run's exit code; may throw.
+// Runs one case with its outputs in `dir`; returns the run's exit code; may throw. With jobs > 1
+// it is called from several threads at once (app/ then runs each case in a child process).
 using CaseRunner = std::function<int(const SweepCase& c, const std::string& dir)>;
 
 struct SweepOptions {
   bool quiet = false;  // no line per case on stderr
+  int jobs = 1;        // [-] cases at a time in this process (each MPI rank)
   StartWorker start_worker = [](int) {};
   // The root's, once the tables are written (`tradeoff` writes its own from them); may throw.
   std::function<void(const SweepTables&)> after_tables = [](const SweepTables&) {};

@@ -2,6 +2,8 @@
 // steps), the values of their CSV rows against what the cases must give, a resumed sweep that runs
 // only the unfinished case, a sweep killed (SIGKILL) between cases whose finished cases are not run
 // again, file:line:col errors, and (with MPI built) two ranks sharing the cases as a work queue.
+// With --jobs 2 (cases in child processes, two at a time): the same rows as one job, a slow case
+// that holds up no other, a killed sweep that resumes, and two MPI ranks of two jobs each.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -170,7 +172,144 @@ TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
   EXPECT_FALSE(fs::exists(out)) << u.output;
 }
 
+// Every column but the wall time and the rates taken from it.
+void expect_same_rows_but_wall_times(const std::vector<Row>& a, const std::vector<Row>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].size(), b[i].size());
+    for (const auto& [column, value] : a[i]) {
+      if (column == "wall_time_s" || column == "steps_per_s" || column == "particle_steps_per_s")
+        continue;
+      EXPECT_EQ(b[i].at(column), value) << "case " << i << ", " << column;
+    }
+  }
+}
+
+TEST(Sweep, TwoJobsGiveTheRowsOfOne) {
+  const fs::path one = scratch_dir("sweep-jobs-1"), two = scratch_dir("sweep-jobs-2");
+  const Result r1 = run_glasssim("sweep " + sweep_file(one));
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const Result r2 = run_glasssim("sweep --jobs 2 " + sweep_file(two));
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  const std::vector<Row> rows = read_csv(two / "out" / "sweep.csv");
+  expect_four_cases(rows);
+  expect_same_rows_but_wall_times(read_csv(one / "out" / "sweep.csv"), rows);
+}
+
+// The slow first case (250 times the steps of each other) takes one slot; the other slot runs the
+// three short cases meanwhile, so the slow case's line comes last.
+TEST(Sweep, TwoJobsRunTheShortCasesWhileASlowOneRuns) {
+  const fs::path dir = scratch_dir("sweep-jobs-queue");
+  const std::string file = write_file(
+      dir / "queue.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                              "out: " + (dir / "out").string() + "\n" +
+                              "jobs: 2\n"
+                              "set: {outputs.frame_every: 0, outputs.dump_every: 0, "
+                              "solver.backend: cpu, solver.threads: 1}\n"
+                              "zip:\n"
+                              "  solver.steps: [5000, 20, 20, 20]\n"
+                              "  body.temperature: [1300, 1301, 1302, 1303]\n");
+  const Result r = run_glasssim("sweep " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::size_t slow = r.output.find("case 1 of 4"), last = r.output.find("case 4 of 4");
+  ASSERT_NE(slow, std::string::npos) << r.output;
+  ASSERT_NE(last, std::string::npos) << r.output;
+  EXPECT_GT(slow, last) << r.output;
+  for (const Row& row : read_csv(dir / "out" / "sweep.csv"))
+    EXPECT_EQ(row.at("status"), "completed");
+}
+
+// Whether a process (a case's child) still names `text` on its command line.
+bool process_mentions(const std::string& text) {
+  for (const fs::directory_entry& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = bytes_of(e.path() / "cmdline");
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    if (cmdline.find(text) != std::string::npos && cmdline.find("--run-case") != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+// SIGKILL of a sweep of two jobs: its running children get SIGTERM (they end after their step in
+// progress), the resumed sweep runs only the cases not finished.
+TEST(Sweep, AKilledSweepOfTwoJobsResumes) {
+  const fs::path dir = scratch_dir("sweep-jobs-kill");
+  const std::string file = write_file(
+      dir / "kill-sweep.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                                   "out: " + (dir / "out").string() + "\n" +
+                                   "set: {solver.steps: 400, outputs.frame_every: 0, "
+                                   "solver.backend: cpu, solver.threads: 1}\n"
+                                   "grid:\n"
+                                   "  body.temperature: [1300, 1301, 1302, 1303, 1304, 1305]\n");
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string command = "exec " + std::string(GS_GLASSSIM_EXE) + " sweep --jobs 2 " + file +
+                                " > " + (dir / "killed.log").string() + " 2>&1";
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const fs::path first = dir / "out" / "body.temperature=1300" / "report.json";
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!completed_report(first) && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status))
+      << "the sweep ended before the kill: " << bytes_of(dir / "killed.log");
+  const auto orphans_end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (process_mentions(file) && std::chrono::steady_clock::now() < orphans_end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_FALSE(process_mentions(file)) << "a case's process outlived its killed sweep";
+  std::map<int, std::string> finished;  // case index -> its report's bytes
+  for (int i = 0; i < 6; ++i) {
+    const fs::path report =
+        dir / "out" / ("body.temperature=130" + std::to_string(i)) / "report.json";
+    if (completed_report(report)) finished[i] = bytes_of(report);
+  }
+  ASSERT_GE(finished.size(), 1u);
+  ASSERT_LT(finished.size(), 6u) << "every case had finished before the kill";
+
+  const Result again = run_glasssim("sweep --jobs 2 " + file);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find(std::to_string(finished.size()) + " of 6 cases finished earlier"),
+            std::string::npos)
+      << again.output;
+  const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(rows[i].at("status"), "completed");
+    EXPECT_EQ(rows[i].at("steps"), "400");
+    EXPECT_EQ(rows[i].at("rank"), finished.count(i) ? "earlier" : "0") << "case " << i;
+    if (finished.count(i)) {
+      EXPECT_EQ(
+          bytes_of(dir / "out" / ("body.temperature=130" + std::to_string(i)) / "report.json"),
+          finished[i])
+          << "case " << i;
+    }
+  }
+}
+
 #ifdef GS_MPIRUN
+TEST(Sweep, TwoMpiRanksOfTwoJobsEachShareTheCases) {
+  const fs::path one = scratch_dir("sweep-mpi-jobs-1"), dir = scratch_dir("sweep-mpi-jobs");
+  const Result r1 = run_glasssim("sweep " + sweep_file(one));
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  const Result r = run_glasssim_with(std::string(GS_MPIRUN) + " -n 2 --oversubscribe ",
+                                     "sweep --jobs 2 " + sweep_file(dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
+  expect_four_cases(rows);
+  for (Row& row : rows) {
+    EXPECT_TRUE(row.at("rank") == "0" || row.at("rank") == "1") << row.at("rank");
+    row["rank"] = "0";  // the rows of one job say rank 0 throughout
+  }
+  expect_same_rows_but_wall_times(read_csv(one / "out" / "sweep.csv"), rows);
+}
+
 TEST(Sweep, TwoMpiRanksShareTheCases) {
   const fs::path dir = scratch_dir("sweep-mpi");
   const std::string file = sweep_file(dir);
