@@ -82,6 +82,7 @@ std::string subcommand_branch(CLI::App& sub) {
   std::vector<std::string> options, value_options;
   int position = 0;
   for (CLI::Option* option : sub.get_options()) {
+    if (option->get_group().empty()) continue;  // hidden: a command's call of itself (sweep)
     const std::string where = "glasssim " + name + " " + option->get_name();
     if (!option->nonpositional()) {
       const std::string action = value_action(option, where);

@@ -137,7 +137,7 @@ void add_sweep_like(CLI::App& cli, Command& chosen, const std::string& command_l
                   "Cases at a time, each in a process of its own (each MPI rank; default: the "
                   "file's jobs:, else 1)")
       ->check(CLI::Range(1, sweep::kMaxJobs))
-      ->type_name("N");
+      ->type_name("UINT");
   // A parent sweep's call of itself for one case (--jobs); not for people.
   sub->add_option("--run-case", args->run_case)->group("");
   sub->add_option("--device-rank", args->device_rank)->group("");

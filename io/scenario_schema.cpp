@@ -7,6 +7,7 @@
 #include "core/initial_state.h"
 #include "io/input_file.h"
 #include "io/material_presets.h"
+#include "io/quality_presets.h"
 
 namespace gs::schema {
 namespace {
@@ -29,6 +30,23 @@ Field<S> preset_field() {
       s.material = material_preset(material_preset_names()[index]);
   };
   f.write = [](S& s) { return std::optional<TreeNode>(scalar_node(s.material.name)); };
+  return f;
+}
+
+// quality: applied to the tree before the table is read (io/quality_presets.h); the resolved
+// scenario holds the knobs it set, not the name.
+Field<S> quality_field() {
+  std::vector<std::string> names;
+  for (const QualityPreset& q : quality_presets()) names.push_back(q.name);
+  Field<S> f = make_field<S>(
+      "quality", "choice", "-", join(names, ", "),
+      "speed-accuracy preset (docs/tradeoff.md): sets solver.dt auto, dt_safety, precision, "
+      "viscosity tolerance, resolution factor and render volume and step; --set wins");
+  f.doc_default = "none";
+  f.shape.kind = Shape::Kind::kChoice;
+  f.shape.choices = names;
+  f.read = [](S&, const TreeNode&, const std::string&, Problems&) {};  // apply_quality read it
+  f.write = [](S&) { return std::optional<TreeNode>(); };
   return f;
 }
 
@@ -115,6 +133,7 @@ std::vector<Field<S>> make_scenario_fields() {
   t.back().doc_default = "file stem";
   t.push_back(may_change_on_resume(
       text<S>("description", "free text", [](S& s) { return &s.description; })));
+  t.push_back(quality_field());
 
   t.push_back(number<S>(
       "body.particles_per_side", "-", between(kMinParticlesPerSide, kMaxParticlesPerSide),

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "io/input_file.h"
+#include "io/quality_presets.h"
 #include "io/scenario_checks.h"
 #include "io/scenario_schema.h"
 
@@ -106,7 +107,10 @@ Scenario load_scenario_text(const std::string& yaml, const std::string& display_
     root = schema::map_node();
     root.where = {display_name, 1, 1};
   }
-  if (root.kind == TreeNode::Kind::kMap) apply_overrides(root, overrides, problems);
+  if (root.kind == TreeNode::Kind::kMap) {
+    apply_quality(root, overrides, problems);
+    apply_overrides(root, overrides, problems);
+  }
 
   Scenario s;
   s.source_path = display_name;

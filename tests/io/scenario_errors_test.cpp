@@ -59,7 +59,7 @@ TEST_P(BadScenario, ReportsOneProblemAtItsLocation) {
 
 const BadCase kBadCases[] = {
     {"unknown top-level key", "bdy:\n  spacing: 1.0e-3\n", 1, "bdy",
-     "unknown key 'bdy' (did you mean 'body'?) (allowed: name, description, body, material,"},
+     "unknown key 'bdy' (did you mean 'body'?) (allowed: name, description, quality, body,"},
     {"unknown nested key", "body:\n  spacng: 1.0e-3\n", 2, "spacng",
      "unknown key 'body.spacng' (did you mean 'spacing'?) (allowed: particles_per_side, spacing, "
      "center, temperature, holder)"},

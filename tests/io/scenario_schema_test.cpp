@@ -78,7 +78,8 @@ TEST(ScenarioSchema, EveryFieldReadsAndWritesItsOwnMember) {
   const std::map<std::string, std::string> before = leaves(defaults.resolved_yaml);
   const YAML::Node tree = YAML::Load(defaults.resolved_yaml);
   for (const schema::Field<Scenario>& f : schema::scenario_fields()) {
-    if (f.type == "list" || f.key == "solver.end_time") continue;  // lists: round-trip tests
+    // Lists: round-trip tests; quality sets other keys and is not written (quality_presets_test).
+    if (f.type == "list" || f.key == "solver.end_time" || f.key == "quality") continue;
     YAML::Node now = YAML::Clone(tree);
     for (const std::string& part : split(f.key, ".")) now = now[part];
     bool changed = false;
