@@ -157,6 +157,13 @@ TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
                                                                 "  solver.dt: [1.0e-5, -1]\n"));
   EXPECT_EQ(v.exit_code, 2) << v.output;
   EXPECT_NE(v.output.find("bad2.yaml:3:23: solver.dt=-1: "), std::string::npos) << v.output;
+  const Result j =
+      run_glasssim("sweep " + write_file(dir / "jobs.yaml", "base: " + std::string(GS_SOURCE_DIR) +
+                                                                "/tests/app/tiny.yaml\njobs: 0\n"));
+  EXPECT_EQ(j.exit_code, 2) << j.output;
+  EXPECT_NE(j.output.find("jobs.yaml:2:7: jobs: 0 is out of range (allowed: 1..256)"),
+            std::string::npos)
+      << j.output;
   // A step that only the finer case's spacing makes unstable stops the sweep before any case runs.
   const fs::path out = dir / "unstable-out";
   const Result u =

@@ -58,14 +58,15 @@ TEST(ResumeCheck, FieldsThatOnlyShowOrLengthenARunDoNot) {
 TEST(ResumeCheck, EverySectionButTheTrajectoryIsFreeToChange) {
   // The property in the schema: what decides is exactly body, material, physics, solver.dt (and
   // the adaptive dt's safety factor and cap) and precision, tools and heat_passes, and the timed
-  // output cadences (adaptive steps land on their times).
+  // output cadences (adaptive steps land on their times); quality through the knobs it sets (the
+  // dump holds those, not the name).
   for (const schema::Field<Scenario>& f : schema::scenario_fields()) {
     const std::string section = f.key.substr(0, f.key.find('.'));
     const bool decides = section == "body" || section == "material" || section == "physics" ||
                          section == "tools" || section == "heat_passes" || f.key == "solver.dt" ||
                          f.key == "solver.dt_safety" || f.key == "solver.dt_max" ||
                          f.key == "solver.precision" || f.key == "outputs.dump_interval" ||
-                         f.key == "outputs.frame_interval";
+                         f.key == "outputs.frame_interval" || f.key == "quality";
     EXPECT_EQ(f.decides_trajectory, decides) << f.key;
   }
 }
