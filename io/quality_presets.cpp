@@ -58,7 +58,7 @@ const std::vector<QualityPreset>& quality_presets() {
   // Chosen from the trade-off measurements of docs/tradeoff.md ("Quality presets").
   static const std::vector<QualityPreset> presets = {
       {"draft", 0.75, 0.9, "float", 1e-3, 64, 2.0},
-      {"balanced", 1.0, 0.5, "float", 1e-4, 128, 1.0},
+      {"balanced", 1.0, 0.9, "float", 1e-4, 128, 1.0},
       {"reference", 1.25, 0.25, "double", 1e-6, 256, 0.5},
   };
   return presets;

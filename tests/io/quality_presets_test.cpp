@@ -101,9 +101,9 @@ TEST(QualityPresets, ABaseGivesItsQualityAndTheFileOrSetReplacesIt) {
   files.write("quick.yaml", std::string(kScene) + "quality: draft\n");
   const std::string inherits = files.write("a.yaml", "base: quick.yaml\n");
   const std::string own = files.write("b.yaml", "base: quick.yaml\nquality: reference\n");
-  EXPECT_EQ(load_scenario(inherits).solver.dt_safety, 0.9);
-  EXPECT_EQ(load_scenario(own).solver.dt_safety, 0.25);
-  EXPECT_EQ(load_scenario(own, {"quality=balanced"}).solver.dt_safety, 0.5);
+  EXPECT_EQ(load_scenario(inherits).render.volume_resolution, 64);
+  EXPECT_EQ(load_scenario(own).render.volume_resolution, 256);
+  EXPECT_EQ(load_scenario(own, {"quality=balanced"}).render.volume_resolution, 128);
   // The preset's value beats the file's own knob even where a base set the quality.
   const std::string knob = files.write("c.yaml", "base: quick.yaml\nsolver: {dt_safety: 0.7}\n");
   EXPECT_EQ(load_scenario(knob).solver.dt_safety, 0.9);
