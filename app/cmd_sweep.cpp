@@ -61,7 +61,7 @@ int run_one_case(const sweep::SweepPlan& plan, const SweepArgs& args,
 
 // The parent's side of --jobs: each case in a child process; each child gets an equal share of
 // the cores as OpenMP threads unless OMP_NUM_THREADS says otherwise.
-sweep::CaseRunner child_runner(const sweep::SweepPlan& plan, const SweepArgs& args, int jobs,
+sweep::CaseRunner child_runner(const sweep::SweepPlan& plan, int jobs,
                                const std::atomic<int>& local_rank,
                                const InterruptGuard& interrupt) {
   const std::string self = own_executable();
@@ -70,20 +70,20 @@ sweep::CaseRunner child_runner(const sweep::SweepPlan& plan, const SweepArgs& ar
     env.emplace_back(
         "OMP_NUM_THREADS",
         std::to_string(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / jobs)));
-  return [self, env, &plan, &args, &local_rank, &interrupt](const sweep::SweepCase& c,
-                                                            const std::string&) {
-    const std::vector<std::string> argv = {
-        self,    "sweep",         plan.spec.path,
-        "--out", plan.spec.out,   "--run-case",
-        c.id,    "--device-rank", std::to_string(local_rank.load())};
-    if (interrupt.signal() != 0)
-      return 128 + interrupt.signal();  // start no case once asked to stop
-    const int code = run_child_process(argv, env, [&interrupt] { return interrupt.signal(); });
-    // A child that a signal of its own ended (a crash, the OOM killer) could not say why.
-    if (code >= 128 && interrupt.signal() == 0 && sweep::recorded_failure(plan, c).empty())
-      throw RunError("the case's process ended by signal " + std::to_string(code - 128));
-    return code;
-  };
+  return
+      [self, env, &plan, &local_rank, &interrupt](const sweep::SweepCase& c, const std::string&) {
+        const std::vector<std::string> argv = {
+            self,    "sweep",         plan.spec.path,
+            "--out", plan.spec.out,   "--run-case",
+            c.id,    "--device-rank", std::to_string(local_rank.load())};
+        if (interrupt.signal() != 0)
+          return 128 + interrupt.signal();  // start no case once asked to stop
+        const int code = run_child_process(argv, env, [&interrupt] { return interrupt.signal(); });
+        // A child that a signal of its own ended (a crash, the OOM killer) could not say why.
+        if (code >= 128 && interrupt.signal() == 0 && sweep::recorded_failure(plan, c).empty())
+          throw RunError("the case's process ended by signal " + std::to_string(code - 128));
+        return code;
+      };
 }
 
 int run_sweep_command(const SweepArgs& args, const std::string& command_line, bool tradeoff) {
@@ -120,7 +120,7 @@ int run_sweep_command(const SweepArgs& args, const std::string& command_line, bo
         },
         options);
   const InterruptGuard interrupt;  // forwarded to the running children, once
-  return sweep::run_sweep(plan, child_runner(plan, args, jobs, local_rank, interrupt), options);
+  return sweep::run_sweep(plan, child_runner(plan, jobs, local_rank, interrupt), options);
 }
 
 void add_sweep_like(CLI::App& cli, Command& chosen, const std::string& command_line,
