@@ -23,6 +23,7 @@ add_executable(glasssim_core_tests
   test_cloud.cpp
   thesis_scenes_test.cpp
   time_step_convergence_test.cpp
+  tool_path_test.cpp
   tweezers_constriction_test.cpp
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
