@@ -78,8 +78,8 @@ void add_run_commands(CLI::App& cli, Command& chosen, const std::string& command
     chosen = [vargs] {
       const Scenario s = load_scenario(vargs->scenario, vargs->sets);
       check_setup_located(s);
-      std::printf("%s: ok (%d particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
-                  particle_count(s.body), s.solver.steps, s.solver.dt);
+      std::printf("%s: ok (%lld particles, %lld steps of %g s)\n", vargs->scenario.c_str(),
+                  particle_count(s), s.solver.steps, s.solver.dt);
       return 0;
     };
   });

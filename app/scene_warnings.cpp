@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/body_shapes.h"
+
 namespace gs::app {
 namespace {
 
@@ -14,13 +16,17 @@ std::string number(double v) {
 }
 
 struct Box {
-  Vec3d lo, hi;  // [m] the body's particles as placed
+  Vec3d lo, hi;  // [m] the bodies' particles as placed
 };
 
-Box body_box(const BodySpec& body) {
-  const double half = 0.5 * (body.particles_per_side - 1) * body.spacing;
-  const Vec3d h{half, half, half};
-  return {body.center - h, body.center + h};
+Box bodies_box(const SimulationSetup& s) {
+  BodyExtent box = body_extent(s.body);
+  for (const MoreBody& b : s.more_bodies) {
+    const BodyExtent e = body_extent(b.body);
+    box.lo = {std::min(box.lo.x, e.lo.x), std::min(box.lo.y, e.lo.y), std::min(box.lo.z, e.lo.z)};
+    box.hi = {std::max(box.hi.x, e.hi.x), std::max(box.hi.y, e.hi.y), std::max(box.hi.z, e.hi.z)};
+  }
+  return {box.lo, box.hi};
 }
 
 double distance_to(const Box& b, const Vec3d& p) {
@@ -62,7 +68,7 @@ std::string flame_warning(const std::string& what, double radius, double nearest
 
 std::vector<std::string> scene_warnings(const Scenario& s, bool scripted_tools) {
   std::vector<std::string> warnings;
-  const Box box = body_box(s.body);
+  const Box box = bodies_box(s);
   bool heated = false, grips = false;
   for (const ToolTrack& track : scripted_tools ? s.tools : std::vector<ToolTrack>{}) {
     const bool active = std::any_of(track.keyframes.begin(), track.keyframes.end(),
@@ -86,9 +92,11 @@ std::vector<std::string> scene_warnings(const Scenario& s, bool scripted_tools) 
   }
   const bool warm =
       !s.physics.heat && !s.physics.viscosity;  // no temperature: every particle grips
-  if (grips && !warm && s.body.temperature <= s.physics.grip_temperature &&
-      !(s.physics.heat && heated))
-    warnings.push_back("body.temperature = " + number(s.body.temperature) +
+  double hottest = s.body.temperature;
+  for (const MoreBody& b : s.more_bodies) hottest = std::max(hottest, b.body.temperature);
+  if (grips && !warm && hottest <= s.physics.grip_temperature && !(s.physics.heat && heated))
+    warnings.push_back(std::string(s.more_bodies.empty() ? "body" : "the hottest body") +
+                       ".temperature = " + number(hottest) +
                        " degC is not above physics.tweezers.grip_temperature = " +
                        number(s.physics.grip_temperature) +
                        " degC and nothing heats the glass: the tweezers grip nothing");

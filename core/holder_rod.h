@@ -1,25 +1,26 @@
-// The holder (SPEC.md: lampworking glass sits on a rod): which lattice particles it fixes in place.
-// kRod: particles within `radius` of the body's vertical axis and at most `height` above the lowest
-// layer (the rod's tip inside the glass); kBottomLayer: the lowest `layers` layers.
+// The holder (SPEC.md: lampworking glass sits on a rod): which particles of a body it fixes in
+// place. kRod: particles within `radius` of the vertical line through the body's centre and at most
+// `height` above the body's lowest lattice layer (the rod's tip inside the glass); kBottomLayer:
+// the lowest `layers` lattice layers.
 #pragma once
 
 #include "core/sim_spec.h"
+#include "core/vec3.h"
 
 namespace gs {
 
-// Lattice particle (ix, iy, iz) of an n^3 cube, iz = 0 lowest. Host only.
-inline bool held_by_holder(const BodySpec& body, int ix, int iy, int iz) {
+// The particle at `offset` [m] from the body's centre, `layer` lattice layers above its lowest
+// one. Host only.
+inline bool held_by_holder(const BodySpec& body, const Vec3d& offset, int layer) {
   const HolderSpec& h = body.holder;
-  const double c = 0.5 * (body.particles_per_side - 1);
   switch (h.kind) {
     case HolderKind::kNone:
       return false;
     case HolderKind::kBottomLayer:
-      return iz < h.layers;
-    case HolderKind::kRod: {
-      const double dx = (ix - c) * body.spacing, dy = (iy - c) * body.spacing;
-      return dx * dx + dy * dy <= h.radius * h.radius && iz * body.spacing <= h.height;
-    }
+      return layer < h.layers;
+    case HolderKind::kRod:
+      return offset.x * offset.x + offset.y * offset.y <= h.radius * h.radius &&
+             layer * body.spacing <= h.height;
   }
   return false;
 }

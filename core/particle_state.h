@@ -23,10 +23,21 @@ inline constexpr std::uint32_t kAdjacent = 1u << 4;  // in a tweezers' attractio
 inline constexpr std::uint32_t kClamped = 1u << 5;   // VFT viscosity clamped to [min, max]
 inline constexpr int kToolShift = 8;                 // bits 8-9: index of the gripping tweezers
 inline constexpr std::uint32_t kToolMask = 3u << kToolShift;
+inline constexpr int kMaterialShift = 10;  // bits 10-11: index of the particle's material
+inline constexpr std::uint32_t kMaterialMask = 3u << kMaterialShift;
 }  // namespace flag
+
+// [-] distinct materials a setup may hold (flag::kMaterialMask).
+inline constexpr int kMaxMaterials = 4;
 
 GS_HD GS_INLINE int tool_of(std::uint32_t flags) {
   return static_cast<int>((flags & flag::kToolMask) >> flag::kToolShift);
+}
+GS_HD GS_INLINE int material_of(std::uint32_t flags) {
+  return static_cast<int>((flags & flag::kMaterialMask) >> flag::kMaterialShift);
+}
+inline constexpr std::uint32_t material_bits(int material) {
+  return static_cast<std::uint32_t>(material) << flag::kMaterialShift;
 }
 
 // Which optional fields exist. Position, velocity, density, pressure, acceleration, flags and id

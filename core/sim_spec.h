@@ -28,10 +28,27 @@ struct HolderSpec {
   double height = 4.0e-3;   // [m] rod tip height above the body's lowest particle, for kRod
 };
 
+// The shape a body's particles fill (core/body_shapes.h): the lattice points inside it.
+enum class BodyShape {
+  kCube,       // particles_per_side^3 particles
+  kBox,        // sides `size`
+  kSphere,     // `radius`
+  kEllipsoid,  // semi-axes `radii`
+  kRod,        // a solid cylinder of `radius` and `length` along `axis`
+  kTube,       // a hollow cylinder: outer `radius`, `wall` thick, `length` along `axis`
+};
+
 struct BodySpec {
+  BodyShape shape = BodyShape::kCube;
   int particles_per_side = 16;        // [-] cube of n^3 particles
   double spacing = 1.0e-3;            // [m] lattice spacing
-  Vec3d center = {0, 0, 0.02};        // [m] centre of the cube
+  Vec3d center = {0, 0, 0.02};        // [m] centre of the body
+  Vec3d size = {0.016, 0.016, 0.016};      // [m] box: side lengths
+  double radius = 8.0e-3;                  // [m] sphere; rod; tube (outer)
+  Vec3d radii = {8.0e-3, 8.0e-3, 8.0e-3};  // [m] ellipsoid: semi-axes along x, y, z
+  double length = 0.03;                    // [m] rod, tube: along the axis
+  double wall = 2.0e-3;                    // [m] tube: wall thickness
+  Vec3d axis = {0, 0, 1};                  // [-] rod, tube: direction (any non-zero length)
   double temperature = 1500.0;        // [degC] initial temperature of every particle
   HolderSpec holder;
 };
@@ -55,6 +72,14 @@ enum class HeatModel { kSi, kThesisPerStep };
 // How the viscous term is integrated: the explicit force of Mueller 2003 (dt bounded by
 // rho0 h^2 / (15 mu)) or the implicit solve of Weiler et al. 2018 (no viscous dt bound).
 enum class ViscositySolver { kExplicit, kImplicit };
+
+// What a wall does to the tangential velocity of glass touching it (core/wall_contact_coulomb.h).
+enum class WallCondition { kFreeSlip, kNoSlip, kFriction };
+
+struct WallSpec {
+  WallCondition condition = WallCondition::kFreeSlip;
+  double coefficient = 0.5;  // [-] Coulomb friction coefficient mu, for kFriction
+};
 
 struct PhysicsSpec {
   bool gravity = true;
@@ -95,6 +120,9 @@ struct PhysicsSpec {
   Vec3d domain_min = {-0.05, -0.05, 0.0};  // [m] bounded box
   Vec3d domain_max = {0.05, 0.05, 0.1};    // [m]
   double wall_restitution = 0.0;           // [-] normal velocity kept on wall contact
+  WallSpec floor = {WallCondition::kNoSlip, 0.5};  // the wall at domain_min.z
+  WallSpec ceiling;                                // at domain_max.z
+  WallSpec sides;                                  // at domain_min and domain_max in x and y
 };
 
 struct SolverSpec {

@@ -16,9 +16,16 @@
 
 namespace gs {
 
-struct SimulationSetup {
+// A body after the first, with its own material (scenario `bodies:`).
+struct MoreBody {
   BodySpec body;
   MaterialSpec material;
+};
+
+struct SimulationSetup {
+  BodySpec body;          // the body, or the first of several: its spacing is the lattice's
+  MaterialSpec material;  // its material
+  std::vector<MoreBody> more_bodies;  // the other bodies, in particle id order after the first
   PhysicsSpec physics;
   SolverSpec solver;
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/body_shapes.h"
 #include "core/error.h"
 #include "core/initial_state.h"
 #include "core/step_params.h"
@@ -30,49 +31,108 @@ std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, doubl
 
 namespace {
 
-void check_heat(const SimulationSetup& setup, double rho0) {
-  const StepParams<double> p = make_step_params<double>(setup, rho0);
-  const bool si = setup.physics.heat_model == HeatModel::kSi;
-  const double dt = setup.solver.dt;
-  auto fail = [&](const std::string& term, double factor, const std::string& knob) {
-    std::string msg = "heat " + term + " changes T by " + limit_value(factor) +
-                      " of the difference per step; more than 1 is unstable (" + knob + ")";
-    if (si) msg += "; the largest stable solver.dt is " + limit_value(dt / factor) + " s";
-    throw InputError(msg);
-  };
-  const double conduction =
-      HeatConductionOda::per_step_fraction(p.conduction, p.kernel, rho0, double(p.mass));
-  if (conduction > 1) fail(HeatConductionOda::kName, conduction, HeatConductionOda::knob(si));
-  const SurfaceHeatTerms::Fraction surface = SurfaceHeatTerms::per_step_fraction(setup);
-  if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
+// "body." for a single body, "bodies.K." for body K of several (the scenario keys).
+std::string body_key(const SimulationSetup& setup, int k) {
+  return setup.more_bodies.empty() ? "body." : "bodies." + std::to_string(k) + ".";
+}
+
+// Bodies may differ in material where the SPH sums allow it: one particle mass (density) for the
+// density sum, one conductivity for the symmetric conduction pair term (heat capacity may differ:
+// each particle's change is its share of the same exchanged heat).
+void check_materials(const SimulationSetup& setup) {
+  const std::vector<MaterialSpec> all = setup_materials(setup);
+  if (all.size() > static_cast<std::size_t>(kMaxMaterials))
+    throw InputError("the bodies have " + std::to_string(all.size()) +
+                     " different materials (allowed: at most " + std::to_string(kMaxMaterials) +
+                     ")");
+  for (int k = 1; k < body_count(setup); ++k) {
+    const MaterialSpec& m = material_at(setup, k);
+    if (m.density != setup.material.density)
+      throw InputError(body_key(setup, k) + "material.density = " + limit_value(m.density) +
+                       " kg/m^3 differs from the first body's " +
+                       limit_value(setup.material.density) +
+                       " kg/m^3 (allowed: one density: the SPH sums take one particle mass)");
+    if (m.conductivity != setup.material.conductivity && setup.physics.heat_model == HeatModel::kSi)
+      throw InputError(
+          body_key(setup, k) + "material.conductivity = " + limit_value(m.conductivity) +
+          " W/(m K) differs from the first body's " + limit_value(setup.material.conductivity) +
+          " W/(m K) (allowed: one conductivity, which the pair term of conduction takes)");
+  }
+}
+
+// Each material's heat terms (the one of a single body, or each of several).
+void check_heat(const SimulationSetup& all, double rho0) {
+  const StepParams<double> p = make_step_params<double>(all, rho0);
+  const bool si = all.physics.heat_model == HeatModel::kSi;
+  const double dt = all.solver.dt;
+  for (int m = 0; m < static_cast<int>(setup_materials(all).size()); ++m) {
+    const SimulationSetup setup = material_setup(all, m);
+    const std::string of =
+        all.more_bodies.empty() ? "" : " of material '" + setup.material.name + "'";
+    auto fail = [&](const std::string& term, double factor, const std::string& knob) {
+      std::string msg = "heat " + term + of + " changes T by " + limit_value(factor) +
+                        " of the difference per step; more than 1 is unstable (" + knob + ")";
+      if (si) msg += "; the largest stable solver.dt is " + limit_value(dt / factor) + " s";
+      throw InputError(msg);
+    };
+    const double conduction =
+        HeatConductionOda::per_step_fraction(p.conduction[m], p.kernel, rho0, double(p.mass));
+    if (conduction > 1) fail(HeatConductionOda::kName, conduction, HeatConductionOda::knob(si));
+    const SurfaceHeatTerms::Fraction surface = SurfaceHeatTerms::per_step_fraction(setup);
+    if (surface.total > 1) fail(surface.names, surface.total, surface.knobs);
+  }
+}
+
+void check_bodies(const SimulationSetup& setup) {
+  const PhysicsSpec& ph = setup.physics;
+  long long total = 0;
+  for (int k = 0; k < body_count(setup); ++k) {
+    const BodySpec& b = body_at(setup, k);
+    const std::string key = body_key(setup, k);
+    if (b.shape == BodyShape::kCube && (b.particles_per_side < kMinParticlesPerSide ||
+                                        b.particles_per_side > kMaxParticlesPerSide))
+      throw InputError(key + "particles_per_side = " + std::to_string(b.particles_per_side) +
+                       " is outside [" + std::to_string(kMinParticlesPerSide) + ", " +
+                       std::to_string(kMaxParticlesPerSide) + "]");
+    if (!(b.spacing > 0))
+      throw InputError(key + "spacing = " + limit_value(b.spacing) + " m must be > 0");
+    if (b.spacing != setup.body.spacing)
+      throw InputError(key + "spacing = " + limit_value(b.spacing) +
+                       " m differs from the first body's " + limit_value(setup.body.spacing) +
+                       " m (allowed: one lattice spacing for all bodies)");
+    const BodyProblem problem = body_dimension_problem(b);
+    if (!problem.key.empty()) throw InputError(key + problem.message);
+    const BodyExtent e = body_extent(b);
+    if (e.lo.x < ph.domain_min.x || e.lo.y < ph.domain_min.y || e.lo.z < ph.domain_min.z ||
+        e.hi.x > ph.domain_max.x || e.hi.y > ph.domain_max.y || e.hi.z > ph.domain_max.z)
+      throw InputError(
+          "the body " + (setup.more_bodies.empty() ? "" : key.substr(0, key.size() - 1) + " ") +
+          "(" + limit_value(e.lo.x) + ".." + limit_value(e.hi.x) + ", " + limit_value(e.lo.y) +
+          ".." + limit_value(e.hi.y) + ", " + limit_value(e.lo.z) + ".." + limit_value(e.hi.z) +
+          " m) does not fit inside physics.domain");
+    total += body_particle_count(b);
+  }
+  if (total > kMaxParticles)
+    throw InputError("the bodies hold " + std::to_string(total) + " particles (allowed: at most " +
+                     std::to_string(kMaxParticles) + ")");
+  const BodyOverlap overlap = first_body_overlap(setup);
+  if (overlap.first >= 0)
+    throw InputError(body_key(setup, overlap.second) + "center: " + overlap.message);
+  check_materials(setup);
 }
 
 }  // namespace
 
 void check_setup(const SimulationSetup& setup, double rho0) {
-  const BodySpec& b = setup.body;
-  if (b.particles_per_side < kMinParticlesPerSide || b.particles_per_side > kMaxParticlesPerSide)
-    throw InputError("body.particles_per_side = " + std::to_string(b.particles_per_side) +
-                     " is outside [" + std::to_string(kMinParticlesPerSide) + ", " +
-                     std::to_string(kMaxParticlesPerSide) + "]");
-  if (!(b.spacing > 0))
-    throw InputError("body.spacing = " + limit_value(b.spacing) + " m must be > 0");
+  check_bodies(setup);
   if (!(setup.solver.dt > 0))
     throw InputError("solver.dt = " + limit_value(setup.solver.dt) + " s must be > 0");
-  const double half = 0.5 * (b.particles_per_side - 1) * b.spacing;
-  const PhysicsSpec& ph = setup.physics;
-  const Vec3d lo = b.center - Vec3d{half, half, half}, hi = b.center + Vec3d{half, half, half};
-  if (lo.x < ph.domain_min.x || lo.y < ph.domain_min.y || lo.z < ph.domain_min.z ||
-      hi.x > ph.domain_max.x || hi.y > ph.domain_max.y || hi.z > ph.domain_max.z)
-    throw InputError("the body (" + limit_value(lo.x) + ".." + limit_value(hi.x) + ", " +
-                     limit_value(lo.y) + ".." + limit_value(hi.y) + ", " + limit_value(lo.z) +
-                     ".." + limit_value(hi.z) + " m) does not fit inside physics.domain");
   for (const StabilityLimit& l : stability_limits(setup, rho0, 0.0))
     if (setup.solver.dt > l.dt_max)
       throw InputError("solver.dt = " + limit_value(setup.solver.dt) + " s exceeds the " + l.name +
                        " limit " + limit_value(l.dt_max) + " s (" + l.detail +
                        "); the largest stable dt is " + limit_value(l.dt_max) + " s");
-  if (ph.heat) check_heat(setup, rho0);
+  if (setup.physics.heat) check_heat(setup, rho0);
 }
 
 std::string likely_instability_cause(const SimulationSetup& setup, double rho0, double max_speed) {

@@ -3,7 +3,9 @@
 // tension), one for the body forces together (gravity and the tweezers' attraction:
 // dt <= 0.25 sqrt(h / |a|) with |a| the sum of their body_acceleration), and for heat the
 // per-step fraction of conduction and the surface heat terms' fractions together, each at most 1
-// (explicit decay).
+// (explicit decay). The walls add no limit: each condition (free slip, no slip, Coulomb friction of
+// any coefficient) only takes velocity away, at most all of it (core/wall_contact_coulomb.h;
+// WallContactCoulomb.NoWallGainsKineticEnergy), so they are stable at any dt.
 #pragma once
 
 #include <string>

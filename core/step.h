@@ -13,7 +13,6 @@
 #include <utility>
 
 #include "core/density_sph.h"
-#include "core/domain_box.h"
 #include "core/executor.h"
 #include "core/force_pass.h"
 #include "core/heat_conduction_oda.h"
@@ -29,6 +28,7 @@
 #include "core/surface_particles.h"
 #include "core/surface_tension_morris2000.h"
 #include "core/viscosity_weiler2018.h"
+#include "core/wall_contact_coulomb.h"
 
 namespace gs {
 
@@ -134,9 +134,10 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
                                            int i, Real t, Real csum, Real tsum) {
   if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
   if (!sp.heat) return;
-  Real dt = sp.conduction.conduction * tsum;
+  const int m = material_of(p.flags[i]);
+  Real dt = sp.conduction[m].conduction * tsum;
   if (p.flags[i] & flag::kSurface)
-    dt += SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
+    dt += SurfaceHeatTerms::change(sp.surface_heat[m], sp, p.x[i], p.y[i], p.z[i], t);
   p.temperature_next[i] = t + dt;
 }
 
@@ -240,7 +241,7 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
                              b.viscosity_warm_start, b.viscosity_settings);
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {
     integrate_symplectic_euler(p, sp, i);
-    domain_box(p, sp, i);
+    wall_contact_coulomb(p, sp, i);
   });
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "core/viscosity_weiler2018.h"
 
 namespace gs {
@@ -36,6 +37,15 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.hi_y = r(ph.domain_max.y);
   p.hi_z = r(ph.domain_max.z);
   p.restitution = r(ph.wall_restitution);
+  auto wall = [&](const WallSpec& w) {
+    const int c = w.condition == WallCondition::kNoSlip     ? kWallNoSlip
+                  : w.condition == WallCondition::kFriction ? kWallFriction
+                                                            : kWallFreeSlip;
+    return WallParams<Real>{c, r(w.coefficient), r(0.5 * s)};
+  };
+  p.wall[kWallXMin] = p.wall[kWallXMax] = p.wall[kWallYMin] = p.wall[kWallYMax] = wall(ph.sides);
+  p.wall[kWallZMin] = wall(ph.floor);
+  p.wall[kWallZMax] = wall(ph.ceiling);
 
   p.glass_forces = GlassForces::make<Real>(setup);
   p.tool_forces = ToolForces::make<Real>(setup);
@@ -45,8 +55,12 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.weiler_scale = r(weiler_lattice_scale(p, s));
 
   p.heat = ph.heat ? 1 : 0;
-  p.conduction = HeatConductionOda::make<Real>(setup, rho0);
-  p.surface_heat = SurfaceHeatTerms::make<Real>(setup);
+  const int materials = static_cast<int>(setup_materials(setup).size());
+  for (int m = 0; m < materials && m < kMaxMaterials; ++m) {
+    const SimulationSetup one = material_setup(setup, m);
+    p.conduction[m] = HeatConductionOda::make<Real>(one, rho0);
+    p.surface_heat[m] = SurfaceHeatTerms::make<Real>(one);
+  }
   return p;
 }
 

@@ -28,6 +28,17 @@ struct TweezersParams {
   int started = 0;              // 1 on the step the grip closes: select the gripped particles
 };
 
+// The walls of the domain box in StepParams::wall, and their conditions (WallCondition).
+enum WallIndex { kWallXMin, kWallXMax, kWallYMin, kWallYMax, kWallZMin, kWallZMax, kWallCount };
+inline constexpr int kWallFreeSlip = 0, kWallNoSlip = 1, kWallFriction = 2;
+
+template <typename Real>
+struct WallParams {
+  int condition = kWallFreeSlip;
+  Real coefficient = 0;  // [-] Coulomb mu (kWallFriction)
+  Real reach = 0;  // [m] kWallNoSlip: also holds particles this close (core/wall_contact_coulomb.h)
+};
+
 template <typename Real>
 struct BurnerParams {
   Real x = 0, y = 0, z = 0;  // [m] flame centre
@@ -48,6 +59,7 @@ struct StepParams {
   Real lo_x = 0, lo_y = 0, lo_z = 0;  // [m] domain box
   Real hi_x = 0, hi_y = 0, hi_z = 0;  // [m]
   Real restitution = 0;               // [-] normal velocity kept on wall contact
+  WallParams<Real> wall[kWallCount];  // boundary condition of each wall (wall_contact_coulomb.h)
 
   GlassForces::Params<Real> glass_forces;      // gravity, pressure, ... (core/force_terms.h)
   ToolForces::Params<Real> tool_forces;        // the tweezers' attraction
@@ -57,9 +69,11 @@ struct StepParams {
   Real weiler_scale = 10;      // [-] 2 (d + 2) of the implicit viscosity's Laplacian, or the
                                // rest lattice's value (weiler_lattice_scale)
 
-  int heat = 0;                                 // conduction and the surface heat terms on
-  HeatConductionOda::Params<Real> conduction;   // (2.18)
-  SurfaceHeatTerms::Params<Real> surface_heat;  // air cooling, burner, ... (surface_heat_terms.h)
+  // Conduction and the surface heat terms on; their constants per material (flag::material_of),
+  // each made from material_setup (core/initial_state.h).
+  int heat = 0;
+  HeatConductionOda::Params<Real> conduction[kMaxMaterials];   // (2.18)
+  SurfaceHeatTerms::Params<Real> surface_heat[kMaxMaterials];  // air cooling, burner, ...
 
   int tweezers_count = 0;
   TweezersParams<Real> tool[kMaxTweezers];

@@ -7,12 +7,14 @@
 // field C it reads is summed by the step's colour pass (core/step.h).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "core/force_pair.h"
 #include "core/gs_hd.h"
+#include "core/initial_state.h"
 #include "core/kernels_muller2003.h"
 #include "core/neighbor_grid.h"
 #include "core/particle_state.h"
@@ -26,17 +28,25 @@ namespace gs {
 struct SurfaceTensionMorris2000 {
   template <typename Real>
   struct Params {
-    int surface_tension = 0;  // on
-    Real sigma = 0;           // [N/m]
+    int surface_tension = 0;      // on
+    Real sigma[kMaxMaterials]{};  // [N/m] per material (flag::material_of)
   };
 
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    return {s.physics.surface_tension ? 1 : 0, static_cast<Real>(s.material.surface_tension)};
+    Params<Real> q;
+    q.surface_tension = s.physics.surface_tension ? 1 : 0;
+    const std::vector<MaterialSpec> materials = setup_materials(s);
+    for (std::size_t m = 0; m < materials.size() && m < std::size_t(kMaxMaterials); ++m)
+      q.sigma[m] = static_cast<Real>(materials[m].surface_tension);
+    return q;
   }
+  // The capillary limit of the largest sigma of the bodies' materials.
   static void add_limits(const SimulationSetup& s, double rho0, double,
                          std::vector<StabilityLimit>& out) {
-    const double sigma = s.material.surface_tension, h = support_radius(s);
+    double sigma = 0;
+    for (const MaterialSpec& m : setup_materials(s)) sigma = std::max(sigma, m.surface_tension);
+    const double h = support_radius(s);
     if (!s.physics.surface_tension || !(sigma > 0)) return;
     out.push_back({"surface tension",
                    0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
@@ -96,7 +106,7 @@ struct SurfaceTensionMorris2000 {
     const Real len = length(n);
     // Below 1e-3 / h the normal is rounding noise, not an interface.
     if (!(len * sp.kernel.h > Real(1e-3))) return {};
-    return n * (-q.sigma * lap / (len * p.density[i]));
+    return n * (-q.sigma[material_of(p.flags[i])] * lap / (len * p.density[i]));
   }
 };
 

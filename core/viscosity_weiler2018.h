@@ -13,9 +13,10 @@
 // I - dt L is symmetric and positive definite (I plus a graph Laplacian of 3x3 blocks -dt s_ij x_ij
 // x_ij^T >= 0), so conjugate gradients apply (core/conjugate_gradient.h).
 //
-// Particles whose velocity the step prescribes (held, frozen: 0; gripped: their tweezers' velocity)
-// are not unknowns: their rows are the identity and their coupling to free neighbours moves to the
-// right-hand side, which keeps A symmetric. After the solve the viscous acceleration is
+// Particles whose velocity the step prescribes (held, frozen, pressed on a no-slip wall: 0;
+// gripped: their tweezers' velocity; core/wall_contact_coulomb.h) are not unknowns: their rows
+// are the identity and their coupling to free neighbours moves to the right-hand side, which keeps
+// A symmetric. After the solve the viscous acceleration is
 // a_i = (L v)_i of the solution: v* + dt a then conserves momentum to round-off whatever the
 // solver's tolerance (it differs from the solution by the final residual).
 //
@@ -32,6 +33,7 @@
 #include "core/particle_state.h"
 #include "core/step_params.h"
 #include "core/vec3.h"
+#include "core/wall_contact_coulomb.h"
 
 namespace gs {
 
@@ -264,7 +266,8 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   };
   // Prescribed velocities first (x and b), then the free rows, which read them.
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    fixed[i] = weiler_prescribed(p.flags[i]) ? 1 : 0;
+    fixed[i] =
+        weiler_prescribed(p.flags[i]) || pressed_on_no_slip_wall(p, sp, i, vstar_of(i)) ? 1 : 0;
     if (fixed[i]) {
       const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
       x.set(i, v);

@@ -3,7 +3,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/body_shapes.h"
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "core/simulation.h"
 #include "io/file_name.h"
 #include "io/input_file.h"
@@ -36,6 +38,11 @@ SourceLocation locate(const TreeNode& root, std::string_view path) {
   return node->where;
 }
 
+// "body." for one body, "bodies.K." for body K of several.
+std::string body_key(const Scenario& s, int k) {
+  return s.more_bodies.empty() ? "body." : "bodies." + std::to_string(k) + ".";
+}
+
 double axis(const Vec3d& v, int a) {
   return a == 0 ? v.x : a == 1 ? v.y : v.z;
 }
@@ -63,16 +70,68 @@ void check_domain_and_body(const Scenario& s, const TreeNode& root, Problems& p)
               format_short(axis(ph.domain_max, a)) + " (allowed: min < max on every axis)");
   }
   if (!domain_ok) return;
-  const double half = 0.5 * (s.body.particles_per_side - 1) * s.body.spacing;
-  for (int a = 0; a < 3; ++a) {
-    const double lo = axis(s.body.center, a) - half, hi = axis(s.body.center, a) + half;
-    if (lo >= axis(ph.domain_min, a) && hi <= axis(ph.domain_max, a)) continue;
-    p.add(locate(root, "body.center"),
-          std::string("body: the particles span ") + axis_name(a) + " = " + format_short(lo) +
-              ".." + format_short(hi) + " m, outside physics.domain " + axis_name(a) + " = " +
-              format_short(axis(ph.domain_min, a)) + ".." + format_short(axis(ph.domain_max, a)) +
-              " m (allowed: a body inside the domain; move body.center or widen the domain)");
+  if (root.find("body") != nullptr && root.find("bodies") != nullptr) {
+    p.add(locate(root, "bodies"), "bodies: given with body at " + root.find("body")->where.str() +
+                                      " (allowed: body for one body or bodies, not both)");
+    return;
   }
+  bool bodies_ok = true;
+  for (int k = 0; k < body_count(s); ++k) {
+    const BodySpec& b = body_at(s, k);
+    const std::string key = body_key(s, k);
+    if (k > 0 && b.spacing != s.body.spacing) {
+      bodies_ok = false;
+      p.add(locate(root, key + "spacing"),
+            key + "spacing: " + format_short(b.spacing) + " m differs from the first body's " +
+                format_short(s.body.spacing) + " m (allowed: one lattice spacing for all bodies)");
+      continue;
+    }
+    const BodyProblem problem = body_dimension_problem(b);
+    if (!problem.key.empty()) {
+      bodies_ok = false;
+      p.add(locate(root, key + problem.key), key + problem.message);
+      continue;
+    }
+    const BodyExtent e = body_extent(b);
+    for (int a = 0; a < 3; ++a) {
+      const double lo = axis(e.lo, a), hi = axis(e.hi, a);
+      if (lo >= axis(ph.domain_min, a) && hi <= axis(ph.domain_max, a)) continue;
+      bodies_ok = false;
+      p.add(locate(root, key + "center"),
+            key.substr(0, key.size() - 1) + ": the particles span " + axis_name(a) + " = " +
+                format_short(lo) + ".." + format_short(hi) + " m, outside physics.domain " +
+                axis_name(a) + " = " + format_short(axis(ph.domain_min, a)) + ".." +
+                format_short(axis(ph.domain_max, a)) +
+                " m (allowed: a body inside the domain; move its center or widen the domain)");
+    }
+    const MaterialSpec& m = material_at(s, k);
+    if (k > 0 && m.density != s.material.density)
+      p.add(locate(root, key + "material.density"),
+            key + "material.density: " + format_short(m.density) +
+                " kg/m^3 differs from the first body's " + format_short(s.material.density) +
+                " kg/m^3 (allowed: one density for all bodies: the SPH sums take one particle "
+                "mass)");
+    if (k > 0 && m.conductivity != s.material.conductivity &&
+        s.physics.heat_model == HeatModel::kSi)
+      p.add(locate(root, key + "material.conductivity"),
+            key + "material.conductivity: " + format_short(m.conductivity) +
+                " W/(m K) differs from the first body's " + format_short(s.material.conductivity) +
+                " W/(m K) (allowed: one conductivity for all bodies, as conduction's pair term "
+                "takes)");
+  }
+  if (!bodies_ok) return;
+  if (static_cast<int>(setup_materials(s).size()) > kMaxMaterials)
+    p.add(locate(root, "bodies"), "bodies: " + std::to_string(setup_materials(s).size()) +
+                                      " different materials (allowed: at most " +
+                                      std::to_string(kMaxMaterials) + ")");
+  if (particle_count(s) > kMaxParticles)
+    p.add(locate(root, s.more_bodies.empty() ? "body" : "bodies"),
+          "the bodies hold " + std::to_string(particle_count(s)) + " particles (allowed: at most " +
+              std::to_string(kMaxParticles) + ")");
+  const BodyOverlap overlap = first_body_overlap(s);
+  if (overlap.first >= 0)
+    p.add(locate(root, body_key(s, overlap.second) + "center"),
+          body_key(s, overlap.second) + "center: " + overlap.message);
 }
 
 void check_viscosity_and_holder(const Scenario& s, const TreeNode& root, Problems& p) {
@@ -88,12 +147,18 @@ void check_viscosity_and_holder(const Scenario& s, const TreeNode& root, Problem
           "physics.viscosity: freeze_above = " + format_short(ph.freeze_viscosity) +
               " is below max = " + format_short(ph.viscosity_max) +
               " (allowed: min < max <= freeze_above)");
-  const HolderSpec& holder = s.body.holder;
-  if (holder.kind == HolderKind::kBottomLayer && holder.layers >= s.body.particles_per_side)
-    p.add(locate(root, "body.holder.layers"),
-          "body.holder.layers: " + std::to_string(holder.layers) + " would fix all " +
-              std::to_string(s.body.particles_per_side) + " layers of the body (allowed: 1.." +
-              std::to_string(s.body.particles_per_side - 1) + ")");
+  for (int k = 0; k < body_count(s); ++k) {
+    const BodySpec& b = body_at(s, k);
+    const HolderSpec& holder = b.holder;
+    if (holder.kind != HolderKind::kBottomLayer || body_dimension_problem(b).key.size() > 0)
+      continue;
+    const int layers = body_lattice(b).count[2] - 2 * lowest_layer(b);
+    if (holder.layers < layers) continue;
+    const std::string key = body_key(s, k) + "holder.layers";
+    p.add(locate(root, key), key + ": " + std::to_string(holder.layers) + " would fix all " +
+                                 std::to_string(layers) + " layers of the body (allowed: 1.." +
+                                 std::to_string(layers - 1) + ")");
+  }
 }
 
 // Keyframe times of one list, strictly increasing.

@@ -5,31 +5,11 @@
 #include <cmath>
 
 #include "core/initial_state.h"
-#include "io/material_presets.h"
 
 namespace gs::schema {
 namespace {
 
 using S = Scenario;
-
-constexpr double kAbsoluteZero = -273.15;  // [degC]
-constexpr double kHottest = 3000.0;        // [degC] far above any glass working temperature
-
-Field<S> preset_field() {
-  Field<S> f = make_field<S>(
-      "material.preset", "choice", "-", join(material_preset_names(), ", "),
-      "glass the other material keys default to (see io/material_presets.cpp); keys given "
-      "explicitly win");
-  f.shape.kind = Shape::Kind::kChoice;
-  f.shape.choices = material_preset_names();
-  f.read = [](S& s, const TreeNode& n, const std::string& path, Problems& p) {
-    std::size_t index = 0;
-    if (read_choice(n, path, material_preset_names(), index, p))
-      s.material = material_preset(material_preset_names()[index]);
-  };
-  f.write = [](S& s) { return std::optional<TreeNode>(scalar_node(s.material.name)); };
-  return f;
-}
 
 // end_time is another way to give steps; it is read after solver.dt and not written back.
 Field<S> end_time_field() {
@@ -57,6 +37,26 @@ Field<S> end_time_field() {
   return f;
 }
 
+// physics.walls.<name>.condition and .coefficient; wall(s) points at the wall's spec.
+template <typename Wall>
+void add_wall_fields(std::vector<Field<S>>& t, const std::string& name, const std::string& what,
+                     Wall wall) {
+  const std::string key = "physics.walls." + name + ".";
+  t.push_back(choice<S, WallCondition>(
+      key + "condition",
+      "glass touching " + what +
+          ": free_slip keeps its tangential velocity, no_slip stops it, friction slows it by "
+          "Coulomb friction (core/wall_contact_coulomb.h)",
+      {{"free_slip", WallCondition::kFreeSlip},
+       {"no_slip", WallCondition::kNoSlip},
+       {"friction", WallCondition::kFriction}},
+      [wall](S& s) { return &wall(s)->condition; }));
+  t.push_back(number<S>(key + "coefficient", "-", between(0, 100),
+                        "Coulomb friction coefficient mu (friction): |v_t| loses mu times the "
+                        "normal velocity the wall takes",
+                        [wall](S& s) { return &wall(s)->coefficient; }));
+}
+
 std::vector<Field<S>> make_scenario_fields() {
   std::vector<Field<S>> t;
   t.push_back(may_change_on_resume(
@@ -65,53 +65,9 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(may_change_on_resume(
       text<S>("description", "free text", [](S& s) { return &s.description; })));
 
-  t.push_back(number<S>(
-      "body.particles_per_side", "-", between(kMinParticlesPerSide, kMaxParticlesPerSide),
-      "the body is a cube of n^3 particles", [](S& s) { return &s.body.particles_per_side; }));
-  t.push_back(number<S>("body.spacing", "m", above_to(0, 0.1), "lattice spacing",
-                        [](S& s) { return &s.body.spacing; }));
-  t.push_back(number<S>("body.center", "m", any(), "centre of the cube",
-                        [](S& s) { return &s.body.center; }));
-  t.push_back(number<S>("body.temperature", "degC", between(kAbsoluteZero, kHottest),
-                        "initial temperature of every particle",
-                        [](S& s) { return &s.body.temperature; }));
-  t.push_back(choice<S, HolderKind>(
-      "body.holder.kind",
-      "rod: particles in a vertical rod are fixed; bottom_layer: the lowest layers are fixed",
-      {{"rod", HolderKind::kRod},
-       {"bottom_layer", HolderKind::kBottomLayer},
-       {"none", HolderKind::kNone}},
-      [](S& s) { return &s.body.holder.kind; }));
-  t.push_back(number<S>("body.holder.layers", "-", between(1, kMaxParticlesPerSide - 1),
-                        "fixed layers (bottom_layer); fewer than particles_per_side",
-                        [](S& s) { return &s.body.holder.layers; }));
-  t.push_back(number<S>("body.holder.radius", "m", above_to(0, 0.1), "rod radius (rod)",
-                        [](S& s) { return &s.body.holder.radius; }));
-  t.push_back(number<S>("body.holder.height", "m", between(0, 0.1),
-                        "rod tip height above the lowest particle (rod)",
-                        [](S& s) { return &s.body.holder.height; }));
-
-  t.push_back(preset_field());
-  t.push_back(number<S>("material.density", "kg/m^3", between(100, 30000), "rest density rho_0",
-                        [](S& s) { return &s.material.density; }));
-  t.push_back(number<S>("material.vft.a", "log10(Pa s)", between(-20, 20),
-                        "VFT: log10 mu = a + b / (T - t0), mu in Pa s (2.17)",
-                        [](S& s) { return &s.material.vft_a; }));
-  t.push_back(number<S>("material.vft.b", "degC", above_to(0, 1e5), "VFT b",
-                        [](S& s) { return &s.material.vft_b; }));
-  t.push_back(number<S>("material.vft.t0", "degC", between(kAbsoluteZero, 2000), "VFT t0",
-                        [](S& s) { return &s.material.vft_t0; }));
-  t.push_back(number<S>("material.conductivity", "W/(m K)", above_to(0, 1000),
-                        "thermal conductivity", [](S& s) { return &s.material.conductivity; }));
-  t.push_back(number<S>("material.heat_capacity", "J/(kg K)", above_to(0, 1e5),
-                        "specific heat capacity", [](S& s) { return &s.material.heat_capacity; }));
-  t.push_back(number<S>("material.surface_tension", "N/m", between(0, 10),
-                        "surface tension sigma (2.25)",
-                        [](S& s) { return &s.material.surface_tension; }));
-  t.push_back(
-      number<S>("material.emissivity", "-", between(0, 1),
-                "radiative heat loss eps sigma_SB (T^4 - T_r^4) of surface particles; 0 = off",
-                [](S& s) { return &s.material.emissivity; }));
+  for (Field<S>& f : body_fields()) t.push_back(std::move(f));
+  for (Field<S>& f : material_fields()) t.push_back(std::move(f));
+  t.push_back(bodies_field());
 
   t.push_back(
       flag<S>("physics.gravity.enabled", "apply gravity", [](S& s) { return &s.physics.gravity; }));
@@ -203,6 +159,11 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.domain.restitution", "-", between(0, 1),
                         "share of the normal velocity kept on wall contact",
                         [](S& s) { return &s.physics.wall_restitution; }));
+  add_wall_fields(t, "floor", "the floor (domain.min z)", [](S& s) { return &s.physics.floor; });
+  add_wall_fields(t, "ceiling", "the ceiling (domain.max z)",
+                  [](S& s) { return &s.physics.ceiling; });
+  add_wall_fields(t, "sides", "the four side walls (domain.min and max in x and y)",
+                  [](S& s) { return &s.physics.sides; });
 
   t.push_back(
       number<S>("solver.dt", "s", above_to(0, 1), "time step", [](S& s) { return &s.solver.dt; }));

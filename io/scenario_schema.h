@@ -25,6 +25,15 @@ const std::vector<Field<Scenario>>& scenario_fields();  // the top-level map, in
 // the key for a shape it cannot write (kUnset, a list without entry table).
 std::string json_schema(const std::vector<KeyShape>& top_level, const std::string& title);
 
+inline constexpr double kAbsoluteZero = -273.15;  // [degC]
+inline constexpr double kHottest = 3000.0;        // [degC] far above any glass working temperature
+
+// The body and material sections and the bodies list (io/scenario_schema_bodies.cpp).
+std::vector<Field<Scenario>> body_fields();
+std::vector<Field<Scenario>> material_fields();
+Field<Scenario> bodies_field();
+const std::vector<Field<MoreBody>>& body_entry_fields();
+
 // The render, outputs and falcon sections (io/scenario_schema_render.cpp).
 std::vector<Field<Scenario>> render_output_falcon_fields();
 

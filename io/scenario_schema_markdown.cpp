@@ -108,10 +108,20 @@ std::string scenario_schema_markdown() {
         "  every HDF5 dump and reads back to the same scenario.\n"
         "- `run --resume DUMP` continues a dump only when every key that decides the trajectory\n"
         "  has the dump's value; these may change: "
-     << free_on_resume(schema::scenario_fields()) << ".\n"
+     << free_on_resume(schema::scenario_fields())
+     << ".\n"
         "\n## Top-level keys\n";
   tables(md, schema::scenario_fields(), "", true);
   md << "\n## List entries\n";
+  list_section(
+      md, "`bodies` entries",
+      "Each entry is a body with the keys of `body` and its own `material` (the scene's "
+      "`material` unless given). The particles of all bodies are one lattice of one "
+      "`spacing` (an entry that gives none takes the first's); their materials share one "
+      "`density` and, for the si heat model, one `conductivity`; bodies keep at least one "
+      "spacing apart (one spacing on the same lattice joins them). A file that gives "
+      "`bodies` replaces its base's `body`, and one that gives `body` its base's `bodies`.",
+      schema::body_entry_fields());
   list_section(md, "`tools` entries with `kind: tweezers`",
                "Keys of burners (`temperature`, keyframe `heat`) are errors here.",
                schema::tweezers_fields());

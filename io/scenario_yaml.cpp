@@ -30,6 +30,14 @@ void drop_replaced_run_length(TreeNode& below, const TreeNode& above) {
   old_solver->erase("end_time");
 }
 
+// `body` (one body) and `bodies` (several) are two forms of the scene's glass: a file that gives
+// `bodies` replaces its base's `body` (and, a list, its `bodies`); one that gives `body` merges it
+// with the base's `body` and replaces its `bodies`.
+void drop_replaced_bodies(TreeNode& below, const TreeNode& above) {
+  if (above.find("bodies") != nullptr) below.erase("body");
+  if (above.find("body") != nullptr) below.erase("bodies");
+}
+
 // Replaces root by its base chain merged under it; `chain` holds the files being loaded.
 TreeNode resolve_base(TreeNode root, const std::string& origin, std::vector<std::string>& chain,
                       Problems& problems) {
@@ -71,6 +79,7 @@ TreeNode resolve_base(TreeNode root, const std::string& origin, std::vector<std:
   }
   below.erase("name");  // a scenario's name is its own, never its base's
   drop_replaced_run_length(below, root);
+  drop_replaced_bodies(below, root);
   merge_tree(below, root);
   return below;
 }

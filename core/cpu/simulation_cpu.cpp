@@ -17,7 +17,7 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
       rho0_(gs::rest_density(setup)),
       exec_(setup.solver.threads > 0 ? setup.solver.threads : omp_get_max_threads()) {
   check_setup(setup, rho0_);
-  count_ = particle_count(setup.body);
+  count_ = static_cast<int>(particle_count(setup));
   const ParticleFields fields = particle_fields(setup.physics);
   for (HostParticles<Real>& s : state_) s = HostParticles<Real>(count_, fields, setup.physics.heat);
   buffers_.particles = state_[0].view();

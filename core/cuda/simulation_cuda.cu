@@ -24,7 +24,7 @@ GridView<Real> grid_geometry(const SimulationSetup& setup) {
 template <typename Real>
 int checked_particle_count(const SimulationSetup& setup, double rho0) {
   check_setup(setup, rho0);
-  const int n = particle_count(setup.body);
+  const int n = static_cast<int>(particle_count(setup));
   require_device_memory(n, CudaSimulation<Real>::device_bytes(setup));
   return n;
 }
@@ -52,7 +52,7 @@ int checked_lanes(int lanes) {
 
 template <typename Real>
 std::size_t CudaSimulation<Real>::device_bytes(const SimulationSetup& setup) {
-  const int n = particle_count(setup.body);
+  const int n = static_cast<int>(particle_count(setup));
   const int cells = grid_geometry<Real>(setup).cells();
   const ParticleFields fields = particle_fields(setup.physics);
   const std::size_t state = 2 * DeviceParticles<Real>::bytes(n, fields, setup.physics.heat);

@@ -2,10 +2,14 @@
 // scenes: loading the YAML and stepping it gives the C++ scene's state bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
 #include "backends/backends.h"
+#include "core/body_shapes.h"
+#include "core/initial_state.h"
+#include "core/particle_state.h"
 #include "core/thesis_scenes.h"
 #include "io/scenario_yaml.h"
 
@@ -71,10 +75,42 @@ TEST(ShippedScenes, LightMoveYamlIsTheCoreScene) {
 
 TEST(ShippedScenes, EveryShippedSceneValidates) {
   for (const char* file : {"pull-spike.yaml", "cooling-cube.yaml", "light-move.yaml",
-                           "falcon/pull-spike-falcon.yaml"}) {
+                           "rod-gather.yaml", "falcon/pull-spike-falcon.yaml"}) {
     const Scenario s = load_scenario(std::string(GS_SOURCE_DIR) + "/scenarios/" + file);
     EXPECT_NO_THROW(check_setup(s)) << file;
   }
+}
+
+// The two-body scene: each body holds V / s^3 particles within 3 % (the lattice's staircase at
+// the surface), and it runs: the held end of the rod stays put while the hot gather sags.
+TEST(ShippedScenes, RodGatherHoldsBothBodiesAndRuns) {
+  const Scenario s = load_scenario(std::string(GS_SOURCE_DIR) + "/scenarios/rod-gather.yaml");
+  ASSERT_EQ(body_count(s), 2);
+  EXPECT_EQ(s.body.shape, BodyShape::kRod);
+  EXPECT_EQ(s.more_bodies[0].body.shape, BodyShape::kSphere);
+  const double s3 = std::pow(s.body.spacing, 3);
+  for (int k = 0; k < 2; ++k) {
+    const BodySpec& b = body_at(s, k);
+    const double n = static_cast<double>(body_particle_count(b)), v = body_volume(b) / s3;
+    EXPECT_NEAR(n, v, 0.03 * v) << "body " << k;
+  }
+  const int rod = static_cast<int>(body_particle_count(s.body));
+  const Snapshot before = run_steps(s, s.tools, s.heat_passes, 0);
+  const Snapshot after = run_steps(s, s.tools, s.heat_passes, 300);
+  const auto& x0 = before.find("position")->f32;
+  const auto& x1 = after.find("position")->f32;
+  const auto& flags = before.find("flags")->u32;
+  double sag = 0;
+  int held = 0;
+  for (int i = 0; i < after.count; ++i) {
+    if (flags[i] & flag::kFixed) {
+      ++held;
+      EXPECT_EQ(x1[3 * i + 2], x0[3 * i + 2]) << i;
+    }
+    if (i >= rod) sag += (x0[3 * i + 2] - x1[3 * i + 2]) / (after.count - rod);
+  }
+  EXPECT_GT(held, 0);
+  EXPECT_GT(sag, 0.0);  // [m] the gather's centre of mass went down
 }
 
 }  // namespace gs::test

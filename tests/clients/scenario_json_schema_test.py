@@ -108,6 +108,11 @@ def set_key(scene, dotted, value):
     node[last] = value
 
 
+def bodies(scene, entries):
+    scene.pop("body")
+    scene["bodies"] = entries
+
+
 # Scenes with one flaw each, made from tests/app/tiny.yaml.
 flaws = {
     "unknown top-level key": lambda s: s.update(bdy={"spacing": 1e-3}),
@@ -132,6 +137,12 @@ flaws = {
     "missing required position": lambda s: tool(s, "burner")["keyframes"][0].pop("position"),
     "empty camera path": lambda s: set_key(s, "camera.keyframes", []),
     "heat pass without from": lambda s: s.update(heat_passes=[{"to": [0, 0, 0.01]}]),
+    "bad body shape": lambda s: set_key(s, "body.shape", "torus"),
+    "bad wall condition": lambda s: set_key(s, "physics.walls.floor.condition", "sticky"),
+    "negative friction": lambda s: set_key(s, "physics.walls.sides.coefficient", -0.1),
+    "empty bodies list": lambda s: bodies(s, []),
+    "unknown key in a body entry": lambda s: bodies(
+        s, [{"shape": "sphere", "radius": 3e-3, "center": [0, 0, 0.01], "colour": "red"}]),
 }
 
 tiny = load(ctx.tiny)

@@ -1,6 +1,7 @@
 # glasssim_core_tests: one binary for core/. Scene tests (ThesisScenes.*) take a minute each: they
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
+  body_shapes_test.cpp
   glass_viscosity_vft_test.cpp
   grip_reaction_test.cpp
   heat_conduction_oda_test.cpp
@@ -20,6 +21,7 @@ add_executable(glasssim_core_tests
   tweezers_constriction_test.cpp
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
+  wall_contact_coulomb_test.cpp
 )
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_test_headers
   GTest::gtest_main glasssim_warnings)

@@ -43,7 +43,7 @@ TEST(GlassViscosityVft, ClampsAndFreezes) {
   const double t_freeze =
       s.material.vft_t0 +
       s.material.vft_b / (std::log10(s.physics.freeze_viscosity) - s.material.vft_a);
-  EXPECT_NEAR(sp.particle_terms.freeze_temperature, t_freeze, 1e-3);
+  EXPECT_NEAR(sp.particle_terms.freeze_temperature[0], t_freeze, 1e-3);
   One one;
   one.t = static_cast<float>(t_freeze + 5);  // above freeze, far above max: clamped, not frozen
   GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);

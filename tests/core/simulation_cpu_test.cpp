@@ -140,7 +140,8 @@ TEST(SimulationCpu, AConstantViscosityKeepsColdGlassFluid) {
   s.solver.backend = BackendKind::kCpu;
   cpu::CpuSimulation<float> sim(s);
   const auto mean_z = [&] {
-    const std::vector<float>& x = sim.snapshot().find("position")->f32;
+    // A copy: the snapshot is a temporary.
+    const std::vector<float> x = sim.snapshot().find("position")->f32;
     double z = 0;
     for (std::size_t i = 2; i < x.size(); i += 3) z += x[i];
     return z / sim.count();

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/cpu/simulation_cpu.h"
-#include "core/domain_box.h"
 #include "core/integrate_symplectic_euler.h"
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
+#include "core/wall_contact_coulomb.h"
 
 namespace gs {
 namespace {
@@ -24,7 +24,7 @@ double per_watt(const SimulationSetup& s) {
 TEST(AirCooling, RateIsTheNewtonHeatFlowOverTheHeatCapacity) {
   SimulationSetup s;
   const StepParams<double> sp = make_step_params<double>(s, 2230.0);
-  const double t = 1000, change = AirCooling::add(0.0, sp.surface_heat, sp, 0.0, 0.0, 0.0, t);
+  const double t = 1000, change = AirCooling::add(0.0, sp.surface_heat[0], sp, 0.0, 0.0, 0.0, t);
   const double expected = s.physics.air_heat_transfer * per_watt(s) * (40 - t);
   EXPECT_NEAR(change, expected, 1e-12 * std::abs(expected));
   EXPECT_LT(change, 0);
@@ -41,7 +41,7 @@ TEST(BurnerHeating, RateFallsLinearlyToZeroAtTheFlameRadius) {
   set_tool_params(sp, tools, c);
   const double full = s.physics.burner_heat_transfer * per_watt(s) * (1500 - 1000);
   auto at = [&](double z) {
-    return BurnerHeating::add(0.0, sp.surface_heat, sp, 0.0, 0.0, z, 1000.0);
+    return BurnerHeating::add(0.0, sp.surface_heat[0], sp, 0.0, 0.0, z, 1000.0);
   };
   EXPECT_NEAR(at(0.03), full, 1e-12 * full);
   EXPECT_NEAR(at(0.03 - 1e-3), 0.75 * full, 1e-12 * full);
@@ -67,22 +67,24 @@ struct One {
   }
 };
 
-// A particle past a wall is put on it, keeps `restitution` of its normal velocity reversed, and
-// keeps its tangential velocity.
-TEST(DomainBox, WallReflectionKeepsTangentialVelocity) {
+// A particle past a free-slip wall is put on it, keeps `restitution` of its normal velocity
+// reversed, and keeps its tangential velocity.
+TEST(WallContactCoulomb, FreeSlipReflectionKeepsTangentialVelocity) {
   SimulationSetup s;
   s.physics.wall_restitution = 0.5;
+  ASSERT_EQ(s.physics.sides.condition, WallCondition::kFreeSlip);
+  ASSERT_EQ(s.physics.ceiling.condition, WallCondition::kFreeSlip);
   const StepParams<double> sp = make_step_params<double>(s, 2230.0);
   One q;
   q.x = -0.06, q.y = 0.01, q.z = 0.02;
   q.vx = -2, q.vy = 0.3, q.vz = -0.2;
-  domain_box(q.view(), sp, 0);
+  wall_contact_coulomb(q.view(), sp, 0);
   EXPECT_EQ(q.x, -0.05);
   EXPECT_EQ(q.vx, 1.0);
   EXPECT_EQ(q.vy, 0.3);
   EXPECT_EQ(q.vz, -0.2);
   q.z = 0.2, q.vz = 3;  // past the top: reflected down
-  domain_box(q.view(), sp, 0);
+  wall_contact_coulomb(q.view(), sp, 0);
   EXPECT_EQ(q.z, 0.1);
   EXPECT_EQ(q.vz, -1.5);
   EXPECT_EQ(q.vy, 0.3);

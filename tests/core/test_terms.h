@@ -34,7 +34,7 @@ Real conduction_change(const NeighborView<Real>& nb, const ParticleView<Real>& p
   for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real r2) {
     sum += HeatConductionOda::pair(ti, p.temperature[j], poly6(sp.kernel, r2));
   });
-  return sp.conduction.conduction * sum;
+  return sp.conduction[material_of(p.flags[i])].conduction * sum;
 }
 
 }  // namespace gs::test

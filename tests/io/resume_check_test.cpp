@@ -56,13 +56,13 @@ TEST(ResumeCheck, FieldsThatOnlyShowOrLengthenARunDoNot) {
 }
 
 TEST(ResumeCheck, EverySectionButTheTrajectoryIsFreeToChange) {
-  // The property in the schema: what decides is exactly body, material, physics, solver.dt and
-  // precision, tools and heat_passes.
+  // The property in the schema: what decides is exactly body (or bodies), material, physics,
+  // solver.dt and precision, tools and heat_passes.
   for (const schema::Field<Scenario>& f : schema::scenario_fields()) {
     const std::string section = f.key.substr(0, f.key.find('.'));
-    const bool decides = section == "body" || section == "material" || section == "physics" ||
-                         section == "tools" || section == "heat_passes" || f.key == "solver.dt" ||
-                         f.key == "solver.precision";
+    const bool decides = section == "body" || section == "bodies" || section == "material" ||
+                         section == "physics" || section == "tools" || section == "heat_passes" ||
+                         f.key == "solver.dt" || f.key == "solver.precision";
     EXPECT_EQ(f.decides_trajectory, decides) << f.key;
   }
 }

@@ -53,7 +53,10 @@ TEST(ScenarioDocs, EveryKeyOfTheTableIsDocumentedWithItsUnitAndRange) {
     EXPECT_FALSE(f.allowed.empty()) << f.key;
     EXPECT_FALSE(f.doc.empty()) << f.key;
   }
-  EXPECT_NE(md.find("| `body.spacing` | number | `0.001` | m | 0 < x <= 0.1 | lattice spacing |"),
+  EXPECT_NE(md.find("| `body.spacing` | number | `0.001` | m | 0 < x <= 0.1 | lattice spacing; "
+                    "the same for every body |"),
+            std::string::npos);
+  EXPECT_NE(md.find("| `shape` | choice | `cube` | - | cube, box, sphere, ellipsoid, rod, tube |"),
             std::string::npos);
   EXPECT_NE(md.find("| `solver.end_time` | number | none | s | > 0 |"), std::string::npos);
   EXPECT_NE(md.find("| `heat` | bool | `false` | - | true, false |"), std::string::npos);

@@ -61,8 +61,8 @@ const BadCase kBadCases[] = {
     {"unknown top-level key", "bdy:\n  spacing: 1.0e-3\n", 1, "bdy",
      "unknown key 'bdy' (did you mean 'body'?) (allowed: name, description, body, material,"},
     {"unknown nested key", "body:\n  spacng: 1.0e-3\n", 2, "spacng",
-     "unknown key 'body.spacng' (did you mean 'spacing'?) (allowed: particles_per_side, spacing, "
-     "center, temperature, holder)"},
+     "unknown key 'body.spacng' (did you mean 'spacing'?) (allowed: shape, particles_per_side, "
+     "spacing, center, size, radius, radii, length, wall, axis, temperature, holder)"},
     {"string where a number goes", "body:\n  spacing: abc\n", 2, "abc",
      "body.spacing: expected a number, got 'abc' (allowed: 0 < x <= 0.1)"},
     {"quoted number", "solver:\n  dt: \"1e-5\"\n", 2, "\"1e-5\"",
@@ -125,7 +125,7 @@ const BadCase kBadCases[] = {
     {"tools not a list", "tools: {kind: burner}\n", 1, "{kind",
      "tools: expected a list, got a map (allowed: a list of maps)"},
     {"section not a map", "body: 5\n", 1, "5",
-     "body: expected a map, got '5' (allowed keys: particles_per_side, spacing, center,"},
+     "body: expected a map, got '5' (allowed keys: shape, particles_per_side, spacing, center,"},
     {"duplicate key", "body: {}\nbody: {}\n", 2, "body",
      "duplicate key 'body' (first given at bad.yaml:1:1)"},
     {"YAML syntax error", "body:\n  center: [0, 0\nsolver: {}\n", 3, ": {}", "YAML syntax error: "},
@@ -134,6 +134,30 @@ const BadCase kBadCases[] = {
     {"holder fixes every layer",
      "body:\n  particles_per_side: 4\n  holder: {kind: bottom_layer, layers: 4}\n", 3, "4}",
      "body.holder.layers: 4 would fix all 4 layers of the body (allowed: 1..3)"},
+    {"sphere below one spacing", "body:\n  shape: sphere\n  radius: 0.5e-3\n", 3, "0.5e-3",
+     "body.radius = 0.0005 m is below one spacing 0.001 m (allowed: at least body.spacing)"},
+    {"tube wall as thick as the radius", "body:\n  shape: tube\n  radius: 3.0e-3\n  wall: 3.0e-3\n",
+     4, "3.0e-3",
+     "body.wall = 0.003 m is not thinner than the radius 0.003 m (allowed: wall < radius; a solid "
+     "one is a rod)"},
+    {"rod without a direction", "body:\n  shape: rod\n  axis: [0, 0, 0]\n", 3, "[0, 0, 0]",
+     "body.axis = [0, 0, 0] has no direction (allowed: a vector of non-zero finite length)"},
+    {"bodies overlapping",
+     "bodies:\n  - {shape: sphere, radius: 3.0e-3, center: [0, 0, 0.02]}\n"
+     "  - {shape: sphere, radius: 3.0e-3, center: [0, 0, 0.0245]}\n",
+     3, "[0, 0, 0.0245]",
+     "bodies.1.center: bodies 0 and 1 overlap: a particle of body 1 at (0, 0, 0.0215) m is 0.0005 "
+     "m from one of body 0, closer than the spacing 0.001 m (allowed: bodies at least one spacing "
+     "apart)"},
+    {"bodies of two densities",
+     "bodies:\n  - {shape: sphere, radius: 3.0e-3, center: [0, 0, 0.02]}\n"
+     "  - {shape: sphere, radius: 3.0e-3, center: [0, 0, 0.03], material: {density: 2500}}\n",
+     3, "2500",
+     "bodies.1.material.density: 2500 kg/m^3 differs from the first body's 2230 kg/m^3 (allowed: "
+     "one density for all bodies"},
+    {"misspelt wall condition", "physics:\n  walls: {floor: {condition: noslip}}\n", 2, "noslip",
+     "physics.walls.floor.condition: unknown choice 'noslip' (did you mean 'no_slip'?) (allowed: "
+     "free_slip, no_slip, friction)"},
     {"frames without rendering", "render: {enabled: false}\noutputs: {frame_every: 10}\n", 2, "10",
      "outputs.frame_every: 10 asks for frames but render.enabled is false"},
     {"same falcon button twice", "falcon:\n  grip_button: 1\n  mode_button: 1\n", 3, "1",
