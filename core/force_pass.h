@@ -54,8 +54,14 @@ GS_HD GS_INLINE Vec3<Real> tool_acceleration(const ParticleView<Real>& p,
   return ToolForces::acceleration(acting, sp.tool_forces, sp, p, i, ToolForces::Sums<Real>{});
 }
 
+// Whether a particle of these flags takes the glass forces: not gripped (the tools alone move
+// it), held or frozen.
+GS_HD GS_INLINE bool takes_glass_forces(std::uint32_t f) {
+  return !(f & (flag::kGripped | flag::kFixed | flag::kFrozen));
+}
+
 // Acceleration of particle i; sums(acting) gives its pair sums and is called only for a particle
-// that moves freely.
+// that moves freely (takes_glass_forces).
 template <typename Real, typename Sums>
 GS_HD GS_INLINE Vec3<Real> particle_acceleration(const ParticleView<Real>& p,
                                                  const StepParams<Real>& sp, int i, Sums&& sums) {

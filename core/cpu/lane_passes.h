@@ -99,8 +99,13 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
                  const StepParams<Real>& sp, const LaneBlock<W>& b) {
   using V = typename L::value;
   check_records(p, records, b);
-  unsigned acting = 0;  // the terms that act on some lane's particle
-  for (int l = 0; l < W; ++l) acting |= GlassForces::acting(sp.glass_forces, sp, p, b.slot[l]);
+  // The terms that act on some lane's particle that takes the glass forces: a gripped, held or
+  // frozen one uses no glass sums (particle_acceleration), and a block of only such particles
+  // walks no neighbours.
+  unsigned acting = 0;
+  for (int l = 0; l < W; ++l)
+    if (takes_glass_forces(p.flags[b.slot[l]]))
+      acting |= GlassForces::acting(sp.glass_forces, sp, p, b.slot[l]);
   const unsigned reads = GlassForces::reads(acting);
   ForceOperand<V> a;
   if (reads & read::kPressure) a.pressure = lanes_of<V, W>(p.pressure, b.slot);
@@ -113,24 +118,25 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
   }
   if (reads & read::kColor) a.color = lanes_of<V, W>(p.color, b.slot);
   GlassSums<V> s;
-  for_each_neighbor_record_lanes<L>(
-      nb, p, records, b,
-      [&](const int* j, auto keep, const V* rec, V dx, V dy, V dz, V r2)
-          __attribute__((always_inline)) {
-            // The recorded fields from the records, the others loaded (lanes_of).
-            ForceOperand<V> o;
-            o.pressure = rec[record::kPressure];
-            o.density = rec[record::kDensity];
-            o.vx = rec[record::kVx];
-            o.vy = rec[record::kVy];
-            o.vz = rec[record::kVz];
-            if (reads & read::kViscosity) o.viscosity = lanes_of<V, W>(p.viscosity, j);
-            if (reads & read::kColor) o.color = lanes_of<V, W>(p.color, j);
-            V r;
-            for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
-            GlassForces::add(s, acting, sp.glass_forces, sp, a, o,
-                             PairDistance<V>{dx, dy, dz, r2, r}, keep);
-          });
+  if (acting)
+    for_each_neighbor_record_lanes<L>(
+        nb, p, records, b,
+        [&](const int* j, auto keep, const V* rec, V dx, V dy, V dz, V r2)
+            __attribute__((always_inline)) {
+              // The recorded fields from the records, the others loaded (lanes_of).
+              ForceOperand<V> o;
+              o.pressure = rec[record::kPressure];
+              o.density = rec[record::kDensity];
+              o.vx = rec[record::kVx];
+              o.vy = rec[record::kVy];
+              o.vz = rec[record::kVz];
+              if (reads & read::kViscosity) o.viscosity = lanes_of<V, W>(p.viscosity, j);
+              if (reads & read::kColor) o.color = lanes_of<V, W>(p.color, j);
+              V r;
+              for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
+              GlassForces::add(s, acting, sp.glass_forces, sp, a, o,
+                               PairDistance<V>{dx, dy, dz, r2, r}, keep);
+            });
   for (int l = 0; l < b.lanes; ++l) {
     const int i = b.slot[l];
     store_acceleration(p, i, particle_acceleration(p, sp, i, [&](unsigned acting_i) {

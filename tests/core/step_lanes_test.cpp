@@ -81,9 +81,11 @@ static_assert(!LaneGroup<NoSum> && !GroupExecutor<NoSumGroups>);
 constexpr int kCount = 1001;   // not a multiple of any lane width
 constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
 
-// A random cloud of the bench body's density, hot and moving, with some particles held fixed. With
-// `border` the grid covers only the middle half of the cloud: the particles outside are clamped
-// into its border cells, whose rows the grid's edge cuts.
+// A random cloud of the bench body's density, moving, with some particles held fixed, hot but for
+// its third of lowest x, which is below the freeze temperature: whole lane blocks of frozen
+// particles (they walk no neighbours in the force pass) and blocks that mix them with hot ones.
+// With `border` the grid covers only the middle half of the cloud: the particles outside are
+// clamped into its border cells, whose rows the grid's edge cuts.
 template <typename Real>
 test::TestCloud<Real> hot_cloud(const SimulationSetup& s, bool border) {
   const double a = s.body.spacing * std::cbrt(static_cast<double>(kCount));
@@ -100,7 +102,7 @@ test::TestCloud<Real> hot_cloud(const SimulationSetup& s, bool border) {
     p.vx[i] = static_cast<Real>(v(rng));
     p.vy[i] = static_cast<Real>(v(rng));
     p.vz[i] = static_cast<Real>(v(rng));
-    p.temperature[i] = static_cast<Real>(t(rng));
+    p.temperature[i] = static_cast<Real>(p.x[i] < lo.x + a / 3 ? 700.0 : t(rng));
     p.flags[i] = i % 97 == 0 ? flag::kFixed : 0u;
   }
   return cloud;
@@ -143,6 +145,9 @@ void expect_lanes_equal_scalar(bool border) {
     for (int i = 0; i < kCount; ++i) overflowed += lanes.neighbors().count[i] >= kCapacity;
   }
   EXPECT_GT(overflowed, 0);
+  int frozen = 0;
+  for (int i = 0; i < kCount; ++i) frozen += (lanes.view().flags[i] & flag::kFrozen) != 0;
+  EXPECT_GT(frozen, kCount / 4);
   expect_same_state(lanes.view(), scalar.view());
 }
 
