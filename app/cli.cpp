@@ -22,6 +22,8 @@ void define_cli(CLI::App& cli, Command& chosen, const std::string& command_line)
   add_replay_command(cli, chosen, command_line);
   add_live_command(cli, chosen, command_line);
   add_render_command(cli, chosen);
+  add_sweep_command(cli, chosen, command_line);
+  add_compare_command(cli, chosen);
   add_bench_command(cli, chosen);
   add_info_command(cli, chosen);
 }
