@@ -18,6 +18,7 @@
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
+#include "core/surface_tension_akinci2013.h"
 #include "core/surface_tension_morris2000.h"
 
 namespace gs {
@@ -30,12 +31,13 @@ GS_HD GS_INLINE void particle_terms(const ParticleView<Real>& p, const StepParam
   ParticleTerms::apply(sp.particle_terms, sp, p, i);
 }
 
-// (2.15) pressure and the surface flag of particle i from its density.
+// (2.15) pressure and (density detection) the surface flag of particle i from its density.
 template <typename Real>
 GS_HD GS_INLINE void set_density(const ParticleView<Real>& p, const StepParams<Real>& sp, int i,
                                  Real rho) {
   p.density[i] = rho;
   p.pressure[i] = PressureWcsph::pressure(sp.glass_forces, sp, rho);
+  if (sp.surface_offset) return;  // the colour pass sets the flag
   p.flags[i] =
       is_surface_particle(sp, rho) ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
 }
@@ -58,21 +60,52 @@ struct DensityPass {
   }
 };
 
-// The end of color_temperature_pass for particle i at temperature t with its sums.
+// The colour pass's sums besides colour and conduction: the neighbourhood offset (surface
+// detection, core/surface_particles.h) and the Akinci normal (core/surface_tension_akinci2013.h).
+template <typename V>
+struct SurfaceSums {
+  Vec3<V> offset, normal;
+};
+
+template <typename Real, typename V, typename Keep>
+GS_HD GS_INLINE void surface_sums_add(SurfaceSums<V>& s, const StepParams<Real>& sp, Keep keep, V w,
+                                      V rhoj, V dx, V dy, V dz, V r2) {
+  if (sp.surface_offset) surface_offset_add(s.offset, keep, w, dx, dy, dz);
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
+    SurfaceTensionAkinci2013::normal_add(s.normal, sp.kernel, keep, rhoj, dx, dy, dz, r2);
+}
+
+// The end of color_temperature_pass for particle i at temperature t with its sums: the colour,
+// the normal, the surface flag (offset detection) and the next temperature, whose surface heat
+// terms act on the particle's exposed area.
 template <typename Real>
 GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                                           int i, Real t, Real csum, Real tsum) {
+                                           int i, Real t, Real csum, Real tsum,
+                                           const SurfaceSums<Real>& ss) {
   if (SurfaceTensionMorris2000::on(sp.glass_forces)) p.color[i] = sp.mass * csum;
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces)) {
+    const Real f = sp.kernel.h * sp.mass;
+    p.normal_x[i] = f * ss.normal.x;
+    p.normal_y[i] = f * ss.normal.y;
+    p.normal_z[i] = f * ss.normal.z;
+  }
+  Real area = 1;  // [s^2] exposed area
+  if (sp.surface_offset) {
+    area = exposed_area_ratio(sp, ss.offset);
+    p.flags[i] = area > 0 ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
+  }
   if (!sp.heat) return;
   const int m = material_of(p.flags[i]);
   Real dt = sp.conduction[m].conduction * tsum;
-  if (p.flags[i] & flag::kSurface)
-    dt += SurfaceHeatTerms::change(sp.surface_heat[m], sp, p.x[i], p.y[i], p.z[i], t);
+  if (p.flags[i] & flag::kSurface) {
+    const Real change = SurfaceHeatTerms::change(sp.surface_heat[m], sp, p.x[i], p.y[i], p.z[i], t);
+    dt += sp.surface_offset ? area * change : change;
+  }
   p.temperature_next[i] = t + dt;
 }
 
-// Colour field and next temperature of particle i from all its neighbours, or from a group's lanes
-// (core/neighbor_groups.h; lane 0 stores).
+// Colour field, normal, surface flag and next temperature of particle i from all its neighbours,
+// or from a group's lanes (core/neighbor_groups.h; lane 0 stores).
 template <typename Real, LaneGroup G = OneLane>
 GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
                                              const ParticleView<Real>& p,
@@ -80,18 +113,24 @@ GS_HD GS_INLINE void color_temperature_alone(const NeighborView<Real>& nb,
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
   const Real t = heat ? p.temperature[i] : Real(0);
   Real csum = 0, tsum = 0;
-  for_each_neighbor_group(nb, p, i, g, [&](int j, Real, Real, Real, Real r2) {
+  SurfaceSums<Real> ss;
+  for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     const Real w = poly6(sp.kernel, r2);
     if (color) csum += SurfaceTensionMorris2000::color_pair(w, p.density[j]);
     if (heat) tsum += HeatConductionOda::pair(t, p.temperature[j], w);
+    surface_sums_add(ss, sp, true, w, p.density[j], dx, dy, dz, r2);
   });
   csum = g.sum(csum);
   tsum = g.sum(tsum);
-  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum);
+  if (sp.surface_offset) ss.offset = {g.sum(ss.offset.x), g.sum(ss.offset.y), g.sum(ss.offset.z)};
+  if (SurfaceTensionAkinci2013::on(sp.glass_forces))
+    ss.normal = {g.sum(ss.normal.x), g.sum(ss.normal.y), g.sum(ss.normal.z)};
+  if (g.rank == 0) set_color_temperature(p, sp, i, t, csum, tsum, ss);
 }
 
-// (2.21) colour field and (2.18-2.20) next temperature from conduction and the surface heat terms,
-// in one loop over the neighbours sharing W_poly6, each keeping its own sum. With `tools`, the
+// (2.21) colour field, Akinci normals, surface flags (offset detection) and (2.18-2.20) next
+// temperature from conduction and the surface heat terms, in one loop over the neighbours sharing
+// W_poly6, each keeping its own sum. With `tools`, the
 // same loop also does particle_terms for each particle after its new temperature (`after`: the
 // state once the pass is done; it reads nothing of the neighbours).
 template <typename Real>

@@ -35,7 +35,10 @@ struct SurfaceTensionMorris2000 {
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
     Params<Real> q;
-    q.surface_tension = s.physics.surface_tension ? 1 : 0;
+    q.surface_tension = s.physics.surface_tension &&
+                                s.physics.surface_tension_model == SurfaceTensionModel::kMorris2000
+                            ? 1
+                            : 0;
     const std::vector<MaterialSpec> materials = setup_materials(s);
     for (std::size_t m = 0; m < materials.size() && m < std::size_t(kMaxMaterials); ++m)
       q.sigma[m] = static_cast<Real>(materials[m].surface_tension);
@@ -47,7 +50,7 @@ struct SurfaceTensionMorris2000 {
     double sigma = 0;
     for (const MaterialSpec& m : setup_materials(s)) sigma = std::max(sigma, m.surface_tension);
     const double h = support_radius(s);
-    if (!s.physics.surface_tension || !(sigma > 0)) return;
+    if (!make<double>(s).surface_tension || !(sigma > 0)) return;
     out.push_back({"surface tension",
                    0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
                    "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m"});
@@ -80,6 +83,10 @@ struct SurfaceTensionMorris2000 {
   static constexpr int kSums = 4;
   static constexpr unsigned kReads = read::kColor | read::kDensity;
 
+  // On the particles of the thesis's density flag, whatever physics.heat.surface_detection says:
+  // on a one-sided surface its CSF is neither antisymmetric nor bounded, and acting on the offset
+  // flag's permanent surface it throws a free 6^3 body 1e10 m within 50 steps; the density flag
+  // fades as the surface settles, and with it the force (docs/physics.md).
   template <typename Real, typename SP>
   GS_HD static bool acts(const Params<Real>& q, const SP& sp, const ParticleView<Real>& p, int i) {
     return q.surface_tension && is_surface_particle(sp, p.density[i]);

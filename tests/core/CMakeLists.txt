@@ -16,6 +16,8 @@ add_executable(glasssim_core_tests
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
   step_lanes_test.cpp
+  surface_particles_test.cpp
+  surface_tension_akinci2013_test.cpp
   surface_tension_morris2000_test.cpp
   terms_test.cpp
   test_cloud.cpp
@@ -30,7 +32,9 @@ target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_ana
   glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
-        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
+        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
+        SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
+        SurfaceTensionAkinci2013.ADropAtRestStaysAtRest)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
   set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")
