@@ -22,6 +22,21 @@ ParticleFields particle_fields(const PhysicsSpec& physics) {
   return f;
 }
 
+namespace {
+
+// Each material's heat terms (their constants take setup.solver.dt).
+template <typename Real>
+void set_heat_params(StepParams<Real>& p, const SimulationSetup& setup, double rho0) {
+  const int materials = static_cast<int>(setup_materials(setup).size());
+  for (int m = 0; m < materials && m < kMaxMaterials; ++m) {
+    const SimulationSetup one = material_setup(setup, m);
+    p.conduction[m] = HeatConductionOda::make<Real>(one, rho0);
+    p.surface_heat[m] = SurfaceHeatTerms::make<Real>(one);
+  }
+}
+
+}  // namespace
+
 template <typename Real>
 StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   const PhysicsSpec& ph = setup.physics;
@@ -61,13 +76,16 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.weiler_scale = r(weiler_lattice_scale(p, s));
 
   p.heat = ph.heat ? 1 : 0;
-  const int materials = static_cast<int>(setup_materials(setup).size());
-  for (int m = 0; m < materials && m < kMaxMaterials; ++m) {
-    const SimulationSetup one = material_setup(setup, m);
-    p.conduction[m] = HeatConductionOda::make<Real>(one, rho0);
-    p.surface_heat[m] = SurfaceHeatTerms::make<Real>(one);
-  }
+  set_heat_params(p, setup, rho0);
   return p;
+}
+
+template <typename Real>
+void set_step_dt(StepParams<Real>& p, const SimulationSetup& setup, double rho0, double dt) {
+  SimulationSetup at = setup;  // the heat terms take dt from the setup
+  at.solver.dt = dt;
+  p.dt = static_cast<Real>(dt);
+  set_heat_params(p, at, rho0);
 }
 
 namespace {
@@ -160,6 +178,8 @@ void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolComma
   }
 }
 
+template void set_step_dt<float>(StepParams<float>&, const SimulationSetup&, double, double);
+template void set_step_dt<double>(StepParams<double>&, const SimulationSetup&, double, double);
 template StepParams<float> make_step_params<float>(const SimulationSetup&, double);
 template StepParams<double> make_step_params<double>(const SimulationSetup&, double);
 template void set_tool_params<float>(StepParams<float>&, ToolState&, const ToolCommands&);

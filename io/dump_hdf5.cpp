@@ -209,11 +209,11 @@ bool frame_complete(hid_t file, int frame) {
 // The first `keep` complete frames of `path` copied into a new dump that then replaces it: what a
 // resume does when a torn frame's link cannot be removed (HDF5 must read the object to unlink it).
 void rewrite_without_torn_frames(const std::string& path, int keep) {
-  const DumpContents info = read_dump_info(path);
+  const DumpReader original(path);
   const std::string rewritten = temporary_path(path);
   {
-    DumpWriter copy(rewritten, info.scenario_yaml, info.version);
-    for (int frame = 0; frame < keep; ++frame) copy.write_frame(read_dump_frame(path, frame));
+    DumpWriter copy(rewritten, original.contents().scenario_yaml, original.contents().version);
+    for (int frame = 0; frame < keep; ++frame) copy.write_frame(original.frame(frame));
     copy.close();
   }
   std::remove(xdmf_path(rewritten).c_str());  // append() writes the dump's own sidecar
@@ -414,6 +414,9 @@ Snapshot read_frame(hid_t file, int frame) {
   Snapshot s;
   s.step = read_int(group.get(), "step");
   s.time = read_double(group.get(), "time");
+  // Written since the adaptive dt; an older dump's frames are of fixed-dt runs, which ignore it.
+  if (H5Aexists(group.get(), "max_acceleration") > 0)
+    s.max_acceleration = read_double(group.get(), "max_acceleration");
   const long long count = read_int(group.get(), "count");
   if (count < 0 || count > std::numeric_limits<int>::max())
     throw Hdf5Failure(name + " count " + std::to_string(count) + " is out of range (allowed: 0.." +
@@ -607,6 +610,7 @@ void DumpWriter::write_frame(const Snapshot& s) {
                   static_cast<int>(s.tool_state.size()), 1);
     write_int(group.get(), "step", s.step);
     write_double(group.get(), "time", s.time);
+    write_double(group.get(), "max_acceleration", s.max_acceleration);
     write_int(group.get(), "count", s.count);
     write_string(group.get(), "precision", s.precision == Precision::kFloat ? "float" : "double");
     write_int(group.get(), "complete", 1);  // last: readers trust only groups marked complete
@@ -628,38 +632,44 @@ void DumpWriter::write_frame(const Snapshot& s) {
   write_xdmf(path_, frames_);
 }
 
-DumpContents read_dump_info(const std::string& path) {
+DumpReader::DumpReader(const std::string& path) : path_(path) {
   const QuietHdf5 quiet;
-  const hid_t file = open_dump(path, H5F_ACC_RDONLY);
-  DumpContents contents;
+  file_ = open_dump(path, H5F_ACC_RDONLY);
   try {
-    contents.scenario_yaml = read_string(file, "scenario");
-    contents.version = read_string(file, "glasssim_version");
-    contents.frames = count_complete_frames(file);
+    contents_.scenario_yaml = read_string(file_, "scenario");
+    contents_.version = read_string(file_, "glasssim_version");
+    contents_.frames = count_complete_frames(file_);
   } catch (const Hdf5Failure& e) {
-    H5Fclose(file);
+    H5Fclose(file_);
     throw InputError("cannot read dump '" + path + "': " + e.what());
   }
-  H5Fclose(file);
-  return contents;
 }
 
-Snapshot read_dump_frame(const std::string& path, int frame) {
+DumpReader::~DumpReader() {
   const QuietHdf5 quiet;
-  const hid_t file = open_dump(path, H5F_ACC_RDONLY);
+  H5Fclose(file_);
+}
+
+Snapshot DumpReader::frame(int frame) const {
+  const QuietHdf5 quiet;
+  const int frames = contents_.frames;
   try {
-    const int frames = count_complete_frames(file);
     if (frame < -1 || frame >= frames || frames == 0)
       throw Hdf5Failure("frame " + std::to_string(frame) + " does not exist; the dump has " +
                         std::to_string(frames) + " complete frames (0.." +
                         std::to_string(frames - 1) + ", or -1 for the last)");
-    Snapshot s = read_frame(file, frame == -1 ? frames - 1 : frame);
-    H5Fclose(file);
-    return s;
+    return read_frame(file_, frame == -1 ? frames - 1 : frame);
   } catch (const Hdf5Failure& e) {
-    H5Fclose(file);
-    throw InputError("cannot read dump '" + path + "': " + e.what());
+    throw InputError("cannot read dump '" + path_ + "': " + e.what());
   }
+}
+
+DumpContents read_dump_info(const std::string& path) {
+  return DumpReader(path).contents();
+}
+
+Snapshot read_dump_frame(const std::string& path, int frame) {
+  return DumpReader(path).frame(frame);
 }
 
 }  // namespace gs

@@ -15,6 +15,7 @@ add_executable(glasssim_core_tests
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
+  time_step_test.cpp
   step_lanes_test.cpp
   surface_particles_test.cpp
   surface_tension_akinci2013_test.cpp
