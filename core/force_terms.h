@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/force_pair.h"
@@ -78,6 +79,13 @@ struct ForceList {
     return bits;
   }
 
+  // The bit of term T in an `acting` mask.
+  template <typename T>
+  GS_HD static constexpr unsigned bit_of() {
+    unsigned found = 0, bit = 1;
+    ((found |= std::is_same_v<T, Terms> ? bit : 0u, bit <<= 1), ...);
+    return found;
+  }
   // The ForceOperand fields the pair terms among `acting` read.
   GS_HD static unsigned reads(unsigned acting) {
     unsigned r = 0, bit = 1;

@@ -1,5 +1,6 @@
 // Symplectic (semi-implicit) Euler time integration (SPEC.md 2.26, 2.27):
-// v(t + dt) = v(t) + dt a, x(t + dt) = x(t) + dt v(t + dt). Held and frozen particles stay put;
+// v(t + dt) = v(t) + dt a, x(t + dt) = x(t) + dt v(t + dt). Held particles stay put; frozen ones
+// take only v + dt a here, and their piece then moves rigidly (core/rigid_pieces_carlson2004.h);
 // gripped particles move with their tweezers' point M plus this step's drift from the attraction
 // toward S (the tweezers hold firmly: pressure and viscosity do not pull particles out of them).
 #pragma once
@@ -16,8 +17,14 @@ template <typename Real>
 GS_HD GS_INLINE void integrate_symplectic_euler(const ParticleView<Real>& p,
                                                 const StepParams<Real>& sp, int i) {
   const std::uint32_t f = p.flags[i];
-  if (f & (flag::kFixed | flag::kFrozen)) {
+  if (f & flag::kFixed) {
     p.vx[i] = p.vy[i] = p.vz[i] = 0;
+    return;
+  }
+  if (f & flag::kFrozen) {
+    p.vx[i] += sp.dt * p.ax[i];
+    p.vy[i] += sp.dt * p.ay[i];
+    p.vz[i] += sp.dt * p.az[i];
     return;
   }
   if (f & flag::kGripped) {

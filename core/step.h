@@ -25,6 +25,7 @@
 #include "core/particle_state.h"
 #include "core/particle_terms.h"
 #include "core/pressure_wcsph.h"
+#include "core/rigid_pieces_carlson2004.h"
 #include "core/step_params.h"
 #include "core/surface_heat_terms.h"
 #include "core/surface_particles.h"
@@ -49,6 +50,7 @@ struct StepBuffers {
   Vec3Field<Real> viscosity_warm_start;
   CgSettings viscosity_settings;
   CgResult viscosity_result;
+  RigidBuffers rigid;  // the pieces of frozen glass (core/rigid_pieces_carlson2004.h)
 };
 
 // Grid: cell of each particle, counting sort by (cell, id), reorder of the carried fields (the
@@ -129,7 +131,8 @@ bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const Neighbo
 }
 
 // One step: grid -> neighbour lists + density -> colour field + temperature -> viscosity from T +
-// tools -> forces -> implicit viscosity (when chosen) -> integrate -> walls. Work is fused into one
+// tools -> forces -> rigid pieces' forces -> implicit viscosity (when chosen) -> integrate ->
+// walls -> rigid pieces' motion. Work is fused into one
 // loop wherever no particle reads a neighbour's result of that loop: each loop ends in a barrier,
 // and on a loaded machine a barrier waits for a descheduled thread.
 template <typename Real, Executor Exec>
@@ -143,14 +146,16 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   if (!tools_done && ParticleTerms::any(sp.particle_terms))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
   run_neighbor_pass(exec, "forces", ForcePass<Real>{p, nb, sp}, records);
+  const bool rigid = RigidPiecesCarlson2004::forces(exec, b.rigid, p, nb, sp);
   if (sp.viscosity_implicit)
     b.viscosity_result =
         viscosity_weiler2018(exec, ListPairs<Real>{nb, p}, p, sp, b.viscosity_solver,
                              b.viscosity_warm_start, b.viscosity_settings);
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {
     integrate_symplectic_euler(p, sp, i);
-    domain_box(p, sp, i);
+    if (!RigidPiecesCarlson2004::rigid(p.flags[i])) domain_box(p, sp, i);
   });
+  if (rigid) RigidPiecesCarlson2004::move(exec, b.rigid, p, sp);
 }
 
 }  // namespace gs

@@ -99,6 +99,16 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
                  const StepParams<Real>& sp, const LaneBlock<W>& b) {
   using V = typename L::value;
   check_records(p, records, b);
+  // Held and frozen particles take no acceleration here (the rigid pieces set the frozen ones'):
+  // a block of only those skips its neighbour loop.
+  bool any_moves = false;
+  for (int l = 0; l < b.lanes; ++l)
+    any_moves = any_moves || (p.flags[b.slot[l]] & (flag::kFixed | flag::kFrozen)) == 0 ||
+                (p.flags[b.slot[l]] & flag::kGripped);
+  if (!any_moves) {
+    for (int l = 0; l < b.lanes; ++l) store_acceleration(p, b.slot[l], Vec3<Real>{});
+    return;
+  }
   unsigned acting = 0;  // the terms that act on some lane's particle
   for (int l = 0; l < W; ++l) acting |= GlassForces::acting(sp.glass_forces, sp, p, b.slot[l]);
   const unsigned reads = GlassForces::reads(acting);

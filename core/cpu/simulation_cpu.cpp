@@ -39,6 +39,13 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
+  rigid_scratch_.resize(5 * static_cast<std::size_t>(count_) + 2);
+  RigidBuffers& rb = buffers_.rigid;
+  rb.label = rigid_scratch_.data();
+  rb.label_next = rb.label + count_;
+  rb.member_key = rb.label_next + count_;
+  rb.member = rb.member_key + count_;
+  rb.piece_start = rb.member + count_;
   params_ = make_step_params<Real>(setup, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
   derive_fields(exec_, buffers_, params_);
@@ -106,6 +113,7 @@ template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
   StepStats st =
       compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
+  st.rigid_pieces = buffers_.rigid.pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -11,6 +11,7 @@ add_executable(glasssim_core_tests
   pressure_wcsph_test.cpp
   radiation_stefan_boltzmann_test.cpp
   resolution_convergence_test.cpp
+  rigid_pieces_carlson2004_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp

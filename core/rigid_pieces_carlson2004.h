@@ -1,0 +1,227 @@
+// Rigid pieces of cold glass, after the rigid-fluid method of M. Carlson, P. J. Mucha and G. Turk,
+// "Rigid fluid: animating the interplay between rigid bodies and fluid", ACM Trans. Graph. 23(3),
+// 2004, 377-384. Frozen particles (core/glass_viscosity_vft.h: below the freeze temperature) take
+// the forces of the glass around them like fluid; then the velocities of each connected piece of
+// frozen particles are projected onto the rigid motion that keeps the piece's linear and angular
+// momentum (their eq. 5-7):
+//   V = sum m v_i / M,  L = sum m (x_i - X) x v_i,  omega = I^-1 L,  v_i = V + omega x (x_i - X),
+// with I = sum m (|r_i|^2 E - r_i r_i^T) (r_i = x_i - X). The piece then moves rigidly: x_i' = X +
+// dt V + R(omega dt) (x_i - X) (Rodrigues), which keeps its shape exactly. Forces inside a piece
+// cancel in its momentum, so pairs of one piece are skipped, and pairs of two pieces feel pressure
+// only. Pieces are the connected components of frozen particles over the neighbour pairs, labelled
+// by the smallest slot in each (min-label propagation with pointer jumping: the same fixpoint for
+// any thread count). A piece holding a held particle (the holder) stays put, one holding a gripped
+// particle moves with its tweezers; a piece that would cross a wall is moved back as a whole and
+// keeps `restitution` of its normal velocity (core/domain_box.h per particle would squash it).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "core/executor.h"
+#include "core/force_pass.h"
+#include "core/force_terms.h"
+#include "core/neighbor_grid.h"
+#include "core/particle_state.h"
+#include "core/step_params.h"
+#include "core/vec3.h"
+
+namespace gs {
+
+// Scratch of the rigid pieces, set up by the backend (n = particle count).
+struct RigidBuffers {
+  int* label = nullptr;        // [-] (n) smallest slot of the particle's piece; -1: not rigid
+  int* label_next = nullptr;   // [-] (n) the labelling's next iterate
+  int* member_key = nullptr;   // [-] (n) the grouping's key of each slot (its label, or n)
+  int* piece_start = nullptr;  // [-] (n + 2) first member of the piece of root slot r
+  int* member = nullptr;       // [-] (n) rigid slots grouped by piece, in id order within each
+  int rigid = 0;               // [-] this step's rigid particles
+  int pieces = 0;              // [-] this step's rigid pieces
+};
+
+struct RigidPiecesCarlson2004 {
+  GS_HD static bool rigid(std::uint32_t f) { return (f & flag::kFrozen) != 0; }
+
+  // The labels of this step's pieces; returns the number of rigid particles (0: nothing to do).
+  template <typename Real, Executor Exec>
+  static int label(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
+                   const NeighborView<Real>& nb) {
+    r.rigid = r.pieces = 0;
+    if (!p.viscosity) return 0;  // without the VFT viscosity nothing freezes
+    int* lab = r.label;
+    int* next = r.label_next;
+    exec.parallel_for("rigid labels", p.n,
+                      [=] GS_HD(int i) { lab[i] = rigid(p.flags[i]) ? i : -1; });
+    r.rigid = exec.parallel_reduce(
+        "rigid labels", p.n, 0, [=] GS_HD(int i) { return lab[i] >= 0 ? 1 : 0; },
+        [] GS_HD(int a, int b) { return a + b; });
+    if (r.rigid == 0) return 0;
+    for (int changed = 1; changed > 0;) {
+      exec.parallel_for("rigid labels", p.n, [=] GS_HD(int i) {
+        if (lab[i] < 0) {
+          next[i] = -1;
+          return;
+        }
+        int m = lab[lab[i]];
+        for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real) {
+          if (lab[j] >= 0 && lab[j] < m) m = lab[j];
+        });
+        next[i] = m;
+      });
+      changed = exec.parallel_reduce(
+          "rigid labels", p.n, 0, [=] GS_HD(int i) { return next[i] != lab[i] ? 1 : 0; },
+          [] GS_HD(int a, int b) { return a + b; });
+      exec.parallel_for("rigid labels", p.n, [=] GS_HD(int i) { lab[i] = next[i]; });
+    }
+    r.pieces = exec.parallel_reduce(
+        "rigid labels", p.n, 0, [=] GS_HD(int i) { return lab[i] == i ? 1 : 0; },
+        [] GS_HD(int a, int b) { return a + b; });
+    return r.rigid;
+  }
+
+  // The acceleration of rigid particle i by the glass outside its piece and gravity: fluid
+  // neighbours act by every glass term, those of other pieces by all but viscosity.
+  template <typename Real>
+  GS_HD static Vec3<Real> acceleration(const ParticleView<Real>& p, const NeighborView<Real>& nb,
+                                       const StepParams<Real>& sp, const int* lab, int i) {
+    const unsigned acting = GlassForces::acting(sp.glass_forces, sp, p, i);
+    const unsigned between = acting & ~GlassForces::bit_of<ViscosityMuller2003>();
+    const unsigned reads = GlassForces::reads(acting);
+    const ForceOperand<Real> a = force_operand(p, reads, i);
+    GlassSums<Real> s;
+    for_each_neighbor(nb, p, i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+      if (lab[j] == lab[i]) return;
+      GlassForces::add(s, lab[j] >= 0 ? between : acting, sp.glass_forces, sp, a,
+                       force_operand(p, reads, j),
+                       PairDistance<Real>{dx, dy, dz, r2, std::sqrt(r2)}, true);
+    });
+    return GlassForces::acceleration(acting, sp.glass_forces, sp, p, i, s);
+  }
+
+  // Labels the pieces and sets the acceleration of every rigid particle (after the force pass,
+  // which leaves them none); returns whether any particle is rigid.
+  template <typename Real, Executor Exec>
+  static bool forces(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
+                     const NeighborView<Real>& nb, const StepParams<Real>& sp) {
+    if (label(exec, r, p, nb) == 0) return false;
+    const int* lab = r.label;
+    exec.parallel_for("rigid forces", p.n, [=] GS_HD(int i) {
+      if (lab[i] >= 0) store_acceleration(p, i, acceleration(p, nb, sp, lab, i));
+    });
+    return true;
+  }
+
+  // Moves the piece with members member[begin, end) rigidly by dt (see the top of the file),
+  // from their velocities after this step's forces.
+  template <typename Real>
+  GS_HD static void move_piece(const ParticleView<Real>& p, const StepParams<Real>& sp,
+                               const int* member, int begin, int end) {
+    const double dt = sp.dt, count = end - begin;
+    Vec3<double> X, V;
+    bool held = false;
+    int grip = -1;
+    for (int k = begin; k < end; ++k) {
+      const int i = member[k];
+      X += Vec3<double>{double(p.x[i]), double(p.y[i]), double(p.z[i])};
+      V += Vec3<double>{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])};
+      held = held || (p.flags[i] & flag::kFixed);
+      if (grip < 0 && (p.flags[i] & flag::kGripped)) grip = tool_of(p.flags[i]);
+    }
+    if (held) {  // stays exactly where it is
+      for (int k = begin; k < end; ++k) p.vx[member[k]] = p.vy[member[k]] = p.vz[member[k]] = 0;
+      return;
+    }
+    X = X * (1 / count);
+    V = V * (1 / count);
+    // Per unit particle mass: L and I of the piece about X.
+    // A tiny isotropic term, 1e-9 s^2 per particle (s from its volume m / rho0), keeps I invertible
+    // for a row of particles; each step keeps all but ~1e-9 / (|r|^2 / s^2) of the spin.
+    const double side = std::cbrt(double(sp.mass) / double(sp.rho0)), self = 1e-9 * side * side;
+    Vec3<double> L;
+    double ixx = count * self, iyy = ixx, izz = ixx, ixy = 0, ixz = 0, iyz = 0;
+    for (int k = begin; k < end; ++k) {
+      const int i = member[k];
+      const Vec3<double> d{p.x[i] - X.x, p.y[i] - X.y, p.z[i] - X.z};
+      L += cross(d, Vec3<double>{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])});
+      ixx += d.y * d.y + d.z * d.z;
+      iyy += d.x * d.x + d.z * d.z;
+      izz += d.x * d.x + d.y * d.y;
+      ixy -= d.x * d.y;
+      ixz -= d.x * d.z;
+      iyz -= d.y * d.z;
+    }
+    Vec3<double> w;  // [1/s] omega = I^-1 L by the adjugate (I is symmetric positive definite)
+    {
+      const double c00 = iyy * izz - iyz * iyz, c01 = ixz * iyz - ixy * izz,
+                   c02 = ixy * iyz - ixz * iyy, c11 = ixx * izz - ixz * ixz,
+                   c12 = ixy * ixz - ixx * iyz, c22 = ixx * iyy - ixy * ixy;
+      const double det = ixx * c00 + ixy * c01 + ixz * c02;
+      w = Vec3<double>{c00 * L.x + c01 * L.y + c02 * L.z, c01 * L.x + c11 * L.y + c12 * L.z,
+                       c02 * L.x + c12 * L.y + c22 * L.z} *
+          (1 / det);
+    }
+    if (grip >= 0) {
+      const TweezersParams<Real>& t = sp.tool[grip];
+      V = Vec3<double>{double(t.vx), double(t.vy), double(t.vz)};
+      w = Vec3<double>{};
+    }
+    // Rodrigues: R r = r cos a + (u x r) sin a + u (u . r)(1 - cos a), a = |omega| dt.
+    const double angle = length(w) * dt;
+    const Vec3<double> u = angle > 0 ? w * (1 / length(w)) : Vec3<double>{};
+    const double ca = std::cos(angle), sa = std::sin(angle);
+    const auto rotated = [&](int i) {
+      const Vec3<double> d{p.x[i] - X.x, p.y[i] - X.y, p.z[i] - X.z};
+      return d * ca + cross(u, d) * sa + u * (dot(u, d) * (1 - ca));
+    };
+    // The walls: the piece's overshoot past each one, undone by one shift of the whole piece.
+    const Vec3<double> lo{double(sp.lo_x), double(sp.lo_y), double(sp.lo_z)};
+    const Vec3<double> hi{double(sp.hi_x), double(sp.hi_y), double(sp.hi_z)};
+    Vec3<double> under, over;  // [m] largest distance below lo, above hi per axis (>= 0)
+    const Vec3<double> origin = X + V * dt;
+    for (int k = begin; k < end; ++k) {
+      const Vec3<double> x = origin + rotated(member[k]);
+      under = Vec3<double>{std::fmax(under.x, lo.x - x.x), std::fmax(under.y, lo.y - x.y),
+                           std::fmax(under.z, lo.z - x.z)};
+      over = Vec3<double>{std::fmax(over.x, x.x - hi.x), std::fmax(over.y, x.y - hi.y),
+                          std::fmax(over.z, x.z - hi.z)};
+    }
+    const double e = double(sp.restitution);
+    const auto wall = [e](double& v, double below, double above) {
+      if (below > 0 && v < 0) v = -e * v;
+      if (above > 0 && v > 0) v = -e * v;
+      return below > 0 ? below : -above;
+    };
+    const Vec3<double> shift{wall(V.x, under.x, over.x), wall(V.y, under.y, over.y),
+                             wall(V.z, under.z, over.z)};
+    for (int k = begin; k < end; ++k) {
+      const int i = member[k];
+      const Vec3<double> d = rotated(i);
+      const Vec3<double> x = origin + d + shift, v = V + cross(w, d);
+      p.x[i] = static_cast<Real>(x.x);
+      p.y[i] = static_cast<Real>(x.y);
+      p.z[i] = static_cast<Real>(x.z);
+      p.vx[i] = static_cast<Real>(v.x);
+      p.vy[i] = static_cast<Real>(v.y);
+      p.vz[i] = static_cast<Real>(v.z);
+    }
+  }
+
+  // After the integrator (which gave the rigid particles v + dt a and left them in place): every
+  // piece moves rigidly, each by one loop over its members in id order.
+  template <typename Real, Executor Exec>
+  static void move(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
+                   const StepParams<Real>& sp) {
+    const int n = p.n;
+    const int* lab = r.label;
+    const int* start = r.piece_start;
+    const int* member = r.member;
+    exec.sort_by_cell(
+        "rigid pieces", n, n + 1, [=] GS_HD(int i) { return lab[i] >= 0 ? lab[i] : n; }, p.id,
+        r.member_key, r.piece_start, r.member, [] GS_HD(int, int) {});
+    exec.parallel_for("rigid pieces", n, [=] GS_HD(int root) {
+      if (lab[root] == root) move_piece(p, sp, member, start[root], start[root + 1]);
+    });
+  }
+};
+
+}  // namespace gs

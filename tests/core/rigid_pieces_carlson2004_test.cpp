@@ -1,0 +1,186 @@
+// Rigid pieces of cold glass (core/rigid_pieces_carlson2004.h): a piece nothing holds falls at g
+// and rests on the floor, a spinning piece keeps its angular momentum and shape, a piece on the
+// holder stays put, a gripped piece follows its tweezers, and 1 and 2 threads give the same bits.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/cpu/simulation_cpu.h"
+#include "core/snapshot.h"
+#include "core/vec3.h"
+#include "tests/core/pulled_block.h"
+
+namespace gs {
+namespace {
+
+constexpr double kG = 9.81;
+
+// A 6^3 cube at 300 degC (below the freeze temperature, ~869 degC for borosilicate): all rigid.
+SimulationSetup cold_cube() {
+  SimulationSetup s;
+  s.body.particles_per_side = 6;
+  s.body.temperature = 300;
+  s.body.holder.kind = HolderKind::kNone;
+  s.physics.heat = false;
+  s.physics.surface_tension = false;
+  s.solver.backend = BackendKind::kCpu;
+  s.solver.threads = 1;
+  return s;
+}
+
+std::vector<Vec3d> positions(const Simulation& sim) {
+  const Snapshot snap = sim.snapshot();
+  const std::vector<float>& x = snap.find("position")->f32;
+  std::vector<Vec3d> r(x.size() / 3);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+  return r;
+}
+
+std::vector<Vec3d> velocities(const Simulation& sim) {
+  const Snapshot snap = sim.snapshot();
+  const std::vector<float>& v = snap.find("velocity")->f32;
+  std::vector<Vec3d> r(v.size() / 3);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = {v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+  return r;
+}
+
+Vec3d mean(const std::vector<Vec3d>& a) {
+  Vec3d m;
+  for (const Vec3d& v : a) m += v;
+  return m * (1.0 / a.size());
+}
+
+// Largest change of any particle's distance to particle 0 between a and b: 0 for a rigid motion.
+double shape_change(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b) {
+  double worst = 0;
+  for (std::size_t i = 1; i < a.size(); ++i)
+    worst = std::fmax(worst, std::abs(length(a[i] - a[0]) - length(b[i] - b[0])));
+  return worst;
+}
+
+TEST(RigidPiecesCarlson2004, AColdPieceFallsAtGAndRestsOnTheFloor) {
+  const SimulationSetup s = cold_cube();
+  cpu::CpuSimulation<float> sim(s);
+  const std::vector<Vec3d> x0 = positions(sim);
+  const int steps = 2000;  // 0.04 s: falls 7.8 mm of its 17.5 mm
+  for (int k = 0; k < steps; ++k) sim.step({});
+  const double t = steps * s.solver.dt;
+  EXPECT_EQ(sim.stats().frozen, sim.count());
+  EXPECT_EQ(sim.stats().rigid_pieces, 1);
+  // Free fall: v = -g t, z = z0 - g t^2 / 2 (symplectic Euler: + g t dt / 2), within 0.1 %.
+  EXPECT_NEAR(mean(velocities(sim)).z, -kG * t, 1e-3 * kG * t);
+  EXPECT_NEAR(mean(positions(sim)).z - mean(x0).z, -0.5 * kG * t * (t + s.solver.dt),
+              1e-3 * 0.5 * kG * t * t);
+  EXPECT_LT(shape_change(x0, positions(sim)), 1e-6);
+  // 0.1 s more: it lands (at 0.06 s) and rests with its lowest layer on the floor (z = 0).
+  for (int k = 0; k < 5000; ++k) sim.step({});
+  const std::vector<Vec3d> rest = positions(sim);
+  double lowest = 1;
+  for (const Vec3d& r : rest) lowest = std::fmin(lowest, r.z);
+  EXPECT_GE(lowest, 0.0);
+  EXPECT_LT(lowest, 1e-6);
+  EXPECT_LT(sim.stats().max_speed, 2 * kG * s.solver.dt);  // one step's fall at most
+  EXPECT_LT(shape_change(x0, rest), 1e-6);
+}
+
+TEST(RigidPiecesCarlson2004, ASpinningPieceKeepsItsAngularMomentum) {
+  SimulationSetup s = cold_cube();
+  s.physics.gravity = false;
+  s.body.center = {0, 0, 0.05};
+  cpu::CpuSimulation<float> sim(s);
+  // Spin about a tilted axis at 20 rad/s, set through a snapshot.
+  const Vec3d w{12, -4, 15};
+  Snapshot snap = sim.snapshot();
+  const std::vector<Vec3d> x0 = positions(sim);
+  const Vec3d c0 = mean(x0);
+  std::vector<float>& v = const_cast<SnapshotField*>(snap.find("velocity"))->f32;
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    const Vec3d u = cross(w, x0[i] - c0);
+    v[3 * i] = float(u.x);
+    v[3 * i + 1] = float(u.y);
+    v[3 * i + 2] = float(u.z);
+  }
+  sim.restore(snap);
+  const auto momentum = [&] {
+    const std::vector<Vec3d> x = positions(sim), u = velocities(sim);
+    const Vec3d c = mean(x);
+    Vec3d L;
+    for (std::size_t i = 0; i < x.size(); ++i) L += cross(x[i] - c, u[i]);
+    return L;
+  };
+  const Vec3d L0 = momentum();
+  for (int k = 0; k < 2500; ++k) sim.step({});  // 0.05 s: one full turn (20 rad/s)
+  const Vec3d L = momentum();
+  EXPECT_LT(length(L - L0), 1e-4 * length(L0));
+  EXPECT_LT(length(mean(positions(sim)) - c0), 1e-7);
+  EXPECT_LT(shape_change(x0, positions(sim)), 1e-6);
+}
+
+TEST(RigidPiecesCarlson2004, AColdPieceOnTheHolderStaysPut) {
+  SimulationSetup s = cold_cube();
+  s.body.holder = {HolderKind::kRod, 0, 1.5e-3, 2e-3};
+  cpu::CpuSimulation<float> sim(s);
+  const Snapshot before = sim.snapshot();
+  for (int k = 0; k < 500; ++k) sim.step({});
+  EXPECT_EQ(sim.snapshot().find("position")->f32, before.find("position")->f32);
+  EXPECT_EQ(sim.stats().max_speed, 0);
+}
+
+TEST(RigidPiecesCarlson2004, AGrippedColdPieceFollowsItsTweezers) {
+  SimulationSetup s = test::pulled_block_setup();
+  s.body.temperature = 500;
+  s.body.holder.kind = HolderKind::kNone;
+  s.physics.grip_temperature = 0;  // the tweezers grip the cold glass
+  cpu::CpuSimulation<float> sim(s);
+  const std::vector<Vec3d> x0 = positions(sim);
+  const Vec3d direction{0.6, 0, 0.8};
+  const double speed = 0.015;
+  const int steps = 1000;
+  for (int k = 1; k <= steps; ++k) sim.step(test::pulled_block_commands(s, direction, speed, k));
+  EXPECT_GT(sim.stats().gripped, 10);
+  EXPECT_EQ(sim.stats().rigid_pieces, 1);
+  // Every particle, gripped or not, moved with M (0.15 mm), within two steps' motion (the grip
+  // closes during the first step, which moves nothing).
+  const std::vector<Vec3d> x = positions(sim);
+  const Vec3d moved = direction * (speed * steps * s.solver.dt);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    ASSERT_LT(length(x[i] - x0[i] - moved), 2 * speed * s.solver.dt) << i;
+}
+
+// Cools the lowest `fraction` of the particles (by height) to 300 degC, through a snapshot.
+void cool_bottom(Simulation& sim, double fraction) {
+  Snapshot snap = sim.snapshot();
+  const std::vector<Vec3d> x = positions(sim);
+  std::vector<double> z(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) z[i] = x[i].z;
+  std::vector<double> sorted = z;
+  std::sort(sorted.begin(), sorted.end());
+  const double below = sorted[static_cast<std::size_t>(fraction * (z.size() - 1))];
+  std::vector<float>& t = const_cast<SnapshotField*>(snap.find("temperature"))->f32;
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (z[i] <= below) t[i] = 300;
+  sim.restore(snap);
+}
+
+TEST(RigidPiecesCarlson2004, OneAndTwoThreadsGiveTheSameBits) {
+  SimulationSetup s = cold_cube();
+  s.body.particles_per_side = 12;
+  s.body.temperature = 1500;
+  s.physics.surface_tension = true;
+  std::vector<float> result[2];
+  for (int threads : {1, 2}) {
+    s.solver.threads = threads;
+    cpu::CpuSimulation<float> sim(s);
+    cool_bottom(sim, 0.5);  // a hot half on a rigid half
+    for (int k = 0; k < 300; ++k) sim.step({});
+    EXPECT_GT(sim.stats().frozen, sim.count() / 3);
+    EXPECT_LT(sim.stats().frozen, sim.count());
+    result[threads - 1] = sim.snapshot().find("position")->f32;
+  }
+  EXPECT_EQ(result[0], result[1]);
+}
+
+}  // namespace
+}  // namespace gs
