@@ -31,10 +31,9 @@ namespace gs {
 // Scratch of the rigid pieces, set up by the backend (n = particle count).
 struct RigidBuffers {
   int* label = nullptr;        // [-] (n) smallest slot of the particle's piece; -1: not rigid
-  int* label_next = nullptr;   // [-] (n) the labelling's next iterate
-  int* member_key = nullptr;   // [-] (n) the grouping's key of each slot (its label, or n)
+  int* label_next = nullptr;   // [-] (n) scratch of the grouping
   int* piece_start = nullptr;  // [-] (n + 2) first member of the piece of root slot r
-  int* member = nullptr;       // [-] (n) rigid slots grouped by piece, in id order within each
+  int* member = nullptr;       // [-] (n) rigid slots grouped by piece, in slot order within each
   int rigid = 0;               // [-] this step's rigid particles
   int pieces = 0;              // [-] this step's rigid pieces
 };
@@ -42,40 +41,72 @@ struct RigidBuffers {
 struct RigidPiecesCarlson2004 {
   GS_HD static bool rigid(std::uint32_t f) { return (f & flag::kFrozen) != 0; }
 
-  // The labels of this step's pieces; returns the number of rigid particles (0: nothing to do).
+  struct Count {
+    int rigid = 0, pieces = 0;
+  };
+
+  // The root of slot i's piece, halving the path on the way.
+  GS_HD static int find(int* parent, int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+
+  // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop: union-find over the
+  // rigid neighbour pairs, the root of each union the smaller slot (so each piece's label is its
+  // smallest slot, whatever the order of the unions), then a counting sort of the rigid slots by
+  // label (piece_start, member: slot order within each piece). O(n) with ~27 neighbours each;
+  // serial because one task costs one barrier, where the rounds of a parallel labelling cost one
+  // each (on a loaded 2-core machine a barrier costs more than this loop at 4096 particles).
+  template <typename Real>
+  GS_HD static Count label_serial(const RigidBuffers& r, const ParticleView<Real>& p,
+                                  const NeighborView<Real>& nb) {
+    const int n = p.n;
+    int* const lab = r.label;
+    Count c;
+    for (int i = 0; i < n; ++i) {
+      lab[i] = rigid(p.flags[i]) ? i : -1;
+      c.rigid += lab[i] >= 0 ? 1 : 0;
+    }
+    if (c.rigid == 0) return c;
+    for (int i = 0; i < n; ++i) {
+      if (lab[i] < 0) continue;
+      for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real) {
+        if (j >= i || lab[j] < 0) return;
+        const int a = find(lab, i), b = find(lab, j);
+        if (a != b) lab[a > b ? a : b] = a < b ? a : b;
+      });
+    }
+    int* const start = r.piece_start;
+    for (int k = 0; k <= n + 1; ++k) start[k] = 0;
+    for (int i = 0; i < n; ++i) {
+      if (lab[i] < 0) continue;
+      lab[i] = find(lab, i);
+      c.pieces += lab[i] == i ? 1 : 0;
+      ++start[lab[i] + 1];
+    }
+    for (int k = 0; k < n; ++k) start[k + 1] += start[k];
+    int* const cursor = r.label_next;  // scratch: the next free member entry of each piece
+    for (int k = 0; k < n; ++k) cursor[k] = start[k];
+    for (int i = 0; i < n; ++i)
+      if (lab[i] >= 0) r.member[cursor[lab[i]]++] = i;
+    return c;
+  }
+
+  // The labels and members of this step's pieces; returns the number of rigid particles (0:
+  // nothing to do).
   template <typename Real, Executor Exec>
   static int label(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
                    const NeighborView<Real>& nb) {
     r.rigid = r.pieces = 0;
     if (!p.viscosity) return 0;  // without the VFT viscosity nothing freezes
-    int* lab = r.label;
-    int* next = r.label_next;
-    exec.parallel_for("rigid labels", p.n,
-                      [=] GS_HD(int i) { lab[i] = rigid(p.flags[i]) ? i : -1; });
-    r.rigid = exec.parallel_reduce(
-        "rigid labels", p.n, 0, [=] GS_HD(int i) { return lab[i] >= 0 ? 1 : 0; },
-        [] GS_HD(int a, int b) { return a + b; });
-    if (r.rigid == 0) return 0;
-    for (int changed = 1; changed > 0;) {
-      exec.parallel_for("rigid labels", p.n, [=] GS_HD(int i) {
-        if (lab[i] < 0) {
-          next[i] = -1;
-          return;
-        }
-        int m = lab[lab[i]];
-        for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real) {
-          if (lab[j] >= 0 && lab[j] < m) m = lab[j];
+    const RigidBuffers buffers = r;
+    const Count c = exec.parallel_reduce(
+        "rigid labels", 1, Count{}, [=] GS_HD(int) { return label_serial(buffers, p, nb); },
+        [] GS_HD(Count a, Count b) {
+          return Count{a.rigid + b.rigid, a.pieces + b.pieces};
         });
-        next[i] = m;
-      });
-      changed = exec.parallel_reduce(
-          "rigid labels", p.n, 0, [=] GS_HD(int i) { return next[i] != lab[i] ? 1 : 0; },
-          [] GS_HD(int a, int b) { return a + b; });
-      exec.parallel_for("rigid labels", p.n, [=] GS_HD(int i) { lab[i] = next[i]; });
-    }
-    r.pieces = exec.parallel_reduce(
-        "rigid labels", p.n, 0, [=] GS_HD(int i) { return lab[i] == i ? 1 : 0; },
-        [] GS_HD(int a, int b) { return a + b; });
+    r.rigid = c.rigid;
+    r.pieces = c.pieces;
     return r.rigid;
   }
 
@@ -207,7 +238,7 @@ struct RigidPiecesCarlson2004 {
   }
 
   // After the integrator (which gave the rigid particles v + dt a and left them in place): every
-  // piece moves rigidly, each by one loop over its members in id order.
+  // piece moves rigidly, each by one loop over its members.
   template <typename Real, Executor Exec>
   static void move(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
                    const StepParams<Real>& sp) {
@@ -215,9 +246,6 @@ struct RigidPiecesCarlson2004 {
     const int* lab = r.label;
     const int* start = r.piece_start;
     const int* member = r.member;
-    exec.sort_by_cell(
-        "rigid pieces", n, n + 1, [=] GS_HD(int i) { return lab[i] >= 0 ? lab[i] : n; }, p.id,
-        r.member_key, r.piece_start, r.member, [] GS_HD(int, int) {});
     exec.parallel_for("rigid pieces", n, [=] GS_HD(int root) {
       if (lab[root] == root) move_piece(p, sp, member, start[root], start[root + 1]);
     });

@@ -36,6 +36,8 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.min_viscosity = stats.min_viscosity;
   r.max_viscosity = stats.max_viscosity;
   r.kinetic_energy = stats.kinetic_energy;
+  r.rigid_fraction = sim.count() > 0 ? double(stats.frozen) / sim.count() : 0;
+  r.rigid_pieces = stats.rigid_pieces;
   const ViscositySolveStats& solve = stats.viscosity_solve;
   r.viscosity_solves = solve.solves;
   r.viscosity_iterations_mean = solve.mean_iterations();
@@ -84,6 +86,8 @@ std::string run_report_json(const RunReport& report) {
   json.value("min_viscosity_Pa_s", report.min_viscosity);
   json.value("max_viscosity_Pa_s", report.max_viscosity);
   json.value("kinetic_energy_J", report.kinetic_energy);
+  json.value("rigid_fraction", report.rigid_fraction);
+  json.value("rigid_pieces", report.rigid_pieces);
   if (report.viscosity_solves > 0) {
     json.begin_object("implicit_viscosity");
     json.value("solves", report.viscosity_solves);

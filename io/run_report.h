@@ -31,6 +31,8 @@ struct RunReport {
   double min_viscosity = 0;           // [Pa s] after clamping
   double max_viscosity = 0;           // [Pa s]
   double kinetic_energy = 0;          // [J] at the end of the run
+  double rigid_fraction = 0;          // [-] frozen (rigid) particles / all, at the end of the run
+  int rigid_pieces = 0;               // [-] connected rigid pieces at the end of the run
   // Implicit viscosity (physics.viscosity.solver: implicit); the object is left out when 0 solves.
   long long viscosity_solves = 0;        // [-] solves of this run
   double viscosity_iterations_mean = 0;  // [-] CG iterations per step

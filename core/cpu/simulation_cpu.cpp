@@ -39,12 +39,11 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
-  rigid_scratch_.resize(5 * static_cast<std::size_t>(count_) + 2);
+  rigid_scratch_.resize(4 * static_cast<std::size_t>(count_) + 2);
   RigidBuffers& rb = buffers_.rigid;
   rb.label = rigid_scratch_.data();
   rb.label_next = rb.label + count_;
-  rb.member_key = rb.label_next + count_;
-  rb.member = rb.member_key + count_;
+  rb.member = rb.label_next + count_;
   rb.piece_start = rb.member + count_;
   params_ = make_step_params<Real>(setup, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();

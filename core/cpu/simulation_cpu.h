@@ -40,7 +40,7 @@ class CpuSimulation final : public Simulation {
   double rho0_;
   HostParticles<Real> state_[2];  // the two buffer sets StepBuffers::particles / spare point into
   std::vector<int> cell_, order_, cell_start_, neighbor_list_, neighbor_count_;
-  std::vector<int> rigid_scratch_;  // RigidBuffers: 5 n + 2
+  std::vector<int> rigid_scratch_;  // RigidBuffers: 4 n + 2
   StepBuffers<Real> buffers_;
   StepParams<Real> params_;
   ToolState tools_;

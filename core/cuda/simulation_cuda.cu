@@ -57,7 +57,7 @@ std::size_t CudaSimulation<Real>::device_bytes(const SimulationSetup& setup) {
   const ParticleFields fields = particle_fields(setup.physics);
   const std::size_t state = 2 * DeviceParticles<Real>::bytes(n, fields, setup.physics.heat);
   const std::size_t grid =
-      ((3 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 2) * sizeof(int);
+      ((7 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 4) * sizeof(int);
   return state + grid + CellSort::device_bytes(n, cells);
 }
 
@@ -78,6 +78,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
       neighbor_list_(static_cast<std::size_t>(kNeighborCapacity) * static_cast<std::size_t>(n_)),
       neighbor_count_(static_cast<std::size_t>(n_)),
       first_bad_(1),
+      rigid_scratch_(4 * static_cast<std::size_t>(n_) + 2),
       sort_(n_, grid_.cells()),
       exec_(stream_.get(), device.multiprocessors, checked_lanes(options.lanes_per_particle)),
       params_(make_step_params<Real>(setup, rho0_)),
@@ -96,6 +97,11 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
+  RigidBuffers& rb = buffers_.rigid;
+  rb.label = rigid_scratch_.data();
+  rb.label_next = rb.label + n_;
+  rb.member = rb.label_next + n_;
+  rb.piece_start = rb.member + n_;
   exec_.set_cell_sort(&sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
@@ -219,6 +225,7 @@ template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  st.rigid_pieces = buffers_.rigid.pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -69,6 +69,7 @@ class CudaSimulation final : public Simulation {
   DeviceBuffer<int> neighbor_list_;   // [-] (kNeighborCapacity * n) column k of slot i at k n + i
   DeviceBuffer<int> neighbor_count_;  // [-] (n)
   DeviceBuffer<int> first_bad_;       // [-] (1) smallest slot holding a non-finite value, or n
+  DeviceBuffer<int> rigid_scratch_;   // [-] (4 n + 2) RigidBuffers
   PinnedValue<int> first_bad_host_;   // its copy, valid once check_done_ has passed
   Event check_done_;
   bool check_pending_ = false;

@@ -29,7 +29,8 @@ target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_ana
   glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
-        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond)
+        ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
+        RigidPiecesCarlson2004.ANinetyPercentRigidBodyCostsLessThanAHotOne)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
   set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")

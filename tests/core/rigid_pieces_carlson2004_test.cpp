@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "core/cpu/simulation_cpu.h"
@@ -180,6 +183,39 @@ TEST(RigidPiecesCarlson2004, OneAndTwoThreadsGiveTheSameBits) {
     result[threads - 1] = sim.snapshot().find("position")->f32;
   }
   EXPECT_EQ(result[0], result[1]);
+}
+
+// The cost, a measurement (slow label: GLASSSIM_SLOW_TESTS=1; it checks the rigid part only, a
+// shared machine's timings assert nothing): steps/s of a 16^3 body at 1500 degC against the
+// same body with its lowest 90 % at 300 degC (rigid), default physics, back to back, each after
+// 20 steps of warm-up; prints both, the ratio and the passes of the step.
+TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
+  if (!std::getenv("GLASSSIM_SLOW_TESTS")) GTEST_SKIP() << "cost: set GLASSSIM_SLOW_TESTS=1";
+  SimulationSetup s;
+  s.solver.backend = BackendKind::kCpu;
+  const int steps = 200;
+  double rate[2];
+  for (int cold : {0, 1}) {
+    cpu::CpuSimulation<float> sim(s);
+    if (cold) cool_bottom(sim, 0.9);
+    for (int k = 0; k < 20; ++k) sim.step({});
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < steps; ++k) sim.step({});
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rate[cold] = steps / wall;
+    const StepStats st = sim.stats();
+    std::printf("%s: %d particles, %d rigid in %d pieces, %.1f steps/s (%s)\n",
+                cold ? "90 % cold" : "all hot", sim.count(), st.frozen, st.rigid_pieces, rate[cold],
+                sim.backend_name().c_str());
+    for (const auto& [label, seconds] : sim.pass_times())
+      std::printf("  %-36s %.3f s\n", label.c_str(), seconds);
+    if (cold) {
+      EXPECT_GT(st.frozen, 0.85 * sim.count());
+      EXPECT_EQ(st.rigid_pieces, 1);
+    }
+  }
+  std::printf("ratio cold / hot: %.2f\n", rate[1] / rate[0]);
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ RunReport sample_report() {
   r.min_viscosity = 1;
   r.max_viscosity = 1000;
   r.kinetic_energy = 1.25e-7;
+  r.rigid_fraction = 0.25;
+  r.rigid_pieces = 2;
   r.pass_seconds = {{"neighbors", 0.75}, {"density", 0.5}};
   r.dump_path = "out/pull.h5";
   r.dump_frames = 16;
@@ -73,6 +75,8 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "min_viscosity_Pa_s": 1,
   "max_viscosity_Pa_s": 1000,
   "kinetic_energy_J": 1.25e-07,
+  "rigid_fraction": 0.25,
+  "rigid_pieces": 2,
   "pass_seconds": [
     {
       "name": "neighbors",
