@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "core/executor.h"
@@ -37,6 +38,20 @@ struct RigidBuffers {
   int rigid = 0;               // [-] this step's rigid particles
   int pieces = 0;              // [-] this step's rigid pieces
 };
+
+// [-] ints of scratch RigidBuffers need for n particles, and the buffers in `scratch` (host or
+// device memory of that many ints).
+inline std::size_t rigid_scratch_size(int n) {
+  return 4 * static_cast<std::size_t>(n) + 2;
+}
+inline RigidBuffers rigid_buffers(int* scratch, int n) {
+  RigidBuffers r;
+  r.label = scratch;
+  r.label_next = r.label + n;
+  r.member = r.label_next + n;
+  r.piece_start = r.member + n;
+  return r;
+}
 
 struct RigidPiecesCarlson2004 {
   GS_HD static bool rigid(std::uint32_t f) { return (f & flag::kFrozen) != 0; }

@@ -39,12 +39,8 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
-  rigid_scratch_.resize(4 * static_cast<std::size_t>(count_) + 2);
-  RigidBuffers& rb = buffers_.rigid;
-  rb.label = rigid_scratch_.data();
-  rb.label_next = rb.label + count_;
-  rb.member = rb.label_next + count_;
-  rb.piece_start = rb.member + count_;
+  rigid_scratch_.resize(rigid_scratch_size(count_));
+  buffers_.rigid = rigid_buffers(rigid_scratch_.data(), count_);
   params_ = make_step_params<Real>(setup, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
   derive_fields(exec_, buffers_, params_);

@@ -78,7 +78,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
       neighbor_list_(static_cast<std::size_t>(kNeighborCapacity) * static_cast<std::size_t>(n_)),
       neighbor_count_(static_cast<std::size_t>(n_)),
       first_bad_(1),
-      rigid_scratch_(4 * static_cast<std::size_t>(n_) + 2),
+      rigid_scratch_(rigid_scratch_size(n_)),
       sort_(n_, grid_.cells()),
       exec_(stream_.get(), device.multiprocessors, checked_lanes(options.lanes_per_particle)),
       params_(make_step_params<Real>(setup, rho0_)),
@@ -97,11 +97,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
-  RigidBuffers& rb = buffers_.rigid;
-  rb.label = rigid_scratch_.data();
-  rb.label_next = rb.label + n_;
-  rb.member = rb.label_next + n_;
-  rb.piece_start = rb.member + n_;
+  buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
   exec_.set_cell_sort(&sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());

@@ -46,6 +46,8 @@ class TestCloud {
     buffers_.cell = cell_.data();
     buffers_.order = order_.data();
     buffers_.cell_start = start_.data();
+    rigid_.resize(rigid_scratch_size(n));
+    buffers_.rigid = rigid_buffers(rigid_.data(), n);
     sort();
   }
 
@@ -57,7 +59,7 @@ class TestCloud {
 
  private:
   HostParticles<Real> a_, b_;
-  std::vector<int> cell_, order_, start_, list_, count_;
+  std::vector<int> cell_, order_, start_, list_, count_, rigid_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };
