@@ -17,7 +17,7 @@ namespace gs {
 namespace flag {
 inline constexpr std::uint32_t kFixed = 1u << 0;     // held by the holder: never moves
 inline constexpr std::uint32_t kFrozen = 1u << 1;    // VFT viscosity above freeze: rigid this step
-inline constexpr std::uint32_t kSurface = 1u << 2;   // rho <= surface_density_ratio * rho0
+inline constexpr std::uint32_t kSurface = 1u << 2;   // touches air (core/surface_particles.h)
 inline constexpr std::uint32_t kGripped = 1u << 3;   // held by tweezers `tool_of(flags)`
 inline constexpr std::uint32_t kAdjacent = 1u << 4;  // in a tweezers' attraction band
 inline constexpr std::uint32_t kClamped = 1u << 5;   // VFT viscosity clamped to [min, max]
@@ -34,7 +34,8 @@ GS_HD GS_INLINE int tool_of(std::uint32_t flags) {
 struct ParticleFields {
   bool temperature = false;  // heat or temperature-dependent viscosity
   bool viscosity = false;    // VFT viscosity
-  bool color = false;        // surface tension colour field
+  bool color = false;        // surface tension colour field (morris2000)
+  bool normal = false;       // surface normals (akinci2013)
 };
 
 // Whether a field of the table (core/particle_fields.h) is allocated for these modules.
@@ -50,6 +51,8 @@ GS_HD GS_INLINE constexpr bool field_present(FieldNeed need, ParticleFields fiel
       return fields.temperature && heat;
     case FieldNeed::kSurfaceTension:
       return fields.color;
+    case FieldNeed::kSurfaceNormal:
+      return fields.normal;
   }
   return false;
 }

@@ -110,7 +110,8 @@ auto neighbors_density_pass(Exec& exec, const ParticleView<Real>& p, const Neigh
   return run_neighbor_pass(exec, "neighbors+density", DensityPass<Real>{p, nb, sp}, NoRecords{});
 }
 
-// Colour field and next temperature (ColorTemperaturePass); then the next temperature becomes
+// Colour field, Akinci normals, offset surface flags and next temperature
+// (ColorTemperaturePass); then the next temperature becomes
 // current. Each term keeps its own sum, so the results equal those of separate loops bit for
 // bit. With both on, the same loop also does particle_terms for each particle after its new
 // temperature, on every executor: one loop and one barrier fewer. Returns whether it did.
@@ -118,11 +119,14 @@ template <typename Real, Executor Exec, typename Records>
 bool color_temperature_pass(Exec& exec, ParticleView<Real>& state, const NeighborView<Real>& nb,
                             const StepParams<Real>& sp, Records records) {
   const bool color = SurfaceTensionMorris2000::on(sp.glass_forces), heat = sp.heat;
-  if (!color && !heat) return false;
-  const bool tools = color && heat && ParticleTerms::any(sp.particle_terms);
-  const char* const label = tools   ? "color+temperature+viscosity+tools"
-                            : color ? (heat ? "color+temperature" : "color")
-                                    : "temperature";
+  const bool normal = SurfaceTensionAkinci2013::on(sp.glass_forces);
+  if (!color && !normal && !heat) return false;
+  const bool tools = (color || normal) && heat && ParticleTerms::any(sp.particle_terms);
+  const char* const label =
+      tools   ? (color ? "color+temperature+viscosity+tools" : "normal+temperature+viscosity+tools")
+      : color ? (heat ? "color+temperature" : "color")
+      : normal ? (heat ? "normal+temperature" : "normal")
+               : "temperature";
   ParticleView<Real> after = state;  // the state once this pass is done
   if (heat) after.temperature = state.temperature_next;
   run_neighbor_pass(exec, label, ColorTemperaturePass<Real>{state, after, nb, sp, tools}, records);

@@ -68,21 +68,26 @@ LaneRecords<Real> run_lanes(Exec& exec, const char* label, const ColorTemperatur
     const LaneBlock<W> b = lane_block<W>(nb, p.n, i0);
     const V t = heat ? lanes_of<V, W>(p.temperature, b.slot) : V{};
     V csum{}, tsum{};
+    SurfaceSums<V> ss;
     for_each_neighbor_record_lanes<L>(
-        nb, p, records,
-        b, [&](const int* j, auto keep, const V* f, V, V, V, V r2) __attribute__((always_inline)) {
-          const V w = poly6(sp.kernel, r2);
-          if (color)
-            csum =
-                keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity]) : csum;
-          if (heat)
-            tsum = keep ? tsum + HeatConductionOda::pair(t, lanes_of<V, W>(p.temperature, j), w)
-                        : tsum;
-        });
+        nb, p, records, b,
+        [&](const int* j, auto keep, const V* f, V dx, V dy, V dz, V r2)
+            __attribute__((always_inline)) {
+              const V w = poly6(sp.kernel, r2);
+              if (color)
+                csum = keep ? csum + SurfaceTensionMorris2000::color_pair(w, f[record::kDensity])
+                            : csum;
+              if (heat)
+                tsum = keep ? tsum + HeatConductionOda::pair(t, lanes_of<V, W>(p.temperature, j), w)
+                            : tsum;
+              surface_sums_add(ss, sp, keep, w, f[record::kDensity], dx, dy, dz, r2);
+            });
     for (int l = 0; l < b.lanes; ++l) {
       const int i = b.slot[l];
+      const SurfaceSums<Real> si{{ss.offset.x[l], ss.offset.y[l], ss.offset.z[l]},
+                                 {ss.normal.x[l], ss.normal.y[l], ss.normal.z[l]}};
       if (b.count[l])
-        set_color_temperature(p, sp, i, t[l], csum[l], tsum[l]);
+        set_color_temperature(p, sp, i, t[l], csum[l], tsum[l], si);
       else
         color_temperature_alone(nb, p, sp, i);
       if (tools) particle_terms(after, sp, i);
@@ -122,6 +127,11 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
     a.vz = lanes_of<V, W>(p.vz, b.slot);
   }
   if (reads & read::kColor) a.color = lanes_of<V, W>(p.color, b.slot);
+  if (reads & read::kNormal) {
+    a.nx = lanes_of<V, W>(p.normal_x, b.slot);
+    a.ny = lanes_of<V, W>(p.normal_y, b.slot);
+    a.nz = lanes_of<V, W>(p.normal_z, b.slot);
+  }
   GlassSums<V> s;
   for_each_neighbor_record_lanes<L>(
       nb, p, records, b,
@@ -136,6 +146,11 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
             o.vz = rec[record::kVz];
             if (reads & read::kViscosity) o.viscosity = lanes_of<V, W>(p.viscosity, j);
             if (reads & read::kColor) o.color = lanes_of<V, W>(p.color, j);
+            if (reads & read::kNormal) {
+              o.nx = lanes_of<V, W>(p.normal_x, j);
+              o.ny = lanes_of<V, W>(p.normal_y, j);
+              o.nz = lanes_of<V, W>(p.normal_z, j);
+            }
             V r;
             for (int l = 0; l < W; ++l) r[l] = std::sqrt(r2[l]);
             GlassForces::add(s, acting, sp.glass_forces, sp, a, o,

@@ -58,6 +58,7 @@ struct ColouredLattice {
   static SimulationSetup with_surface_tension(bool on) {
     SimulationSetup s;
     s.physics.surface_tension = on;
+    s.physics.surface_tension_model = SurfaceTensionModel::kMorris2000;
     s.physics.smoothing_length_ratio = 4;
     return s;
   }
