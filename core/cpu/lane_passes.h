@@ -105,8 +105,8 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
   using V = typename L::value;
   check_records(p, records, b);
   // The terms that act on some lane's particle that takes the glass forces: a gripped, held or
-  // frozen one uses no glass sums (particle_acceleration), and a block of only such particles
-  // walks no neighbours.
+  // frozen one uses no glass sums here (particle_acceleration; the rigid pieces' pass sets the
+  // frozen ones'), and a block of only such particles walks no neighbours.
   unsigned acting = 0;
   for (int l = 0; l < W; ++l)
     if (takes_glass_forces(p.flags[b.slot[l]]))

@@ -40,6 +40,8 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
+  rigid_scratch_.resize(rigid_scratch_size(count_));
+  buffers_.rigid = rigid_buffers(rigid_scratch_.data(), count_);
   params_ = make_step_params<Real>(setup, rho0_);
   stepper_ = TimeStepper(setup_, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
@@ -117,6 +119,7 @@ template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
   StepStats st =
       compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
+  st.rigid_pieces = buffers_.rigid.pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -58,7 +58,7 @@ std::size_t CudaSimulation<Real>::device_bytes(const SimulationSetup& setup) {
   const ParticleFields fields = particle_fields(setup.physics);
   const std::size_t state = 2 * DeviceParticles<Real>::bytes(n, fields, setup.physics.heat);
   const std::size_t grid =
-      ((3 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 2) * sizeof(int);
+      ((8 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 4) * sizeof(int);
   return state + grid + CellSort::device_bytes(n, cells);
 }
 
@@ -79,6 +79,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
       neighbor_list_(static_cast<std::size_t>(kNeighborCapacity) * static_cast<std::size_t>(n_)),
       neighbor_count_(static_cast<std::size_t>(n_)),
       first_bad_(1),
+      rigid_scratch_(rigid_scratch_size(n_)),
       sort_(n_, grid_.cells()),
       exec_(stream_.get(), device.multiprocessors, checked_lanes(options.lanes_per_particle)),
       params_(make_step_params<Real>(setup, rho0_)),
@@ -97,6 +98,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
+  buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
   exec_.set_cell_sort(&sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
@@ -232,6 +234,7 @@ template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
+  st.rigid_pieces = buffers_.rigid.pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -12,6 +12,7 @@ add_executable(glasssim_core_tests
   pressure_wcsph_test.cpp
   radiation_stefan_boltzmann_test.cpp
   resolution_convergence_test.cpp
+  rigid_pieces_carlson2004_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
@@ -34,6 +35,7 @@ target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_ana
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
+        RigidPiecesCarlson2004.ANinetyPercentRigidBodyCostsLessThanAHotOne
         SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
         SurfaceTensionAkinci2013.ADropAtRestStaysAtRest)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)

@@ -203,20 +203,24 @@ double footprint(const Snapshot& snap, double spacing) {
   return w;
 }
 
-// A hot 8^3 cube (10 Pa s) slumps under gravity for 0.1 s. On the no-slip floor (the default) the
-// particles of its base stay where they were: 60 of the 64 within 1e-6 m (measured: 0 to
-// rounding); the 4 corners, which the tensile WCSPH pressure of the initial lattice's surface
-// lifts above the wall's reach (half a spacing) in the first steps, land 0.27 mm inward, towards
-// the body. The footprint (the largest |x|, |y| of a particle within half a spacing of the floor)
-// widens only by particles of the second layer rolling down beside the base (measured 0.15 mm).
-// On a free-slip floor the base itself spreads: every base particle moves
-// (measured: the largest shift 0.89 mm, the footprint 0.88 mm). The symmetric slump carries no
-// horizontal momentum either way.
+// A hot 8^3 cube (10 Pa s, Morris surface tension) slumps under gravity for 0.1 s. On the no-slip
+// floor (the default) the particles of its base stay where they were: 60 of the 64 within 1e-6 m
+// (measured: 0 to rounding); the 4 corners, which the tensile WCSPH pressure of the initial
+// lattice's surface lifts above the wall's reach (half a spacing) in the first steps, land 0.27 mm
+// inward, towards the body. The footprint (the largest |x|, |y| of a particle within half a spacing
+// of the floor) widens only by particles of the second layer rolling down beside the base (measured
+// 0.15 mm). On a free-slip floor the base itself spreads: every base particle moves (measured: the
+// largest shift 0.89 mm, the footprint 0.88 mm). The symmetric slump carries no horizontal momentum
+// either way.
 TEST(WallContactCoulomb, ABodyOnANoSlipFloorKeepsItsFootprintWhileItSlumps) {
   double width[2] = {}, height[2] = {}, shift[2] = {}, corner_shift[2] = {};
   int stayed[2] = {}, base = 0;
   for (int slip = 0; slip < 2; ++slip) {
     SimulationSetup s = resting_box({8e-3, 8e-3, 8e-3}, 10);
+    // The wall's hold, not the rounding: with akinci2013 (the default since the surface merge)
+    // cohesion lifts the base's edge rows above the reach as the cube rounds, and 36 of the 64
+    // stay (measured); Morris's CSF, in effect absent at a free surface, leaves the base down.
+    s.physics.surface_tension_model = SurfaceTensionModel::kMorris2000;
     if (slip) s.physics.floor.condition = WallCondition::kFreeSlip;
     std::unique_ptr<Simulation> sim = make_simulation(s);
     const Snapshot start = sim->snapshot();
