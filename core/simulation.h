@@ -17,9 +17,16 @@
 
 namespace gs {
 
-struct SimulationSetup {
+// A body after the first, with its own material (scenario `bodies:`).
+struct MoreBody {
   BodySpec body;
   MaterialSpec material;
+};
+
+struct SimulationSetup {
+  BodySpec body;          // the body, or the first of several: its spacing is the lattice's
+  MaterialSpec material;  // its material
+  std::vector<MoreBody> more_bodies;  // the other bodies, in particle id order after the first
   PhysicsSpec physics;
   SolverSpec solver;
 };
@@ -38,6 +45,7 @@ struct StepStats {
   double kinetic_energy = 0;                              // [J]
   long long neighbor_pairs = 0;                           // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
+  int rigid_pieces = 0;                 // connected pieces of frozen glass in the last step
   ViscositySolveStats viscosity_solve;  // implicit viscosity solves so far (backend's record)
   // [N] per tweezers of the last step's commands: the force of its gripped glass on it (zero
   // while open; core/grip_reaction.h), as Simulation::grip_reactions()
