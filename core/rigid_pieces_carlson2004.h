@@ -37,14 +37,15 @@ struct RigidBuffers {
   int* piece_start = nullptr;  // [-] (n + 2) first member of the piece of root slot r
   int* member = nullptr;       // [-] (n) rigid slots grouped by piece, in slot order within each
   int* border = nullptr;       // [-] (n) 1: a rigid particle with a neighbour outside its piece
-  int rigid = 0;               // [-] this step's rigid particles
-  int pieces = 0;              // [-] this step's rigid pieces
+  // [-] (3) this step's rigid particles, rigid pieces, and 1 where any particle is rigid: on the
+  // device with the labels, so that the step needs no value on the host (a CUDA graph replays it).
+  int* count = nullptr;
 };
 
 // [-] ints of scratch RigidBuffers need for n particles, and the buffers in `scratch` (host or
 // device memory of that many ints).
 inline std::size_t rigid_scratch_size(int n) {
-  return 5 * static_cast<std::size_t>(n) + 2;
+  return 5 * static_cast<std::size_t>(n) + 5;
 }
 inline RigidBuffers rigid_buffers(int* scratch, int n) {
   RigidBuffers r;
@@ -53,15 +54,12 @@ inline RigidBuffers rigid_buffers(int* scratch, int n) {
   r.member = r.label_next + n;
   r.border = r.member + n;
   r.piece_start = r.border + n;
+  r.count = r.piece_start + n + 2;
   return r;
 }
 
 struct RigidPiecesCarlson2004 {
   GS_HD static bool rigid(std::uint32_t f) { return (f & flag::kFrozen) != 0; }
-
-  struct Count {
-    int rigid = 0, pieces = 0;
-  };
 
   // The root of slot i's piece, halving the path on the way.
   GS_HD static int find(int* parent, int i) {
@@ -69,23 +67,23 @@ struct RigidPiecesCarlson2004 {
     return i;
   }
 
-  // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop: union-find over the
-  // rigid neighbour pairs, the root of each union the smaller slot (so each piece's label is its
-  // smallest slot, whatever the order of the unions), then a counting sort of the rigid slots by
-  // label (piece_start, member: slot order within each piece). O(n) with ~27 neighbours each;
-  // serial because one task costs one barrier, where the rounds of a parallel labelling cost one
-  // each (on a loaded 2-core machine a barrier costs more than this loop at 4096 particles).
+  // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop, after mark() gave
+  // every rigid slot its own label: union-find over the rigid neighbour pairs, the root of each
+  // union the smaller slot (so each piece's label is its smallest slot, whatever the order of the
+  // unions), then a counting sort of the rigid slots by label (piece_start, member: slot order
+  // within each piece). O(n) with ~27 neighbours each; serial because one task costs one barrier,
+  // where the rounds of a parallel labelling cost one each (on a loaded 2-core machine a barrier
+  // costs more than this loop at 4096 particles). With nothing rigid it returns at once.
   template <typename Real>
-  GS_HD static Count label_serial(const RigidBuffers& r, const ParticleView<Real>& p,
-                                  const NeighborView<Real>& nb) {
+  GS_HD static void label_serial(const RigidBuffers& r, const ParticleView<Real>& p,
+                                 const NeighborView<Real>& nb) {
     const int n = p.n;
     int* const lab = r.label;
-    Count c;
-    for (int i = 0; i < n; ++i) {
-      lab[i] = rigid(p.flags[i]) ? i : -1;
-      c.rigid += lab[i] >= 0 ? 1 : 0;
-    }
-    if (c.rigid == 0) return c;
+    int* const c = r.count;
+    c[0] = c[1] = 0;
+    if (c[2] == 0) return;
+    c[2] = 0;
+    for (int i = 0; i < n; ++i) c[0] += lab[i] >= 0 ? 1 : 0;
     // Every rigid neighbour is in the same piece (the pieces are the components of these
     // pairs), so a particle with no fluid neighbour has no pair outside its piece: `border` 0.
     for (int i = 0; i < n; ++i) {
@@ -107,7 +105,7 @@ struct RigidPiecesCarlson2004 {
     for (int i = 0; i < n; ++i) {
       if (lab[i] < 0) continue;
       lab[i] = find(lab, i);
-      c.pieces += lab[i] == i ? 1 : 0;
+      c[1] += lab[i] == i ? 1 : 0;
       ++start[lab[i] + 1];
     }
     for (int k = 0; k < n; ++k) start[k + 1] += start[k];
@@ -115,25 +113,22 @@ struct RigidPiecesCarlson2004 {
     for (int k = 0; k < n; ++k) cursor[k] = start[k];
     for (int i = 0; i < n; ++i)
       if (lab[i] >= 0) r.member[cursor[lab[i]]++] = i;
-    return c;
   }
 
-  // The labels and members of this step's pieces; returns the number of rigid particles (0:
-  // nothing to do).
+  // The labels and members of this step's pieces, and their counts in r.count. A rigid slot is
+  // labelled by itself and flags count[2] in parallel first, so that the serial loop runs only
+  // where something is rigid.
   template <typename Real, Executor Exec>
-  static int label(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
-                   const NeighborView<Real>& nb) {
-    r.rigid = r.pieces = 0;
-    if (!p.viscosity) return 0;  // without the VFT viscosity nothing freezes
-    const RigidBuffers buffers = r;
-    const Count c = exec.parallel_reduce(
-        "rigid labels", 1, Count{}, [=] GS_HD(int) { return label_serial(buffers, p, nb); },
-        [] GS_HD(Count a, Count b) {
-          return Count{a.rigid + b.rigid, a.pieces + b.pieces};
-        });
-    r.rigid = c.rigid;
-    r.pieces = c.pieces;
-    return r.rigid;
+  static void label(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
+                    const NeighborView<Real>& nb) {
+    int* const lab = r.label;
+    int* const c = r.count;
+    exec.parallel_for("rigid reset", 1, [=] GS_HD(int) { c[2] = 0; });
+    exec.parallel_for("rigid mark", p.n, [=] GS_HD(int i) {
+      lab[i] = rigid(p.flags[i]) ? i : -1;
+      if (lab[i] >= 0) c[2] = 1;  // every writer writes the same value
+    });
+    exec.parallel_for("rigid labels", 1, [=] GS_HD(int) { label_serial(r, p, nb); });
   }
 
   // The acceleration of rigid particle i by the glass outside its piece and gravity: fluid
@@ -156,13 +151,14 @@ struct RigidPiecesCarlson2004 {
   }
 
   // Labels the pieces and sets the acceleration of every rigid particle (after the force pass,
-  // which leaves them none); returns whether any particle is rigid. A particle off the border
-  // of its piece has no pair to sum: its acceleration is that of no neighbours (gravity), the
-  // same bits as the loop that skips every pair.
+  // which leaves them none); returns whether any particle can be rigid (VFT viscosity on). A
+  // particle off the border of its piece has no pair to sum: its acceleration is that of no
+  // neighbours (gravity), the same bits as the loop that skips every pair.
   template <typename Real, Executor Exec>
-  static bool forces(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
+  static bool forces(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                      const NeighborView<Real>& nb, const StepParams<Real>& sp) {
-    if (label(exec, r, p, nb) == 0) return false;
+    if (!p.viscosity) return false;  // without the VFT viscosity nothing freezes
+    label(exec, r, p, nb);
     const int* lab = r.label;
     const int* border = r.border;
     exec.parallel_for("rigid forces", p.n, [=] GS_HD(int i) {
@@ -325,7 +321,7 @@ struct RigidPiecesCarlson2004 {
   // After the integrator (which gave the rigid particles v + dt a and left them in place): every
   // piece moves rigidly, each by one loop over its members.
   template <typename Real, Executor Exec>
-  static void move(Exec& exec, RigidBuffers& r, const ParticleView<Real>& p,
+  static void move(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                    const StepParams<Real>& sp) {
     const int n = p.n;
     const int* lab = r.label;

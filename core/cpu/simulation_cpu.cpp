@@ -111,7 +111,7 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   if (stepper_.adaptive()) {
     Motion m = measure_motion(exec_, buffers_.particles);
     m.max_acceleration = s.max_acceleration;  // the restored velocities give the speed
-    m.most_accelerated = -1;  // the snapshot keeps the value, not whose it was
+    m.most_accelerated = -1;                  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);
   }
 }
@@ -120,7 +120,7 @@ template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
   StepStats st =
       compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
-  st.rigid_pieces = buffers_.rigid.pieces;
+  st.rigid_pieces = buffers_.rigid.count[1];
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -235,7 +235,11 @@ template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
-  st.rigid_pieces = buffers_.rigid.pieces;
+  int pieces = 0;
+  GS_CUDA_CHECK(cudaMemcpyAsync(&pieces, buffers_.rigid.count + 1, sizeof(int),
+                                cudaMemcpyDeviceToHost, stream_.get()));
+  GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+  st.rigid_pieces = pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;
