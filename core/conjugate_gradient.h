@@ -14,13 +14,13 @@
 namespace gs {
 
 struct CgSettings {
-  double tolerance = 1e-6;   // [-] stop at |b - A x| <= tolerance |b|
+  double tolerance = 1e-6;   // [-] stop at |b - A x| <= tolerance * scale (the caller's scale)
   int max_iterations = 100;  // [-] at most this many iterations
 };
 
 struct CgResult {
   int iterations = 0;      // iterations done
-  double residual = 0;     // [-] |r| / |b| of the recursively updated residual r
+  double residual = 0;     // [-] |r| / scale of the recursively updated residual r
   bool converged = false;  // residual <= tolerance within max_iterations
 };
 
@@ -35,10 +35,13 @@ struct CgDots {
 };
 
 // Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
-// executor; precondition(i, r_i) (GS_HD) returns z_i = M_i^-1 r_i.
+// executor; precondition(i, r_i) (GS_HD) returns z_i = M_i^-1 r_i. The stopping test is
+// |r| <= tolerance * scale: the caller says what size of residual matters (|b| is no such measure
+// where b holds large terms that cancel in the solution; 0: |b|).
 template <typename Exec, typename Apply, typename Precondition>
 CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& apply,
-                            const Precondition& precondition, const CgSettings& settings) {
+                            const Precondition& precondition, const CgSettings& settings,
+                            double scale = 0) {
   const Vec3Field<double> x = v.x, b = v.b, r = v.r, z = v.z, d = v.d, q = v.q;
   const auto add = [] GS_HD(double s, double t) { return s + t; };
   const auto add_dots = [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; };
@@ -47,9 +50,11 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     return CgDots{dot(ri, ri), dot(ri, z.get(i))};
   };
   CgResult result;
-  const double bb = exec.parallel_reduce(
-      "cg dot", n, 0.0, [=] GS_HD(int i) { return length_squared(b.get(i)); }, add);
-  if (bb == 0) {
+  const double ss =
+      scale > 0 ? scale * scale
+                : exec.parallel_reduce(
+                      "cg dot", n, 0.0, [=] GS_HD(int i) { return length_squared(b.get(i)); }, add);
+  if (ss == 0) {  // b = 0: x = 0 exactly
     exec.parallel_for("cg update", n, [=] GS_HD(int i) { x.set(i, Vec3<double>{}); });
     result.converged = true;
     return result;
@@ -63,7 +68,7 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     d.set(i, zi);
   });
   CgDots dots = exec.parallel_reduce("cg dot", n, CgDots{}, residual_dots, add_dots);
-  const double threshold = settings.tolerance * settings.tolerance * bb;
+  const double threshold = settings.tolerance * settings.tolerance * ss;
   while (dots.rr > threshold && result.iterations < settings.max_iterations) {
     apply(d, q);
     const double dq = exec.parallel_reduce(
@@ -83,7 +88,7 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     if (dots.rr <= threshold) break;
     exec.parallel_for("cg update", n, [=] GS_HD(int i) { d.set(i, z.get(i) + beta * d.get(i)); });
   }
-  result.residual = std::sqrt(dots.rr / bb);
+  result.residual = std::sqrt(dots.rr / ss);
   result.converged = dots.rr <= threshold;
   return result;
 }

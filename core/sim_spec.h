@@ -80,9 +80,9 @@ struct PhysicsSpec {
   double viscosity_constant = 0.0;  // [Pa s] > 0: every particle has this viscosity at any
                                     // temperature (no VFT, clamp or freezing); 0: VFT
   ViscositySolver viscosity_solver = ViscositySolver::kExplicit;
-  double viscosity_tolerance = 1.0e-4;          // [-] implicit: CG stops at |r| <= tolerance |b|
-  int viscosity_max_iterations = 500;           // [-] implicit: CG iteration cap per step
-  bool viscosity_warm_start = true;             // implicit: start from the previous step's change
+  double viscosity_tolerance = 1.0e-4;  // [-] implicit: CG stops at |r| <= tolerance |v_ref|
+  int viscosity_max_iterations = 500;   // [-] implicit: CG iteration cap per step
+  bool viscosity_warm_start = true;     // implicit: start from the previous step's change
   long long viscosity_unconverged_limit = 100;  // [-] implicit: capped solves before exit 1
 
   bool heat = true;  // conduction + air cooling + burner (2.18-2.20)

@@ -17,8 +17,8 @@ struct ViscositySolveStats {
   long long solves = 0;       // steps that solved
   long long iterations = 0;   // CG iterations over all solves
   int max_iterations = 0;     // the most in one solve
-  double last_residual = 0;   // [-] |r| / |b| at the end of the latest solve
-  double max_residual = 0;    // [-] the largest final |r| / |b| of any solve
+  double last_residual = 0;   // [-] |r| / |v_ref| at the end of the latest solve
+  double max_residual = 0;    // [-] the largest final |r| / |v_ref| of any solve
   long long unconverged = 0;  // solves that stopped at the iteration cap
   double mean_iterations() const { return solves > 0 ? double(iterations) / solves : 0.0; }
 };

@@ -247,9 +247,16 @@ struct WeilerApply {
 // The implicit viscous step: with p.ax..az holding the other accelerations, v* = v + dt a, solve
 // A v = b, then add (L v)_i to the acceleration of every free particle (momentum exact; it is the
 // solution plus the final residual). A solve that did not converge adds (v - v*) / dt instead: its
-// residual may be large, its iterate is bounded. warm (null: none) holds
-// each particle's solution less its right-hand side from the previous step, the next initial guess,
-// and is rewritten with this step's.
+// residual may be large, its iterate is bounded.
+//
+// The stopping test is |r| <= tolerance |v_ref|, v_ref the velocities before the solve (v* of the
+// free particles, the prescribed ones of the others), not |b|: the velocity the step produces is
+// v = x + r = x_exact + (I - A^-1) r, and A >= I, so its error is at most |r| whatever mu is. b is
+// no measure of it: next to a gripped particle b holds the coupling dt s_ij (v_j . x_ij) x_ij,
+// which grows as mu dt / (rho h^2) (1e6 |v_j| at 1e8 Pa s) and cancels in the solution; |r| <= tol
+// |b| then let velocity errors of tol 1e6 |v_j| through. For the same reason the initial guess is
+// v* (plus, with warm (null: none), the previous step's change x - v*, by particle id; rewritten
+// with this step's), never b.
 template <typename Real, typename Exec, typename Pairs>
 CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView<Real>& p,
                               const StepParams<Real>& sp, const WeilerBuffers& w,
@@ -262,43 +269,55 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   const auto vstar_of = [=] GS_HD(int i) {
     return Vec3<double>{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i], p.vz[i] + dt * p.az[i]};
   };
-  // Prescribed velocities first (x and b), then the free rows, which read them.
-  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    fixed[i] = weiler_prescribed(p.flags[i]) ? 1 : 0;
-    if (fixed[i]) {
-      const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
-      x.set(i, v);
-      b.set(i, v);
-    }
-  });
+  // Prescribed velocities first (x and b), then the free rows, which read them; |v_ref|^2 on the
+  // way.
+  const auto add = [] GS_HD(double s, double t) { return s + t; };
+  const double ref2 = exec.parallel_reduce(
+      "viscosity setup", p.n, 0.0,
+      [=] GS_HD(int i) {
+        fixed[i] = weiler_prescribed(p.flags[i]) ? 1 : 0;
+        if (!fixed[i]) return length_squared(vstar_of(i));
+        const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
+        x.set(i, v);
+        b.set(i, v);
+        return length_squared(v);
+      },
+      add);
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
     const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, fixed, x, i);
     block[i] = row.block_inverse;
     if (fixed[i]) return;
-    const Vec3<double> bi = vstar_of(i) - row.known;
-    b.set(i, bi);
+    const Vec3<double> vs = vstar_of(i);
+    b.set(i, vs - row.known);
     const int k = warm.x != nullptr ? p.id[i] : 0;
     x.set(i, warm.x != nullptr
-                 ? bi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
-                 : bi);
+                 ? vs + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
+                 : vs);
   });
   const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, fixed};
   const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
-  const CgResult result = conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings);
+  const CgResult result =
+      conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings, std::sqrt(ref2));
   const bool converged = result.converged;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
+    // Held, frozen, gripped: the integrator sets their velocity (and their change is none).
+    if (fixed[i]) {
+      if (warm.x) {
+        const int k = p.id[i];
+        warm.x[k] = warm.y[k] = warm.z[k] = Real(0);
+      }
+      return;
+    }
+    const Vec3<double> change = x.get(i) - vstar_of(i);
     if (warm.x) {
-      const Vec3<double> change = x.get(i) - b.get(i);
       const int k = p.id[i];
       warm.x[k] = static_cast<Real>(change.x);
       warm.y[k] = static_cast<Real>(change.y);
       warm.z[k] = static_cast<Real>(change.z);
     }
-    // Held, frozen, gripped: the integrator sets their velocity.
-    if (fixed[i]) return;
     // (L v)_i, or the iterate where CG stopped short.
-    const Vec3<double> a = converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i)
-                                     : (1 / dt) * (x.get(i) - vstar_of(i));
+    const Vec3<double> a =
+        converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i) : (1 / dt) * change;
     p.ax[i] += static_cast<Real>(a.x);
     p.ay[i] += static_cast<Real>(a.y);
     p.az[i] += static_cast<Real>(a.z);

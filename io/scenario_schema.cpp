@@ -196,9 +196,11 @@ std::vector<Field<S>> make_scenario_fields() {
       "et al. 2018 (docs/physics.md), no viscous dt limit",
       {{"explicit", ViscositySolver::kExplicit}, {"implicit", ViscositySolver::kImplicit}},
       [](S& s) { return &s.physics.viscosity_solver; }));
-  t.push_back(number<S>("physics.viscosity.tolerance", "-", inside(0, 1),
-                        "implicit: CG stops at |b - A v| <= tolerance |b|",
-                        [](S& s) { return &s.physics.viscosity_tolerance; }));
+  t.push_back(
+      number<S>("physics.viscosity.tolerance", "-", inside(0, 1),
+                "implicit: CG stops at |b - A v| <= tolerance |v_ref|, v_ref the velocities before "
+                "the solve (its velocity error is at most the residual)",
+                [](S& s) { return &s.physics.viscosity_tolerance; }));
   t.push_back(number<S>("physics.viscosity.max_iterations", "-", between(1, 100000),
                         "implicit: CG iterations per step at most",
                         [](S& s) { return &s.physics.viscosity_max_iterations; }));

@@ -2,8 +2,11 @@
 // gripped and pulled; 40 steps) with the implicit viscosity solver: each case either runs to the
 // end with a finite, bounded kinetic energy, or is refused by validate with exit 2 and a message
 // that gives the largest value that works. The bound is M c^2 / 2, every particle moving at the
-// speed of sound, past which weakly compressible SPH means nothing. The table of these cases and of
-// the ones that still fail is in docs/physics.md ("Stability at the extremes").
+// speed of sound, past which weakly compressible SPH means nothing; where the tweezers grip a body
+// viscous enough to follow them (>= 1e6 Pa s), the tighter physical bound M v_tool^2 / 2 (no
+// particle faster than the tool that drags it: Stokes flow between a held rod and the tool). The
+// table of these cases and of the ones that still fail is in docs/physics.md ("Stability at the
+// extremes").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,9 +24,10 @@ const std::string kTiny = std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml";
 
 struct ExtremeCase {
   const char* name;
-  const char* sets;     // --set overrides on top of the implicit solver
-  int exit_code;        // 0: runs bounded; 2: refused by validate
-  const char* message;  // exit 2: part of the refusal, with the largest workable value
+  const char* sets;           // --set overrides on top of the implicit solver
+  int exit_code;              // 0: runs bounded; 2: refused by validate
+  const char* message;        // exit 2: part of the refusal, with the largest workable value
+  bool follows_tool = false;  // exit 0: bounded by the tool's speed, not the speed of sound
 };
 
 // The number after `"key": ` in the run report.
@@ -51,18 +55,28 @@ TEST_P(Extremes, RunsBoundedOrIsRefusedWithTheLargestWorkableValue) {
     EXPECT_NE(r.output.find(c.message), std::string::npos) << r.output;
     return;
   }
-  // 216 particles of 2230 kg/m^3 x (1 mm)^3, c = 3 m/s.
-  const double mass = 216 * 2230 * 1e-9, c_sound = 3;
+  // 216 particles of 2230 kg/m^3 x (1 mm)^3, c = 3 m/s; the tweezers move 1 mm in 0.01 s.
+  const double mass = 216 * 2230 * 1e-9, c_sound = 3, v_tool = 0.1;
+  const double speed = c.follows_tool ? v_tool : c_sound;
   const double energy = report_number(dir / "report.json", "kinetic_energy_J");
   EXPECT_TRUE(std::isfinite(energy)) << r.output;
-  EXPECT_LT(energy, 0.5 * mass * c_sound * c_sound) << r.output;
+  EXPECT_LT(energy, 0.5 * mass * speed * speed) << r.output;
 }
 
 const ExtremeCase kCases[] = {
     {"viscosity_1e-2", "--set physics.viscosity.constant=1e-2", 0, ""},
     {"viscosity_1", "--set physics.viscosity.constant=1", 0, ""},
     {"viscosity_1e4", "--set physics.viscosity.constant=1e4", 0, ""},
-    {"viscosity_1e6", "--set physics.viscosity.constant=1e6", 0, ""},
+    {"viscosity_1e6", "--set physics.viscosity.constant=1e6", 0, "", true},
+    {"viscosity_1e8", "--set physics.viscosity.constant=1e8", 0, "", true},
+    {"viscosity_1e10", "--set physics.viscosity.constant=1e10", 0, "", true},
+    {"viscosity_1e12", "--set physics.viscosity.constant=1e12", 0, "", true},
+    {"viscosity_1e8_double", "--set physics.viscosity.constant=1e8 --set solver.precision=double",
+     0, "", true},
+    {"viscosity_1e10_double", "--set physics.viscosity.constant=1e10 --set solver.precision=double",
+     0, "", true},
+    {"viscosity_1e10_dt_auto", "--set physics.viscosity.constant=1e10 --set solver.dt=auto", 0, "",
+     true},
     {"viscosity_1e12_no_tools", "--set physics.viscosity.constant=1e12 --set tools=[]", 0, ""},
     {"explicit_viscosity_1e4",
      "--set physics.viscosity.constant=1e4 --set physics.viscosity.solver=explicit", 2,
