@@ -154,13 +154,17 @@ int bench(const BenchArgs& args) {
   rows.push_back({std::to_string(sides.front()) + "^3, heat + surface tension off",
                   timed(lean, args.seconds)});
   const std::size_t lean_row = rows.size() - 1;
-  // The implicit viscosity over the VFT range up to 1e8 Pa s (the explicit step clamps at 25).
-  SimulationSetup implicit = bench_setup(sides.front(), backend);
-  implicit.physics.viscosity_solver = ViscositySolver::kImplicit;
-  implicit.physics.viscosity_max = 1e8;
-  implicit.physics.freeze_viscosity = 1e9;
-  rows.push_back({std::to_string(sides.front()) + "^3, implicit viscosity to 1e8",
-                  timed(implicit, args.seconds)});
+  // The implicit viscosity over the VFT range up to 1e8 Pa s (the explicit step clamps at 25), at
+  // every size: each step carries a CG solve, whose iterations grow with the body.
+  const std::size_t implicit_rows = rows.size();
+  for (int side : sides) {
+    SimulationSetup implicit = bench_setup(side, backend);
+    implicit.physics.viscosity_solver = ViscositySolver::kImplicit;
+    implicit.physics.viscosity_max = 1e8;
+    implicit.physics.freeze_viscosity = 1e9;
+    rows.push_back(
+        {std::to_string(side) + "^3, implicit viscosity to 1e8", timed(implicit, args.seconds)});
+  }
 
   if (args.json) {
     print_json(rows, backend_name);
@@ -177,8 +181,9 @@ int bench(const BenchArgs& args) {
       if (row.result.particles == 4096 && &row < &rows[lean_row])
         std::printf("ratio to the thesis at 4096 particles: %.1fx\n",
                     row.result.steps_per_s / 163.0);
-    std::printf("%s: %s\n", rows.back().label.c_str(),
-                describe(rows.back().result.viscosity_solve).c_str());
+    for (std::size_t k = implicit_rows; k < rows.size(); ++k)
+      std::printf("%s: %s\n", rows[k].label.c_str(),
+                  describe(rows[k].result.viscosity_solve).c_str());
     print_passes(rows.front().result);
   }
   if (args.render) {

@@ -35,20 +35,20 @@ struct CgDots {
 };
 
 // Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
-// executor; precondition(i, r_i) (GS_HD) returns z_i = M_i^-1 r_i. The stopping test is
+// executor and returns in . out (one pass: a parallel_reduce whose map writes out);
+// precondition(i, r_i) (GS_HD) returns z_i = M_i^-1 r_i. The stopping test is
 // |r| <= tolerance * scale: the caller says what size of residual matters (|b| is no such measure
-// where b holds large terms that cancel in the solution; 0: |b|).
+// where b holds large terms that cancel in the solution; 0: |b|). residual_given: v.r already
+// holds b - A x (the caller built x from vectors whose products with A it had).
+// Each iteration is three passes: A d with d . A d, the update of x, r, z with r . r and r . z,
+// and the new direction.
 template <typename Exec, typename Apply, typename Precondition>
 CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& apply,
                             const Precondition& precondition, const CgSettings& settings,
-                            double scale = 0) {
+                            double scale = 0, bool residual_given = false) {
   const Vec3Field<double> x = v.x, b = v.b, r = v.r, z = v.z, d = v.d, q = v.q;
   const auto add = [] GS_HD(double s, double t) { return s + t; };
   const auto add_dots = [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; };
-  const auto residual_dots = [=] GS_HD(int i) {
-    const Vec3<double> ri = r.get(i);
-    return CgDots{dot(ri, ri), dot(ri, z.get(i))};
-  };
   CgResult result;
   const double ss =
       scale > 0 ? scale * scale
@@ -59,29 +59,34 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     result.converged = true;
     return result;
   }
-  apply(x, q);
-  exec.parallel_for("cg update", n, [=] GS_HD(int i) {
-    const Vec3<double> ri = b.get(i) - q.get(i);
-    const Vec3<double> zi = precondition(i, ri);
-    r.set(i, ri);
-    z.set(i, zi);
-    d.set(i, zi);
-  });
-  CgDots dots = exec.parallel_reduce("cg dot", n, CgDots{}, residual_dots, add_dots);
+  if (!residual_given) apply(x, q);
+  CgDots dots = exec.parallel_reduce(
+      "cg update", n, CgDots{},
+      [=] GS_HD(int i) {
+        const Vec3<double> ri = residual_given ? r.get(i) : b.get(i) - q.get(i);
+        const Vec3<double> zi = precondition(i, ri);
+        r.set(i, ri);
+        z.set(i, zi);
+        d.set(i, zi);
+        return CgDots{dot(ri, ri), dot(ri, zi)};
+      },
+      add_dots);
   const double threshold = settings.tolerance * settings.tolerance * ss;
   while (dots.rr > threshold && result.iterations < settings.max_iterations) {
-    apply(d, q);
-    const double dq = exec.parallel_reduce(
-        "cg dot", n, 0.0, [=] GS_HD(int i) { return dot(d.get(i), q.get(i)); }, add);
+    const double dq = apply(d, q);
     if (!(dq > 0)) break;  // A is not positive definite on d (or NaN): stop, not converged
     const double alpha = dots.rz / dq;
-    exec.parallel_for("cg update", n, [=] GS_HD(int i) {
-      x.set(i, x.get(i) + alpha * d.get(i));
-      const Vec3<double> ri = r.get(i) - alpha * q.get(i);
-      r.set(i, ri);
-      z.set(i, precondition(i, ri));
-    });
-    const CgDots next = exec.parallel_reduce("cg dot", n, CgDots{}, residual_dots, add_dots);
+    const CgDots next = exec.parallel_reduce(
+        "cg update", n, CgDots{},
+        [=] GS_HD(int i) {
+          x.set(i, x.get(i) + alpha * d.get(i));
+          const Vec3<double> ri = r.get(i) - alpha * q.get(i);
+          const Vec3<double> zi = precondition(i, ri);
+          r.set(i, ri);
+          z.set(i, zi);
+          return CgDots{dot(ri, ri), dot(ri, zi)};
+        },
+        add_dots);
     const double beta = next.rz / dots.rz;
     dots = next;
     ++result.iterations;

@@ -224,7 +224,8 @@ struct WeilerBuffers {
   WeilerPairCoeffs pairs;
 };
 
-// out = A in on the executor (a named functor: nvcc allows device lambdas in member functions).
+// out = A in on the executor, returning in . out (a named functor: nvcc allows device lambdas in
+// member functions).
 template <typename Real, typename Exec, typename Pairs>
 struct WeilerApply {
   Exec& exec;
@@ -233,14 +234,20 @@ struct WeilerApply {
   StepParams<Real> sp;
   WeilerPairCoeffs coeffs;
   const std::uint8_t* fixed;
-  void operator()(Vec3Field<double> in, Vec3Field<double> out) const {
+  double operator()(Vec3Field<double> in, Vec3Field<double> out) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
     const WeilerPairCoeffs c = coeffs;
     const std::uint8_t* const f = fixed;
-    exec.parallel_for("viscosity cg", pv.n,
-                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, c, f, in, i)); });
+    return exec.parallel_reduce(
+        "viscosity cg", pv.n, 0.0,
+        [=] GS_HD(int i) {
+          const Vec3<double> ai = weiler_apply(pr, pv, s, c, f, in, i);
+          out.set(i, ai);
+          return dot(in.get(i), ai);
+        },
+        [] GS_HD(double u, double w) { return u + w; });
   }
 };
 
@@ -255,13 +262,20 @@ struct WeilerApply {
 // no measure of it: next to a gripped particle b holds the coupling dt s_ij (v_j . x_ij) x_ij,
 // which grows as mu dt / (rho h^2) (1e6 |v_j| at 1e8 Pa s) and cancels in the solution; |r| <= tol
 // |b| then let velocity errors of tol 1e6 |v_j| through. For the same reason the initial guess is
-// v* (plus, with warm (null: none), the previous step's change x - v*, by particle id; rewritten
-// with this step's), never b.
+// never b.
+//
+// Initial guess: the best point, in A's energy norm, of the line x = v + c g, g = v* + w - v
+// (w, with warm: the previous step's change x - v*, by particle id; rewritten with this step's).
+// c = 1 is v* + w, right where viscosity changes little in a step; c = 0 is the current velocity,
+// right in the stiff limit, where the solve takes back the step's kick dt a (gravity, pressure
+// noise) and v* + w carries that kick's change since the last step, mu dt / (rho h^2) times
+// amplified. c = g . (b - A v) / g . A g costs one more product with A; the residual
+// b - A v - c A g goes to CG as given.
 template <typename Real, typename Exec, typename Pairs>
 CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView<Real>& p,
                               const StepParams<Real>& sp, const WeilerBuffers& w,
                               Vec3Field<Real> warm, const CgSettings& settings) {
-  const Vec3Field<double> x = w.cg.x, b = w.cg.b;
+  const Vec3Field<double> x = w.cg.x, b = w.cg.b, r = w.cg.r, g = w.cg.d, ag = w.cg.z;
   Sym3* const block = w.block;
   std::uint8_t* const fixed = w.fixed;
   const WeilerPairCoeffs coeffs = w.pairs;
@@ -280,6 +294,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
         const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
         x.set(i, v);
         b.set(i, v);
+        g.set(i, Vec3<double>{});
         return length_squared(v);
       },
       add);
@@ -287,17 +302,33 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, fixed, x, i);
     block[i] = row.block_inverse;
     if (fixed[i]) return;
-    const Vec3<double> vs = vstar_of(i);
+    const Vec3<double> vs = vstar_of(i), vi{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])};
     b.set(i, vs - row.known);
+    x.set(i, vi);
     const int k = warm.x != nullptr ? p.id[i] : 0;
-    x.set(i, warm.x != nullptr
-                 ? vs + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
-                 : vs);
+    g.set(i, warm.x != nullptr
+                 ? vs - vi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
+                 : vs - vi);
   });
   const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, fixed};
-  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
+  apply(x, r);  // A v, then b - A v
+  const double gag = apply(g, ag);
+  const double gr = exec.parallel_reduce(
+      "viscosity setup", p.n, 0.0,
+      [=] GS_HD(int i) {
+        const Vec3<double> ri = b.get(i) - r.get(i);
+        r.set(i, ri);
+        return dot(g.get(i), ri);
+      },
+      add);
+  const double c = gag > 0 ? gr / gag : 0;
+  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
+    x.set(i, x.get(i) + c * g.get(i));
+    r.set(i, r.get(i) - c * ag.get(i));
+  });
+  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& ri) { return block[i] * ri; };
   const CgResult result =
-      conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings, std::sqrt(ref2));
+      conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings, std::sqrt(ref2), true);
   const bool converged = result.converged;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     // Held, frozen, gripped: the integrator sets their velocity (and their change is none).
