@@ -35,8 +35,8 @@ struct RunReport {
   long long viscosity_solves = 0;        // [-] solves of this run
   double viscosity_iterations_mean = 0;  // [-] CG iterations per step
   int viscosity_iterations_max = 0;      // [-] the most in one step
-  double viscosity_residual = 0;         // [-] final |r| / |b| of the last solve
-  double viscosity_residual_max = 0;     // [-] the largest final |r| / |b|
+  double viscosity_residual = 0;         // [-] final |r| / |v_ref| of the last solve
+  double viscosity_residual_max = 0;     // [-] the largest final |r| / |v_ref|
   long long viscosity_unconverged = 0;   // [-] solves that stopped at max_iterations
   // The steps' dt (solver.dt: auto); the object is left out with a fixed dt.
   bool dt_auto = false;
