@@ -44,7 +44,10 @@ void restore_from_dump(const Scenario& scenario, const std::string& dump, Simula
   const Snapshot restart = read_dump_frame(dump, -1);
   const std::string frame =
       "--resume " + dump + ": its last frame (step " + std::to_string(restart.step) + "): ";
-  const std::string problem = restart_problem(restart);
+  std::string problem = restart_problem(restart);
+  if (problem.empty())
+    problem =
+        outside_domain_problem(restart, scenario.physics.domain_min, scenario.physics.domain_max);
   if (!problem.empty()) throw InputError(frame + problem);
   try {
     sim.restore(restart);
@@ -70,6 +73,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       prepare_output_dir(options.out_dir.empty() ? scenario.outputs.directory : options.out_dir);
   check_setup_located(scenario);  // make_simulation checks it too, without the location
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
+  sim->set_tool_speed(fastest_tweezers_motion(scenario.tools).speed);
 
   std::optional<DumpWriter> dump;
   std::string dump_path;

@@ -95,9 +95,10 @@ GS_HD GS_INLINE void set_color_temperature(const ParticleView<Real>& p, const St
     p.flags[i] = area > 0 ? (p.flags[i] | flag::kSurface) : (p.flags[i] & ~flag::kSurface);
   }
   if (!sp.heat) return;
-  Real dt = sp.conduction.conduction * tsum;
+  const int m = material_of(p.flags[i]);
+  Real dt = sp.conduction[m].conduction * tsum;
   if (p.flags[i] & flag::kSurface) {
-    const Real change = SurfaceHeatTerms::change(sp.surface_heat, sp, p.x[i], p.y[i], p.z[i], t);
+    const Real change = SurfaceHeatTerms::change(sp.surface_heat[m], sp, p.x[i], p.y[i], p.z[i], t);
     dt += sp.surface_offset ? area * change : change;
   }
   p.temperature_next[i] = t + dt;

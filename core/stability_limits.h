@@ -3,7 +3,9 @@
 // tension), one for the body forces together (gravity and the tweezers' attraction:
 // dt <= 0.25 sqrt(h / |a|) with |a| the sum of their body_acceleration), and for heat the
 // per-step fraction of conduction and the surface heat terms' fractions together, each at most 1
-// (explicit decay).
+// (explicit decay). The walls add no limit: each condition (free slip, no slip, Coulomb friction of
+// any coefficient) only takes velocity away, at most all of it (core/wall_contact_coulomb.h;
+// WallContactCoulomb.NoWallGainsKineticEnergy), so they are stable at any dt.
 #pragma once
 
 #include <string>
@@ -35,6 +37,12 @@ double heat_dt_limit(const SimulationSetup& setup, double rho0);
 // Throws InputError naming the first limit solver.dt exceeds, its value and the largest stable dt;
 // also rejects a body that does not fit the domain and non-positive sizes.
 void check_setup(const SimulationSetup& setup, double rho0);
+
+// The limits at the speed of a tool that drags gripped glass (`tool` says which and when, for the
+// message): a fixed solver.dt must keep to them, and with solver.dt: auto dt_safety x each must
+// stay above dt_min. Throws InputError naming the limit, the tool and the largest workable value.
+void check_dt_at_tool_speed(const SimulationSetup& setup, double rho0, double tool_speed,
+                            const std::string& tool);
 
 // The limit closest to being exceeded at max_speed by a step of dt, and the remedy, as a sentence
 // for a blow-up message.

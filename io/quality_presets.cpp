@@ -52,6 +52,41 @@ void switch_to_adaptive_step(TreeNode& root, const std::vector<std::string>& ove
   cadence("frame_every", "frame_interval", static_cast<double>(outputs.frame_every));
 }
 
+// The value of `key` in map node m becomes the scalar `text` (added where m lacks it).
+void set_scalar(TreeNode& m, const std::string& key, const std::string& text,
+                const SourceLocation& where) {
+  TreeNode v = schema::scalar_node(text);
+  v.where = where;
+  if (TreeNode* old = m.find(key)) {
+    v.where = old->where;
+    *old = std::move(v);
+  } else {
+    m.entries.push_back({key, where, std::move(v)});
+  }
+}
+
+// A `bodies:` list at `factor` times the resolution: the bodies share one lattice, so every spacing
+// becomes spacing / factor (each shape keeps its size in metres) and a cube's particles_per_side
+// round(factor n) (its side within half a spacing), its holder layers likewise.
+void refine_bodies(TreeNode& bodies, double factor, const SourceLocation& where) {
+  const BodySpec defaults;
+  for (TreeNode& b : bodies.items) {
+    if (b.kind != TreeNode::Kind::kMap) continue;  // the schema reports it
+    set_scalar(b, "spacing",
+               schema::format_number(number_at(b, "spacing", defaults.spacing) / factor), where);
+    if (TreeNode* holder = b.find("holder"); holder != nullptr && holder->find("layers")) {
+      const double given = number_at(*holder, "layers", 1);
+      set_scalar(*holder, "layers", std::to_string(std::max(1LL, std::llround(given * factor))),
+                 where);
+    }
+    const TreeNode* shape = b.find("shape");
+    if (shape != nullptr && shape->scalar != "cube") continue;
+    const double n = number_at(b, "particles_per_side", defaults.particles_per_side);
+    set_scalar(b, "particles_per_side", std::to_string(std::max(2LL, std::llround(factor * n))),
+               where);
+  }
+}
+
 }  // namespace
 
 const std::vector<QualityPreset>& quality_presets() {
@@ -102,8 +137,13 @@ void apply_quality(TreeNode& root, const std::vector<std::string>& overrides, Pr
   set("physics.viscosity.tolerance", schema::format_number(p.tolerance));
   set("render.volume_resolution", std::to_string(p.volume_resolution));
   set("render.step", schema::format_number(p.ray_step));
-  if (p.resolution != 1 && !overridden(overrides, "body.particles_per_side") &&
-      !overridden(overrides, "body.spacing")) {
+  TreeNode* bodies = root.find("bodies");
+  if (p.resolution != 1 && bodies != nullptr && bodies->kind == TreeNode::Kind::kSequence &&
+      !std::any_of(overrides.begin(), overrides.end(),
+                   [](const std::string& o) { return o.rfind("bodies", 0) == 0; })) {
+    refine_bodies(*bodies, p.resolution, where);
+  } else if (p.resolution != 1 && !overridden(overrides, "body.particles_per_side") &&
+             !overridden(overrides, "body.spacing")) {
     // The same body (n spacings a side, the mass n^3 spacing^3 rho) at n' = factor n particles.
     const BodySpec defaults;
     const double n = number_at(root, "body.particles_per_side", defaults.particles_per_side);

@@ -1,6 +1,7 @@
 # glasssim_core_tests: one binary for core/. Scene tests (ThesisScenes.*) take a minute each: they
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
+  body_shapes_test.cpp
   glass_viscosity_vft_test.cpp
   grip_reaction_test.cpp
   heat_conduction_oda_test.cpp
@@ -11,6 +12,7 @@ add_executable(glasssim_core_tests
   pressure_wcsph_test.cpp
   radiation_stefan_boltzmann_test.cpp
   resolution_convergence_test.cpp
+  rigid_pieces_carlson2004_test.cpp
   simulation_cpu_test.cpp
   simulation_implicit_viscosity_test.cpp
   stability_limits_test.cpp
@@ -23,15 +25,18 @@ add_executable(glasssim_core_tests
   test_cloud.cpp
   thesis_scenes_test.cpp
   time_step_convergence_test.cpp
+  tool_path_test.cpp
   tweezers_constriction_test.cpp
   viscosity_weiler2018_test.cpp
   viscosity_weiler2018_shear_wave_test.cpp
+  wall_contact_coulomb_test.cpp
 )
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_analysis
   glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
+        RigidPiecesCarlson2004.ANinetyPercentRigidBodyCostsLessThanAHotOne
         SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
         SurfaceTensionAkinci2013.ADropAtRestStaysAtRest
         SurfaceTensionAkinci2013.LaplacePressureOfADropAtRestAndTheLatticeStiffness

@@ -41,14 +41,14 @@ struct Exposure {
 Exposure exposure(const std::vector<Vec3d>& positions, double s) {
   const SimulationSetup setup = cooling_only(s);
   StepParams<double> sp = make_step_params<double>(setup, rest_density(setup));
-  sp.conduction.conduction = 0;
+  sp.conduction[0].conduction = 0;
   test::TestCloud<double> cloud(positions, {-0.05, -0.05, -0.05}, {0.05, 0.05, 0.05},
                                 support_radius(setup));
   const ParticleView<double> p = cloud.view();
   for (int i = 0; i < p.n; ++i) p.temperature[i] = 1000;
   step(cloud.exec(), cloud.buffers(), sp);
   const ParticleView<double> q = cloud.view();
-  const double alpha = sp.surface_heat.air_cooling;
+  const double alpha = sp.surface_heat[0].air_cooling;
   Exposure e;
   for (int i = 0; i < q.n; ++i) {
     e.area += (q.temperature[i] - 1000) / (alpha * (0 - 1000)) * s * s;
