@@ -226,7 +226,8 @@ struct WeilerBuffers {
   WeilerPairCoeffs pairs;
 };
 
-// out = A in on the executor (a named functor: nvcc allows device lambdas in member functions).
+// out = A in on the executor, returning in . out (a named functor: nvcc allows device lambdas in
+// member functions).
 template <typename Real, typename Exec, typename Pairs>
 struct WeilerApply {
   Exec& exec;
@@ -235,28 +236,48 @@ struct WeilerApply {
   StepParams<Real> sp;
   WeilerPairCoeffs coeffs;
   const std::uint8_t* fixed;
-  void operator()(Vec3Field<double> in, Vec3Field<double> out) const {
+  double operator()(Vec3Field<double> in, Vec3Field<double> out) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
     const WeilerPairCoeffs c = coeffs;
     const std::uint8_t* const f = fixed;
-    exec.parallel_for("viscosity cg", pv.n,
-                      [=] GS_HD(int i) { out.set(i, weiler_apply(pr, pv, s, c, f, in, i)); });
+    return exec.parallel_reduce(
+        "viscosity cg", pv.n, 0.0,
+        [=] GS_HD(int i) {
+          const Vec3<double> ai = weiler_apply(pr, pv, s, c, f, in, i);
+          out.set(i, ai);
+          return dot(in.get(i), ai);
+        },
+        [] GS_HD(double u, double w) { return u + w; });
   }
 };
 
 // The implicit viscous step: with p.ax..az holding the other accelerations, v* = v + dt a, solve
 // A v = b, then add (L v)_i to the acceleration of every free particle (momentum exact; it is the
 // solution plus the final residual). A solve that did not converge adds (v - v*) / dt instead: its
-// residual may be large, its iterate is bounded. warm (null: none) holds
-// each particle's solution less its right-hand side from the previous step, the next initial guess,
-// and is rewritten with this step's.
+// residual may be large, its iterate is bounded.
+//
+// The stopping test is |r| <= tolerance |v_ref|, v_ref the velocities before the solve (v* of the
+// free particles, the prescribed ones of the others), not |b|: the velocity the step produces is
+// v = x + r = x_exact + (I - A^-1) r, and A >= I, so its error is at most |r| whatever mu is. b is
+// no measure of it: next to a gripped particle b holds the coupling dt s_ij (v_j . x_ij) x_ij,
+// which grows as mu dt / (rho h^2) (1e6 |v_j| at 1e8 Pa s) and cancels in the solution; |r| <= tol
+// |b| then let velocity errors of tol 1e6 |v_j| through. For the same reason the initial guess is
+// never b.
+//
+// Initial guess: the best point, in A's energy norm, of the line x = v + c g, g = v* + w - v
+// (w, with warm: the previous step's change x - v*, by particle id; rewritten with this step's).
+// c = 1 is v* + w, right where viscosity changes little in a step; c = 0 is the current velocity,
+// right in the stiff limit, where the solve takes back the step's kick dt a (gravity, pressure
+// noise) and v* + w carries that kick's change since the last step, mu dt / (rho h^2) times
+// amplified. c = g . (b - A v) / g . A g costs one more product with A; the residual
+// b - A v - c A g goes to CG as given.
 template <typename Real, typename Exec, typename Pairs>
 CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView<Real>& p,
                               const StepParams<Real>& sp, const WeilerBuffers& w,
                               Vec3Field<Real> warm, const CgSettings& settings) {
-  const Vec3Field<double> x = w.cg.x, b = w.cg.b;
+  const Vec3Field<double> x = w.cg.x, b = w.cg.b, r = w.cg.r, g = w.cg.d, ag = w.cg.z;
   Sym3* const block = w.block;
   std::uint8_t* const fixed = w.fixed;
   const WeilerPairCoeffs coeffs = w.pairs;
@@ -264,44 +285,73 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   const auto vstar_of = [=] GS_HD(int i) {
     return Vec3<double>{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i], p.vz[i] + dt * p.az[i]};
   };
-  // Prescribed velocities first (x and b), then the free rows, which read them.
-  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    fixed[i] =
-        weiler_prescribed(p.flags[i]) || pressed_on_no_slip_wall(p, sp, i, vstar_of(i)) ? 1 : 0;
-    if (fixed[i]) {
-      const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
-      x.set(i, v);
-      b.set(i, v);
-    }
-  });
+  // Prescribed velocities first (x and b), then the free rows, which read them; |v_ref|^2 on the
+  // way.
+  const auto add = [] GS_HD(double s, double t) { return s + t; };
+  const double ref2 = exec.parallel_reduce(
+      "viscosity setup", p.n, 0.0,
+      [=] GS_HD(int i) {
+        fixed[i] =
+            weiler_prescribed(p.flags[i]) || pressed_on_no_slip_wall(p, sp, i, vstar_of(i)) ? 1 : 0;
+        if (!fixed[i]) return length_squared(vstar_of(i));
+        const Vec3<double> v = weiler_prescribed_velocity(sp, p.flags[i]);
+        x.set(i, v);
+        b.set(i, v);
+        g.set(i, Vec3<double>{});
+        return length_squared(v);
+      },
+      add);
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
     const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, fixed, x, i);
     block[i] = row.block_inverse;
     if (fixed[i]) return;
-    const Vec3<double> bi = vstar_of(i) - row.known;
-    b.set(i, bi);
+    const Vec3<double> vs = vstar_of(i), vi{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])};
+    b.set(i, vs - row.known);
+    x.set(i, vi);
     const int k = warm.x != nullptr ? p.id[i] : 0;
-    x.set(i, warm.x != nullptr
-                 ? bi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
-                 : bi);
+    g.set(i, warm.x != nullptr
+                 ? vs - vi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
+                 : vs - vi);
   });
   const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, fixed};
-  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& r) { return block[i] * r; };
-  const CgResult result = conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings);
+  apply(x, r);  // A v, then b - A v
+  const double gag = apply(g, ag);
+  const double gr = exec.parallel_reduce(
+      "viscosity setup", p.n, 0.0,
+      [=] GS_HD(int i) {
+        const Vec3<double> ri = b.get(i) - r.get(i);
+        r.set(i, ri);
+        return dot(g.get(i), ri);
+      },
+      add);
+  const double c = gag > 0 ? gr / gag : 0;
+  exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
+    x.set(i, x.get(i) + c * g.get(i));
+    r.set(i, r.get(i) - c * ag.get(i));
+  });
+  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& ri) { return block[i] * ri; };
+  const CgResult result =
+      conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings, std::sqrt(ref2), true);
   const bool converged = result.converged;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
+    // Held, frozen, gripped: the integrator sets their velocity (and their change is none).
+    if (fixed[i]) {
+      if (warm.x) {
+        const int k = p.id[i];
+        warm.x[k] = warm.y[k] = warm.z[k] = Real(0);
+      }
+      return;
+    }
+    const Vec3<double> change = x.get(i) - vstar_of(i);
     if (warm.x) {
-      const Vec3<double> change = x.get(i) - b.get(i);
       const int k = p.id[i];
       warm.x[k] = static_cast<Real>(change.x);
       warm.y[k] = static_cast<Real>(change.y);
       warm.z[k] = static_cast<Real>(change.z);
     }
-    // Held, frozen, gripped: the integrator sets their velocity.
-    if (fixed[i]) return;
     // (L v)_i, or the iterate where CG stopped short.
-    const Vec3<double> a = converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i)
-                                     : (1 / dt) * (x.get(i) - vstar_of(i));
+    const Vec3<double> a =
+        converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i) : (1 / dt) * change;
     p.ax[i] += static_cast<Real>(a.x);
     p.ay[i] += static_cast<Real>(a.y);
     p.az[i] += static_cast<Real>(a.z);

@@ -25,6 +25,9 @@ struct ExtremeCase {
   int exit_code;            // 0: runs bounded; 2: refused by validate
   const char* message;      // exit 2: part of the refusal, with the largest workable value
   double tool_speed = 0.1;  // [m/s] the tweezers' speed (tiny.yaml: 1 mm in 0.01 s)
+  // Gripped glass viscous enough to follow the tool (>= 1e6 Pa s): the physical bound
+  // M v_tool^2 / 2 (Stokes flow between the held rod and the tool: no particle outruns the tool).
+  bool follows_tool = false;
 };
 
 // gtest shows a case by its name.
@@ -65,7 +68,9 @@ inline void expect_extreme_case(const ExtremeCase& c) {
   const double energy = report_number(dir / "report.json", "kinetic_energy_J");
   const double particles = report_number(dir / "report.json", "particles");
   EXPECT_TRUE(std::isfinite(energy)) << r.output;
-  EXPECT_LT(energy, kinetic_energy_bound(particles, c.tool_speed)) << r.output;
+  const double bound = c.follows_tool ? 0.5 * particles * 2230 * 1e-9 * c.tool_speed * c.tool_speed
+                                      : kinetic_energy_bound(particles, c.tool_speed);
+  EXPECT_LT(energy, bound) << r.output;
 }
 
 // The test name of a case: '-' is not allowed there.
