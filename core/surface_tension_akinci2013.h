@@ -10,8 +10,8 @@
 // A pair force term (core/force_terms.h); the normals it reads are summed by the step's colour
 // pass (core/step.h). gamma is a coefficient, not sigma: make takes gamma = sigma /
 // sigma_per_gamma, the surface tension the two forces give per unit gamma by the mechanical
-// (Kirkwood-Buff) definition sigma = int (P_N - P_T) dz over a flat face of the rest lattice
-// (docs/physics.md).
+// (Kirkwood-Buff) definition sigma = int (P_N - P_T) dz over a flat face of the rest lattice,
+// times laplace_factor, the measured correction of that calibration on a drop (docs/physics.md).
 #pragma once
 
 #include <cmath>
@@ -43,13 +43,30 @@ struct SurfaceTensionAkinci2013 {
   // the surface forces (P_N = 0 across a face at rest). Host only.
   static double sigma_per_gamma(double h, double s, double mass);
 
+  // [-] Akinci's share of the Laplace pressure of a settled free sphere over 2 sigma / R at
+  // gamma = sigma / sigma_per_gamma: the inner virial pressure of the drop minus that of the same
+  // drop without surface tension (the WCSPH free surface's own tension), measured
+  // (`SurfaceTensionAkinci2013.LaplaceCalibrationAtThreeSpacings`, 24 across, c = 3 m/s). At the
+  // default h = 2 spacings the flat-face calibration holds (1.00); at h = 3 the share is 2.26 with
+  // the flat-face gamma alone, and 1.98 (the secant through that and a second point; the share
+  // is not linear in gamma) makes it 0.97 at 24 across, 1.23 at 16. Linear between the measured
+  // support ratios, constant outside them (not measured there). Host only.
+  static double laplace_factor(double support_ratio) {
+    constexpr double kRatio[] = {2.0, 3.0}, kFactor[] = {1.0, 1.98};
+    if (support_ratio <= kRatio[0]) return kFactor[0];
+    if (support_ratio >= kRatio[1]) return kFactor[1];
+    const double t = (support_ratio - kRatio[0]) / (kRatio[1] - kRatio[0]);
+    return kFactor[0] + t * (kFactor[1] - kFactor[0]);
+  }
+
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
     const bool on = s.physics.surface_tension &&
                     s.physics.surface_tension_model == SurfaceTensionModel::kAkinci2013;
     const double sp = s.body.spacing, mass = s.material.density * sp * sp * sp;
-    return {on ? 1 : 0, static_cast<Real>(s.material.surface_tension /
-                                          sigma_per_gamma(support_radius(s), sp, mass))};
+    const double per_gamma = sigma_per_gamma(support_radius(s), sp, mass) *
+                             laplace_factor(s.physics.smoothing_length_ratio);
+    return {on ? 1 : 0, static_cast<Real>(s.material.surface_tension / per_gamma)};
   }
   // Capillary waves limit the explicit step as for any surface tension (Brackbill et al. 1992).
   static void add_limits(const SimulationSetup& s, double rho0, double,

@@ -189,7 +189,9 @@ std::vector<Field<S>> make_scenario_fields() {
                         "gravitational acceleration",
                         [](S& s) { return &s.physics.gravity_vector; }));
   t.push_back(number<S>("physics.kernel.support_ratio", "-", between(1.2, 4),
-                        "kernel support h over the lattice spacing",
+                        "kernel support h over the lattice spacing; 3 for surface-tension-driven "
+                        "flows (akinci2013 then rounds a drop near its linear rate; ~2.7x the "
+                        "cost of 2; its gamma follows the ratio, docs/physics.md)",
                         [](S& s) { return &s.physics.smoothing_length_ratio; }));
   t.push_back(number<S>("physics.pressure.speed_of_sound", "m/s", above_to(0, 1e4),
                         "WCSPH stiffness k_p = c^2 (2.15)",

@@ -35,7 +35,9 @@ foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
         SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
         SurfaceTensionAkinci2013.ADropAtRestStaysAtRest
         SurfaceTensionAkinci2013.LaplacePressureOfADropAtRestAndTheLatticeStiffness
-        SurfaceTensionAkinci2013.TheLatticeHoldsTheDropAtTwoSpacingsNotAtThree)
+        SurfaceTensionAkinci2013.TheLatticeHoldsTheDropAtTwoSpacingsNotAtThree
+        SurfaceTensionAkinci2013.LaplaceCalibrationAtThreeSpacings
+        SurfaceTensionAkinci2013.RelaxesNearTheLinearRateAtThreeSpacings)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
   set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,8 +33,10 @@ constexpr double kDt = 5e-5;       // [s] explicit viscous limit rho0 h^2 / (15 
 constexpr double kSound = 3.0;     // [m/s] the default; 2 sigma / R compresses by 4e-3
 
 // support_ratio: physics.smoothing_length_ratio (h over the spacing; 2, the default, or 3).
-SimulationSetup drop_setup(SurfaceTensionModel model, double support_ratio = 2) {
+SimulationSetup drop_setup(SurfaceTensionModel model, double support_ratio = 2,
+                           ViscositySolver solver = ViscositySolver::kExplicit) {
   SimulationSetup s;
+  s.physics.viscosity_solver = solver;
   s.physics.smoothing_length_ratio = support_ratio;
   s.body.spacing = kSpacing;
   s.material.density = kDensity;
@@ -67,8 +70,9 @@ std::vector<Vec3d> prolate_drop(int d, double eps) {
 
 // The drop and its step.
 struct Drop {
-  Drop(const std::vector<Vec3d>& x, SurfaceTensionModel model, double support_ratio = 2)
-      : setup(drop_setup(model, support_ratio)),
+  Drop(const std::vector<Vec3d>& x, SurfaceTensionModel model, double support_ratio = 2,
+       ViscositySolver solver = ViscositySolver::kExplicit)
+      : setup(drop_setup(model, support_ratio, solver)),
         sp(make_step_params<double>(setup, rest_density(setup))),
         // h = 3 spacings: ~120 neighbours, more where the cohesion compresses the drop
         cloud(x, {-0.03, -0.03, -0.03}, {0.03, 0.03, 0.03}, support_radius(setup),
@@ -119,11 +123,17 @@ double equivalent_radius(std::size_t n) {
 // spheroid of eps = 0.15 from the lattice (an undeformed lattice: a stretched one springs back
 // faster than any surface tension), by least squares of ln(amplitude) over [0.3, 0.6] / rate,
 // after the start-up (the surface layer settles within ~0.1 / rate).
-double relative_decay_rate(int d, SurfaceTensionModel model) {
+double relative_decay_rate(int d, SurfaceTensionModel model, double support_ratio = 2,
+                           ViscositySolver solver = ViscositySolver::kExplicit,
+                           bool surface_tension = true) {
   const std::vector<Vec3d> x = prolate_drop(d, 0.15);
   const double R = equivalent_radius(x.size());
   const double rate = 20.0 / 19.0 * kSigma / (kMu * R);
-  Drop drop(x, model);
+  Drop drop(x, model, support_ratio, solver);
+  if (!surface_tension) {
+    drop.setup.physics.surface_tension = false;
+    drop.sp = make_step_params<double>(drop.setup, rest_density(drop.setup));
+  }
   const int every = 100;
   const int start = static_cast<int>(0.3 / rate / kDt) / every * every;
   const int end = static_cast<int>(0.6 / rate / kDt) / every * every;
@@ -137,9 +147,12 @@ double relative_decay_rate(int d, SurfaceTensionModel model) {
   }
   const double slope = (k * sty - st * sy) / (k * stt - st * st);
   std::printf(
-      "[ drop     ] %s, %d across (R = %.2f mm, Oh = %.1f): l = 2 decay %.3f /s, "
-      "(20/19) sigma / (mu R) = %.3f /s, ratio %.3f\n",
-      model == SurfaceTensionModel::kAkinci2013 ? "akinci2013" : "morris2000", d, R * 1e3,
+      "[ drop     ] %s, h = %.0f spacings, %s viscosity, %d across (R = %.2f mm, Oh = %.1f): "
+      "l = 2 decay %.3f /s, (20/19) sigma / (mu R) = %.3f /s, ratio %.3f\n",
+      !surface_tension                            ? "surface tension off"
+      : model == SurfaceTensionModel::kAkinci2013 ? "akinci2013"
+                                                  : "morris2000",
+      support_ratio, solver == ViscositySolver::kExplicit ? "explicit" : "implicit", d, R * 1e3,
       kMu / std::sqrt(kDensity * kSigma * R), -slope, rate, -slope / rate);
   return -slope / rate;
 }
@@ -220,6 +233,7 @@ Stress inner_stress(Drop& d, double inner) {
   const SurfaceTensionAkinci2013::Params<double> q =
       SurfaceTensionAkinci2013::make<double>(d.setup);
   const KernelCoeffs<double>& k = d.sp.kernel;
+  const double gamma = q.akinci ? q.gamma : 0;  // surface tension off: WCSPH's pressure alone
   const double m = d.sp.mass, cc = 32.0 / (kPi * std::pow(k.h, 9));
   Vec3d c;
   for (int i = 0; i < p.n; ++i) c = c + Vec3d{p.x[i], p.y[i], p.z[i]} * (1.0 / p.n);
@@ -240,7 +254,7 @@ Stress inner_stress(Drop& d, double inner) {
                             p.normal_z[i] - p.normal_z[j]};
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
-          s.p[a][b] += r[a] * (pressure * r[b] - m * q.gamma * kij * (coh * r[b] + dn[b]));
+          s.p[a][b] += r[a] * (pressure * r[b] - m * gamma * kij * (coh * r[b] + dn[b]));
     }
   const double volume = 4.0 / 3 * kPi * inner * inner * inner;
   for (auto& row : s.p)
@@ -309,6 +323,60 @@ TEST(SurfaceTensionAkinci2013, LaplacePressureOfADropAtRestAndTheLatticeStiffnes
   }
 }
 
+// The calibration of gamma at h = 3 spacings (laplace_factor): a lattice sphere d across settles
+// for 0.1 s with surface tension and, apart, without; the difference of their inner virial
+// pressures (radius R/2) is Akinci's share of the Laplace pressure, which the calibrated gamma
+// makes 2 sigma / R. Measured with laplace_factor(3) = 1.98: 0.973 at 24 across (the calibration
+// point), 1.227 at 16 (R = 2.6 h: not flat on the kernel's scale; 1.21 at h = 2). Also times the
+// settling against h = 2 spacings (the cost of h = 3: 2.7-2.8 x, 2 threads).
+TEST(SurfaceTensionAkinci2013, LaplaceCalibrationAtThreeSpacings) {
+  if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
+  const int steps = static_cast<int>(0.1 / kDt);
+  for (const int d : {16, 24}) {
+    const std::vector<Vec3d> x = prolate_drop(d, 0.0);
+    double pressure[2] = {}, seconds[2] = {}, R = 0;
+    for (const bool on : {true, false}) {
+      Drop drop(x, SurfaceTensionModel::kAkinci2013, 3);
+      drop.setup.physics.surface_tension = on;
+      drop.sp = make_step_params<double>(drop.setup, rest_density(drop.setup));
+      const auto t0 = std::chrono::steady_clock::now();
+      drop.run(steps);
+      seconds[on ? 0 : 1] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (on) R = moment_radius(drop);
+      pressure[on ? 0 : 1] = inner_stress(drop, 0.5 * R).mean();
+    }
+    Drop two(x, SurfaceTensionModel::kAkinci2013, 2);
+    const auto t0 = std::chrono::steady_clock::now();
+    two.run(steps);
+    const double at2 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double laplace = 2 * kSigma / R, share = (pressure[0] - pressure[1]) / laplace;
+    std::printf(
+        "[ calib 3h ] %d across (R = %.2f mm, %zu particles): inner pressure %.3f x 2 sigma / R, "
+        "without surface tension %.3f x, Akinci's share %.3f x (laplace_factor(3) = %.3f); "
+        "%d steps: h = 3 %.1f s, h = 2 %.1f s, cost x %.2f\n",
+        d, R * 1e3, x.size(), pressure[0] / laplace, pressure[1] / laplace, share,
+        SurfaceTensionAkinci2013::laplace_factor(3), steps, seconds[0], at2, seconds[0] / at2);
+    EXPECT_NEAR(share, 1.0, d == 16 ? 0.3 : 0.05) << d;
+  }
+}
+
+// The l = 2 rate at h = 3 spacings with the calibrated gamma, explicit viscosity (docs/physics.md).
+// Measured: 1.030 of (20/19) sigma / (mu R) at 16 across, 1.095 at 24; without surface tension
+// (the WCSPH free surface's own tension alone) 0.503 and 0.175. Not yet the "closer at 24":
+// at 24 across the rate hardly depends on gamma (1.11, 1.095, 1.090 for laplace_factor 1, 1.98,
+// 2.26), so its agreement is not yet evidence that sigma sets it; what is asserted is what holds.
+TEST(SurfaceTensionAkinci2013, RelaxesNearTheLinearRateAtThreeSpacings) {
+  if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
+  for (const int d : {16, 24}) {
+    EXPECT_NEAR(relative_decay_rate(d, SurfaceTensionModel::kAkinci2013, 3), 1.0, 0.15) << d;
+    EXPECT_LT(relative_decay_rate(d, SurfaceTensionModel::kAkinci2013, 3,
+                                  ViscositySolver::kExplicit, false),
+              0.6)
+        << d;
+  }
+}
+
 // The viscous power sum_i m v_i . a_i of linear velocity fields on a lattice sphere 12 across,
 // from the pair sums of the explicit force (Mueller 2003, (v_j - v_i) lap W_visc) and of the
 // implicit solver's operator (Weiler 2018, (v_ij . x_ij) x_ij with the rest-lattice scale), against
@@ -373,8 +441,8 @@ TEST(SurfaceTensionAkinci2013, ViscousPowerOfLinearFlowsOnAFreeSphere) {
 // The amplitude of the l = 2 mode after 1.5 / rate over its start, at h = 2 and 3 spacings (16
 // across, explicit viscosity). Measured: at h = 2 the drop falls from 0.157 to 0.118 by 1 / rate,
 // 0.114 by 1.5 / rate and then stays (a yield: the lattice stiffness above); at h = 3 it rounds
-// (0.026 and 0.021; faster than the linear rate, since there the Laplace pressure is 2.9 x
-// 2 sigma / R: docs/physics.md).
+// (0.030 and 0.019 with the calibrated gamma, laplace_factor(3); 0.026 and 0.021 with the
+// flat-face gamma alone, Laplace pressure 3.3 x 2 sigma / R: docs/physics.md).
 TEST(SurfaceTensionAkinci2013, TheLatticeHoldsTheDropAtTwoSpacingsNotAtThree) {
   if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
   const std::vector<Vec3d> x = prolate_drop(16, 0.15);
