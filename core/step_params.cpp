@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "core/surface_particles.h"
 #include "core/viscosity_weiler2018.h"
 
@@ -20,6 +21,21 @@ ParticleFields particle_fields(const PhysicsSpec& physics) {
       physics.surface_tension && physics.surface_tension_model == SurfaceTensionModel::kAkinci2013;
   return f;
 }
+
+namespace {
+
+// Each material's heat terms (their constants take setup.solver.dt).
+template <typename Real>
+void set_heat_params(StepParams<Real>& p, const SimulationSetup& setup, double rho0) {
+  const int materials = static_cast<int>(setup_materials(setup).size());
+  for (int m = 0; m < materials && m < kMaxMaterials; ++m) {
+    const SimulationSetup one = material_setup(setup, m);
+    p.conduction[m] = HeatConductionOda::make<Real>(one, rho0);
+    p.surface_heat[m] = SurfaceHeatTerms::make<Real>(one);
+  }
+}
+
+}  // namespace
 
 template <typename Real>
 StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
@@ -42,6 +58,15 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.hi_y = r(ph.domain_max.y);
   p.hi_z = r(ph.domain_max.z);
   p.restitution = r(ph.wall_restitution);
+  auto wall = [&](const WallSpec& w) {
+    const int c = w.condition == WallCondition::kNoSlip     ? kWallNoSlip
+                  : w.condition == WallCondition::kFriction ? kWallFriction
+                                                            : kWallFreeSlip;
+    return WallParams<Real>{c, r(w.coefficient), r(0.5 * s)};
+  };
+  p.wall[kWallXMin] = p.wall[kWallXMax] = p.wall[kWallYMin] = p.wall[kWallYMax] = wall(ph.sides);
+  p.wall[kWallZMin] = wall(ph.floor);
+  p.wall[kWallZMax] = wall(ph.ceiling);
 
   p.glass_forces = GlassForces::make<Real>(setup);
   p.tool_forces = ToolForces::make<Real>(setup);
@@ -51,8 +76,7 @@ StepParams<Real> make_step_params(const SimulationSetup& setup, double rho0) {
   p.weiler_scale = r(weiler_lattice_scale(p, s));
 
   p.heat = ph.heat ? 1 : 0;
-  p.conduction = HeatConductionOda::make<Real>(setup, rho0);
-  p.surface_heat = SurfaceHeatTerms::make<Real>(setup);
+  set_heat_params(p, setup, rho0);
   return p;
 }
 
@@ -61,8 +85,7 @@ void set_step_dt(StepParams<Real>& p, const SimulationSetup& setup, double rho0,
   SimulationSetup at = setup;  // the heat terms take dt from the setup
   at.solver.dt = dt;
   p.dt = static_cast<Real>(dt);
-  p.conduction = HeatConductionOda::make<Real>(at, rho0);
-  p.surface_heat = SurfaceHeatTerms::make<Real>(at);
+  set_heat_params(p, at, rho0);
 }
 
 namespace {

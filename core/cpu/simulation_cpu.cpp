@@ -18,7 +18,7 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
       rho0_(gs::rest_density(setup)),
       exec_(setup.solver.threads > 0 ? setup.solver.threads : omp_get_max_threads()) {
   check_setup(setup, rho0_);
-  count_ = particle_count(setup.body);
+  count_ = static_cast<int>(particle_count(setup));
   const ParticleFields fields = particle_fields(setup.physics);
   for (HostParticles<Real>& s : state_) s = HostParticles<Real>(count_, fields, setup.physics.heat);
   buffers_.particles = state_[0].view();
@@ -40,6 +40,8 @@ CpuSimulation<Real>::CpuSimulation(const SimulationSetup& setup)
   buffers_.cell = cell_.data();
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
+  rigid_scratch_.resize(rigid_scratch_size(count_));
+  buffers_.rigid = rigid_buffers(rigid_scratch_.data(), count_);
   params_ = make_step_params<Real>(setup, rho0_);
   stepper_ = TimeStepper(setup_, rho0_);
   if (params_.viscosity_implicit) allocate_viscosity_solver();
@@ -109,6 +111,7 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   if (stepper_.adaptive()) {
     Motion m = measure_motion(exec_, buffers_.particles);
     m.max_acceleration = s.max_acceleration;  // the restored velocities give the speed
+    m.most_accelerated = -1;  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);
   }
 }
@@ -117,6 +120,7 @@ template <typename Real>
 StepStats CpuSimulation<Real>::stats() const {
   StepStats st =
       compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
+  st.rigid_pieces = buffers_.rigid.pieces;
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

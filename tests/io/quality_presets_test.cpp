@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "io/quality_presets.h"
 #include "io/scenario_yaml.h"
 
@@ -46,6 +47,29 @@ TEST(QualityPresets, DraftSetsEveryKnobAndKeepsTheBodyAndTheRunInTime) {
   EXPECT_NEAR(s.solver.end_time, 0.01, 1e-15);
   EXPECT_NEAR(s.outputs.dump_interval, 2e-3, 1e-15);
   EXPECT_NEAR(s.outputs.frame_interval, 1e-3, 1e-15);
+}
+
+// A `bodies:` list (a rod and a cube on one lattice): every spacing becomes spacing / 0.75, the rod
+// keeps its size in metres, the cube its side within half a spacing; the particles 0.75^3 as many
+// within 20 % (the lattice's staircase at the surface of a rod 3 and 2.25 spacings in radius:
+// measured 15 %).
+TEST(QualityPresets, DraftRefinesEveryBodyOfABodiesList) {
+  const std::string scene =
+      "bodies:\n"
+      "  - {shape: rod, radius: 3.0e-3, length: 0.02, spacing: 1.0e-3, center: [0, 0, 0.02]}\n"
+      "  - {particles_per_side: 8, spacing: 1.0e-3, center: [0.02, 0, 0.02]}\n"
+      "solver: {dt: 2.0e-5, steps: 500}\n"
+      "physics: {heat: {model: si}}\n";
+  const Scenario base = load_scenario_text(scene, "s.yaml");
+  const Scenario s = load_scenario_text(scene + "quality: draft\n", "s.yaml");
+  ASSERT_EQ(s.more_bodies.size(), 1u);
+  EXPECT_NEAR(s.body.spacing, 1e-3 / 0.75, 1e-15);
+  EXPECT_EQ(s.more_bodies[0].body.spacing, s.body.spacing);
+  EXPECT_EQ(s.body.radius, 3e-3);
+  EXPECT_EQ(s.body.length, 0.02);
+  EXPECT_EQ(s.more_bodies[0].body.particles_per_side, 6);  // 0.75 x 8
+  const double ratio = double(particle_count(s)) / double(particle_count(base));
+  EXPECT_NEAR(ratio, 0.75 * 0.75 * 0.75, 0.2 * 0.75 * 0.75 * 0.75);
 }
 
 TEST(QualityPresets, EachPresetIsOneOfTheListedPoints) {
