@@ -79,17 +79,19 @@ void check_domain_and_body(const Scenario& s, const TreeNode& root, Problems& p)
 
 void check_viscosity_and_holder(const Scenario& s, const TreeNode& root, Problems& p) {
   const PhysicsSpec& ph = s.physics;
-  if (!(ph.viscosity_min < ph.viscosity_max))
+  // min == max is a constant viscosity for the fluid glass, with the VFT law still deciding
+  // what freezes (physics.viscosity.constant is one viscosity for every particle, none frozen).
+  if (!(ph.viscosity_min <= ph.viscosity_max))
     p.add(locate(root, "physics.viscosity.max"),
           "physics.viscosity: min = " + format_short(ph.viscosity_min) +
-              " is not below max = " + format_short(ph.viscosity_max) +
-              " (allowed: min < max <= freeze_above; one viscosity for every particle is "
-              "physics.viscosity.constant)");
+              " is above max = " + format_short(ph.viscosity_max) +
+              " (allowed: min <= max <= freeze_above; min = max: one viscosity for the fluid "
+              "glass; physics.viscosity.constant: one viscosity for every particle)");
   if (!(ph.viscosity_max <= ph.freeze_viscosity))
     p.add(locate(root, "physics.viscosity.freeze_above"),
           "physics.viscosity: freeze_above = " + format_short(ph.freeze_viscosity) +
               " is below max = " + format_short(ph.viscosity_max) +
-              " (allowed: min < max <= freeze_above)");
+              " (allowed: min <= max <= freeze_above)");
   const HolderSpec& holder = s.body.holder;
   if (holder.kind == HolderKind::kBottomLayer && holder.layers >= s.body.particles_per_side)
     p.add(locate(root, "body.holder.layers"),

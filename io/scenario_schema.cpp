@@ -177,9 +177,10 @@ std::vector<Field<S>> make_scenario_fields() {
                         [](S& s) { return &s.physics.speed_of_sound; }));
   t.push_back(flag<S>("physics.viscosity.enabled", "VFT viscosity (2.16, 2.17)",
                       [](S& s) { return &s.physics.viscosity; }));
-  t.push_back(number<S>("physics.viscosity.min", "Pa s", above(0),
-                        "clamp below (hot end); min < max",
-                        [](S& s) { return &s.physics.viscosity_min; }));
+  t.push_back(
+      number<S>("physics.viscosity.min", "Pa s", above(0),
+                "clamp below (hot end); min <= max (min = max: one viscosity for the fluid glass)",
+                [](S& s) { return &s.physics.viscosity_min; }));
   t.push_back(number<S>("physics.viscosity.max", "Pa s", above(0),
                         "clamp above: the explicit step's working range; max <= freeze_above",
                         [](S& s) { return &s.physics.viscosity_max; }));

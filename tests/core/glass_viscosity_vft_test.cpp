@@ -75,5 +75,24 @@ TEST(GlassViscosityVft, AConstantViscosityHoldsAtEveryTemperatureAndNothingFreez
   }
 }
 
+// min = max (accepted by the scenario checks) is one viscosity for the fluid glass: every particle
+// above the freeze temperature has it, and the VFT law still decides which particles freeze.
+TEST(GlassViscosityVft, MinEqualToMaxIsOneViscosityForTheFluidGlass) {
+  SimulationSetup s;
+  s.physics.viscosity_min = s.physics.viscosity_max = 1e4;
+  const StepParams<float> sp = make_step_params<float>(s, rest_density(s));
+  One one;
+  for (float t :
+       {1e5f, 1500.0f, 1000.0f, static_cast<float>(sp.particle_terms.freeze_temperature + 5)}) {
+    one.t = t;
+    GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
+    EXPECT_EQ(one.mu, 1e4f) << t;
+    EXPECT_FALSE(one.flags & flag::kFrozen) << t;
+  }
+  one.t = static_cast<float>(sp.particle_terms.freeze_temperature - 5);
+  GlassViscosityVft::apply(sp.particle_terms, sp, one.view(), 0);
+  EXPECT_TRUE(one.flags & flag::kFrozen);
+}
+
 }  // namespace
 }  // namespace gs

@@ -95,8 +95,9 @@ const BadCase kBadCases[] = {
     {"body outside the domain", "body:\n  center: [0, 0, 0.2]\n", 2, "[0, 0, 0.2]",
      "body: the particles span z = 0.1925..0.2075 m, outside physics.domain z = 0..0.1 m"},
     {"viscosity min above max", "physics:\n  viscosity: {min: 1e4, max: 1e3}\n", 2, "1e3",
-     "physics.viscosity: min = 10000 is not below max = 1000 (allowed: min < max <= "
-     "freeze_above; one viscosity for every particle is physics.viscosity.constant)"},
+     "physics.viscosity: min = 10000 is above max = 1000 (allowed: min <= max <= freeze_above; "
+     "min = max: one viscosity for the fluid glass; physics.viscosity.constant: one viscosity "
+     "for every particle)"},
     {"freeze below the clamp", "physics:\n  viscosity: {max: 1e3, freeze_above: 10}\n", 2, "10}",
      "physics.viscosity: freeze_above = 10 is below max = 1000"},
     {"misspelt tool kind", "tools:\n  - kind: twezers\n", 2, "twezers",

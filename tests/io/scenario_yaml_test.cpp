@@ -69,6 +69,14 @@ TEST(ScenarioYaml, EmptyScenarioHasTheStructDefaultsAndTheFileStemAsName) {
   EXPECT_TRUE(s.tools.empty());
 }
 
+// One viscosity for the fluid glass is a scenario of its own: min = max is accepted.
+TEST(ScenarioYaml, ViscosityMinEqualToMaxIsAccepted) {
+  const Scenario s = load_scenario_text(
+      "physics:\n  viscosity: {solver: implicit, min: 1.0e4, max: 1.0e4}\n", "one.yaml");
+  EXPECT_EQ(s.physics.viscosity_min, 1e4);
+  EXPECT_EQ(s.physics.viscosity_max, 1e4);
+}
+
 TEST(ScenarioYaml, DefaultMaterialIsTheThesisBorosilicate) {
   // Corning 7740 as io/material_presets.cpp cites it: the thesis's VFT (2.17) in Pa s.
   for (const MaterialSpec& m :
