@@ -16,7 +16,7 @@ SimulationSetup thesis_preset() {
   return s;
 }
 
-Scene cooling_cube_scene() {
+Scene thesis_cooling_cube_scene() {
   Scene sc;
   sc.setup = thesis_preset();
   sc.setup.body.temperature = 1500;
@@ -29,7 +29,7 @@ Scene cooling_cube_scene() {
   return sc;
 }
 
-Scene pull_spike_scene() {
+Scene thesis_pull_spike_scene() {
   Scene sc;
   sc.setup = thesis_preset();
   // A hot gather: in air the skin drops below the freeze temperature (869 degC) within ~1,500
@@ -59,11 +59,59 @@ Scene pull_spike_scene() {
   return sc;
 }
 
+SimulationSetup glass_preset() {
+  SimulationSetup s;
+  s.body.particles_per_side = 16;
+  s.body.spacing = 1.0e-3;
+  s.body.center = {0, 0, 0.02};
+  s.body.holder = {HolderKind::kRod, 1, 3.0e-3, 4.0e-3};
+  // Unclamped VFT through the implicit solve; colder than 729 degC (1e8 Pa s) is rigid.
+  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  s.physics.viscosity_max = 1.0e8;
+  s.physics.freeze_viscosity = 1.0e8;
+  // 0.75 of the sound limit 0.4 h / c, the tightest at these speeds.
+  s.solver.dt = 2.0e-4;
+  return s;
+}
+
+Scene cooling_cube_scene() {
+  Scene sc;
+  sc.setup = glass_preset();
+  // 1100 degC (8.3e3 Pa s): glowing orange and stiff enough to keep its shape on the rod (its own
+  // weight strains it by ~rho g L / (3 mu) = 1.4 % per second at the start, less as it cools).
+  sc.setup.body.temperature = 1100;
+  sc.setup.physics.tweezers = false;
+  sc.setup.solver.steps = 2500;  // 0.5 s
+  return sc;
+}
+
+Scene pull_spike_scene() {
+  Scene sc;
+  sc.setup = glass_preset();
+  // A gather at 1000 degC (4.9e4 Pa s): it holds its shape while the flame softens its top.
+  sc.setup.body.temperature = 1000;
+  sc.setup.solver.steps = 5000;  // 1 s
+  const double top = sc.setup.body.center.z + 7.5e-3;
+  // The flame 1 mm above the top from the start into the pull; at 2000 degC (an oxygen-gas torch)
+  // the top layer passes 1150 degC (4e3 Pa s) by the grip at 0.4 s.
+  sc.heat_passes.push_back({{0, 0, top + 1.0e-3}, {0, 0, top + 1.0e-3}, 0.0, 0.6, 5.0e-3, 2000});
+  ToolTrack tw;
+  tw.kind = ToolKind::kTweezers;
+  tw.name = "tweezers";
+  tw.radius = 2.0e-3;
+  // Grip 1 mm under the top at 0.4 s, pull 8 mm up in 0.6 s (13 mm/s, a lampworker's pace).
+  const double grip = top - 1.0e-3;
+  tw.keyframes = {
+      {0.0, {0, 0, grip}, false}, {0.4, {0, 0, grip}, true}, {1.0, {0, 0, grip + 8.0e-3}, true}};
+  sc.tools.push_back(tw);
+  return sc;
+}
+
 Scene light_move_scene() {
   Scene sc;
-  sc.setup = thesis_preset();
-  // Below the freeze temperature and without heat exchange: the body stays exactly still and
-  // glows dull red while the light moves.
+  sc.setup = glass_preset();
+  // 860 degC (1.3e6 Pa s) without heat exchange: in 0.1 s the body sags by ~1e-7 m, so it stands
+  // still and glows dull red while the light circles it.
   sc.setup.body.temperature = 860;
   sc.setup.physics.heat = false;
   sc.setup.physics.tweezers = false;
@@ -72,7 +120,7 @@ Scene light_move_scene() {
 }
 
 Scene bench_scene(int particles_per_side) {
-  Scene sc = pull_spike_scene();
+  Scene sc = thesis_pull_spike_scene();
   // Fluid throughout (clamped viscosity), so every particle pays for every force.
   sc.setup.body.temperature = 1300;
   const double scale = particles_per_side / 16.0;

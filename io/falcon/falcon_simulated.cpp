@@ -234,15 +234,15 @@ double ramp(double t, double t0, double t1) {
 SimulatedHand pull_spike_hand() {
   // The timeline of scenarios/pull-spike.yaml, by hand. Device-frame heights (y is up) for the
   // default mapping (scale 0.25, rotation 90 degrees about x, offset z 0.03 m): device y -0.006 is
-  // scene z 0.0285, the flame 1 mm above the body's top face at 0.0275; -0.016 is 0.026, where the
-  // scripted tweezers grip; 0.016 is 0.034, where its pull ends.
-  constexpr double kHeatY = -0.006, kGripY = -0.016, kPullY = 0.016;
+  // scene z 0.0285, the flame 1 mm above the body's top face at 0.0275; -0.014 is 0.0265, where the
+  // scripted tweezers grip; 0.018 is 0.0345, where its pull ends.
+  constexpr double kHeatY = -0.006, kGripY = -0.014, kPullY = 0.018;
   // [s] The hand's flame heats the spot, then dips to the grip point just before the switch; the
   // scene's bench torch keeps the neck hot into the pull (scenarios/falcon/pull-spike-falcon.yaml).
-  constexpr double kHeatEnd = 0.20, kDip = 0.02;
+  constexpr double kHeatEnd = 0.40, kDip = 0.02;
   // [s] 8 mm up in 0.6 s, as the scripted pull; a faster one tears the gripped group off before
   // the neck stretches.
-  constexpr double kPullEnd = 0.80;
+  constexpr double kPullEnd = 1.00;
   SimulatedHand hand;
   hand.position = [=](double t) {
     const double y = kHeatY + (kGripY - kHeatY) * ramp(t, kHeatEnd - kDip, kHeatEnd) +

@@ -92,6 +92,6 @@ LinkOpener simulated_falcon_opener(std::shared_ptr<SimulatedFalcon> device);
 // The hand of `--device simulated` and of the sample session: heats a spot on the top of the
 // pull-spike body, then grips it and pulls up (see tools/make-falcon-session).
 SimulatedHand pull_spike_hand();
-inline constexpr double kPullSpikeSessionSeconds = 0.8;  // [s] just after the neck splits
+inline constexpr double kPullSpikeSessionSeconds = 1.0;  // [s] the pull's end, after the split
 
 }  // namespace gs::falcon

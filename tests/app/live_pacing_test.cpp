@@ -81,7 +81,7 @@ TEST(LivePacing, TheFullSceneOnTheCpuRunsInAStatedSlowMotion) {
 TEST(LiveForceFeedback, TheGlassPullingOnTheTweezersReachesTheDevice) {
   // The wiring from the simulation to the device (ToolDriver::after_step): 27 particles 4 mm apart
   // held by their lowest layer, the top middle ones near where the simulated hand grips (scene z
-  // 0.026 m, radius 3.5 mm) at 0.2 s. The force's direction and size against the physics are
+  // 0.0265 m, radius 3.5 mm) at 0.4 s. The force's direction and size against the physics are
   // GripReaction.* and FalconLive.TheSimulatedGlassPullReachesTheMotors; this coarse body's
   // pressure pushes its gripped particles about too much for a direction here.
   const auto out = scratch_dir("live-force");
@@ -90,7 +90,12 @@ TEST(LiveForceFeedback, TheGlassPullingOnTheTweezersReachesTheDevice) {
       "live --device simulated --force-feedback --record " + log + " --scenario " + kScene +
       " --out " + out.string() +
       " --set body.particles_per_side=3 --set body.spacing=4e-3 --set body.center=[0,0,0.0235]"
-      " --set body.holder.kind=bottom_layer --set solver.dt=2.5e-4 --set solver.steps=1600"
+      " --set body.holder.kind=bottom_layer --set solver.dt=2.5e-4 --set solver.steps=2400"
+      // The explicit 25 Pa s of the thesis preset: the scene's implicit solve at 5e4 Pa s steps
+      // this body 5x slower than the live pace, so the hand (on device time) would run ahead of
+      // the glass and close the grip above it.
+      " --set physics.viscosity.solver=explicit --set physics.viscosity.max=25"
+      " --set physics.viscosity.freeze_above=1e6"
       " --set falcon.force_scale=100 --set falcon.tweezers_radius=3.5e-3"
       " --set outputs.frame_every=0 --set outputs.dump_every=0 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -98,10 +103,10 @@ TEST(LiveForceFeedback, TheGlassPullingOnTheTweezersReachesTheDevice) {
   ASSERT_TRUE(session.has_force);
   int before = 0, gripping = 0, felt = 0;
   for (const falcon::FalconSample& s : session.samples) {
-    if (s.time < 0.19) {
+    if (s.time < 0.39) {
       ++before;
       EXPECT_EQ(length(s.force), 0.0) << s.time;  // nothing gripped yet
-    } else if (s.time > 0.25 && (s.buttons & 1)) {
+    } else if (s.time > 0.45 && (s.buttons & 1)) {
       ++gripping;
       // The weight of two gripped particles alone, scaled by 100, is 0.28 N.
       if (length(s.force) > 0.01) ++felt;

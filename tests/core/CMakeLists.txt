@@ -1,4 +1,4 @@
-# glasssim_core_tests: one binary for core/. Scene tests (ThesisScenes.*) take a minute each: they
+# glasssim_core_tests: one binary for core/. Scene tests (GlassScenes.*, ThesisScenes.*) take minutes each: they
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
   glass_viscosity_vft_test.cpp
@@ -30,7 +30,8 @@ add_executable(glasssim_core_tests
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_analysis
   glasssim_test_headers GTest::gtest_main glasssim_warnings)
 gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike
+foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike GlassScenes.CoolingCube
+        GlassScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
         SurfaceTensionAkinci2013.RoundsAProlateDropThatMorrisLeavesAsItIs
         SurfaceTensionAkinci2013.ADropAtRestStaysAtRest)

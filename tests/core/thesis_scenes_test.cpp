@@ -1,5 +1,6 @@
-// The thesis experiments (ch. 3.2, 3.3) at default settings. A minute each on two cores: run under
-// the slow label (GLASSSIM_SLOW_TESTS=1), skipped visibly otherwise.
+// The scene tests: the shipped scenes (core/thesis_scenes.h, glass as it is: GlassScenes.*) and the
+// thesis's as shipped until session 8 (ThesisScenes.*). Minutes each: run under the slow label
+// (GLASSSIM_SLOW_TESTS=1), skipped visibly otherwise.
 #include "core/thesis_scenes.h"
 
 #include <gtest/gtest.h>
@@ -75,7 +76,7 @@ Layers layers(const Snapshot& s, double spacing) {
 // frozen (~10,000 steps) the difference vanishes and reverses by a few degC (docs/physics.md).
 TEST(ThesisScenes, CoolingCubeCoolsMonotonicallySurfaceFirstTopBeforeBottom) {
   SKIP_UNLESS_SLOW();
-  const Scene sc = cooling_cube_scene();
+  const Scene sc = thesis_cooling_cube_scene();
   auto sim = make_simulation(sc.setup);
   double previous = sc.setup.body.temperature;
   const int chunk = 1000;
@@ -98,7 +99,7 @@ TEST(ThesisScenes, CoolingCubeCoolsMonotonicallySurfaceFirstTopBeforeBottom) {
 
 TEST(ThesisScenes, PullSpikeSplitsAndLeavesASpike) {
   SKIP_UNLESS_SLOW();
-  const Scene sc = pull_spike_scene();
+  const Scene sc = thesis_pull_spike_scene();
   auto sim = make_simulation(sc.setup);
   const double h = sc.setup.physics.smoothing_length_ratio * sc.setup.body.spacing;
   EXPECT_EQ(test::connected_pieces(sim->snapshot().find("position")->f32, h), 1);
@@ -116,6 +117,93 @@ TEST(ThesisScenes, PullSpikeSplitsAndLeavesASpike) {
   std::printf("main piece %d of %d particles; spike %.2f mm above the shoulder\n",
               shape.main_piece_size, end.count, shape.spike * 1e3);
   EXPECT_GT(shape.spike, 2.5 * sc.setup.body.spacing);
+}
+
+// Height and width of a snapshot's particles [m].
+struct Extent {
+  double height = 0, width = 0;
+};
+Extent extent(const Snapshot& s) {
+  const auto& x = s.find("position")->f32;
+  double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+  for (int i = 0; i < s.count; ++i)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], double(x[3 * i + a]));
+      hi[a] = std::max(hi[a], double(x[3 * i + a]));
+    }
+  return {hi[2] - lo[2], std::max(hi[0] - lo[0], hi[1] - lo[1])};
+}
+
+// Glass as it is, cooling in air (docs/physics.md, "Cooling cube"): the mean temperature falls
+// monotonically, the surface particles are cooler than the interior, the first 0.05 s lose heat at
+// the rate of the SI air term on the body's exposed area (the lumped balance
+// M c dT/dt = -h A (T - T_air) with A = 0.928 x 6 L^2, the offset area of a 16^3 cube,
+// SurfaceParticles.*), and at 8.3e3 Pa s the cube keeps its shape: height and width within 2 %.
+TEST(GlassScenes, CoolingCubeCoolsFromItsSurfaceAndKeepsItsShape) {
+  SKIP_UNLESS_SLOW();
+  const Scene sc = cooling_cube_scene();
+  const SimulationSetup& s = sc.setup;
+  auto sim = make_simulation(s);
+  const Extent start = extent(sim->snapshot());
+  const double side = s.body.particles_per_side * s.body.spacing;
+  const double expected_rate = s.physics.air_heat_transfer * 0.928 * 6 * side * side *
+                               (s.body.temperature - s.physics.air_temperature) /
+                               (std::pow(s.body.particles_per_side, 3) * s.material.density *
+                                std::pow(s.body.spacing, 3) * s.material.heat_capacity);
+  double previous = s.body.temperature;
+  const int chunk = 250;  // 0.05 s
+  for (long long k = 0; k < s.solver.steps; k += chunk) {
+    for (int j = 0; j < chunk; ++j) sim->step(sc.commands_at(sim->time() + s.solver.dt));
+    const Snapshot snap = sim->snapshot();
+    const Layers l = layers(snap, s.body.spacing);
+    const Extent e = extent(snap);
+    std::printf(
+        "t %.2f s: mean %.2f surface %.1f interior %.1f top %.1f bottom %.1f degC; height %.3f "
+        "width %.3f mm; %d frozen\n",
+        sim->time(), l.mean, l.surface, l.interior, l.top, l.bottom, e.height * 1e3, e.width * 1e3,
+        sim->stats().frozen);
+    if (k == 0) {
+      const double rate = (s.body.temperature - l.mean) / sim->time();
+      std::printf("first 0.05 s: %.2f K/s, lumped air cooling %.2f K/s\n", rate, expected_rate);
+      EXPECT_NEAR(rate, expected_rate, 0.1 * expected_rate);
+    }
+    EXPECT_LT(l.mean, previous);
+    EXPECT_LT(l.surface, l.interior);
+    EXPECT_NEAR(e.height, start.height, 0.02 * start.height);
+    EXPECT_NEAR(e.width, start.width, 0.02 * start.width);
+    previous = l.mean;
+  }
+}
+
+// Glass as it is, pulled (docs/physics.md, "Pull spike"): the flame softens the top of a 1000 degC
+// gather, the tweezers grip it at 0.4 s and pull 8 mm up in 0.6 s; the softened glass necks into a
+// thread that separates when it is one particle thin (the resolution's limit), leaving a low spike.
+TEST(GlassScenes, PullSpikeNecksSeparatesAndLeavesASpike) {
+  SKIP_UNLESS_SLOW();
+  const Scene sc = pull_spike_scene();
+  auto sim = make_simulation(sc.setup);
+  const double h = sc.setup.physics.smoothing_length_ratio * sc.setup.body.spacing;
+  EXPECT_EQ(test::connected_pieces(sim->snapshot().find("position")->f32, h), 1);
+  double split_time = 0;
+  const int chunk = 125;  // 0.025 s
+  for (long long s = 0; s < sc.setup.solver.steps; s += chunk) {
+    for (int k = 0; k < chunk; ++k) sim->step(sc.commands_at(sim->time() + sc.setup.solver.dt));
+    const StepStats st = sim->stats();
+    const int pieces = test::connected_pieces(sim->snapshot().find("position")->f32, h);
+    if (pieces > 1 && split_time == 0) split_time = sim->time();
+    std::printf("t %.3f s: gripped %d frozen %d T %.0f..%.0f degC pieces %d\n", sim->time(),
+                st.gripped, st.frozen, st.min_temperature, st.max_temperature, pieces);
+  }
+  const Snapshot end = sim->snapshot();
+  const test::SplitShape shape = test::measure_split(end.find("position")->f32, h);
+  std::printf(
+      "separated at %.3f s; main piece %d of %d particles; spike %.2f mm above the "
+      "shoulder\n",
+      split_time, shape.main_piece_size, end.count, shape.spike * 1e3);
+  // Measured (docs/physics.md): separated between 0.90 and 0.95 s, spike 0.91 mm.
+  EXPECT_GE(shape.pieces, 2);
+  EXPECT_GT(split_time, 0.85);
+  EXPECT_GT(shape.spike, 0.5 * sc.setup.body.spacing);
 }
 
 }  // namespace

@@ -25,20 +25,20 @@ std::string make_simulation_error(const SimulationSetup& setup) {
 TEST(CudaDevice, WithoutADeviceMakeSimulationThrowsRunErrorWithTheCudaErrorText) {
   const std::string name = cuda::device_name();
   if (!name.empty()) GTEST_SKIP() << "a CUDA device is present (" << name << ")";
-  EXPECT_THAT(make_simulation_error(cooling_cube_scene().setup),
+  EXPECT_THAT(make_simulation_error(thesis_cooling_cube_scene().setup),
               StartsWith("no usable CUDA device: "));
 }
 
 TEST(CudaDevice, WithoutADeviceAutoFallsBackToTheCpu) {
   if (!cuda::device_name().empty()) GTEST_SKIP() << "a CUDA device is present";
-  SimulationSetup setup = cooling_cube_scene().setup;
+  SimulationSetup setup = thesis_cooling_cube_scene().setup;
   setup.solver.backend = BackendKind::kAuto;
   EXPECT_THAT(make_simulation(setup)->backend_name(), StartsWith("cpu"));
 }
 
 TEST(CudaDevice, NameIsReportedAndAutoPicksCuda) {
   GS_REQUIRE_CUDA_DEVICE();
-  SimulationSetup setup = cooling_cube_scene().setup;
+  SimulationSetup setup = thesis_cooling_cube_scene().setup;
   setup.solver.backend = BackendKind::kAuto;
   EXPECT_THAT(make_simulation(setup)->backend_name(), StartsWith("cuda (" + cuda::device_name()));
 }
@@ -46,7 +46,7 @@ TEST(CudaDevice, NameIsReportedAndAutoPicksCuda) {
 // 1200^3 = 1.728e9 particles need ~250 GiB: more than any single GPU has.
 TEST(CudaDevice, MoreParticlesThanDeviceMemoryHoldsIsRunErrorWithBothSizes) {
   GS_REQUIRE_CUDA_DEVICE();
-  SimulationSetup setup = cooling_cube_scene().setup;
+  SimulationSetup setup = thesis_cooling_cube_scene().setup;
   setup.body.particles_per_side = 1200;
   setup.body.center = {0, 0, 0.7};
   setup.physics.domain_min = {-1, -1, 0};

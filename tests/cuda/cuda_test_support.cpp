@@ -12,7 +12,7 @@
 namespace gs::test {
 
 Scene early_grip_pull_spike_scene() {
-  Scene scene = pull_spike_scene();
+  Scene scene = thesis_pull_spike_scene();
   ToolTrack& tweezers = scene.tools.at(0);
   const ToolKeyframe grip = tweezers.keyframes.at(1), end = tweezers.keyframes.at(2);
   const double dt = scene.setup.solver.dt;

@@ -20,7 +20,7 @@
 
 namespace gs::test {
 
-// pull_spike_scene with its timeline compressed so the grip closes at step 200 and pulls at the
+// thesis_pull_spike_scene with its timeline compressed so the grip closes at step 200 and pulls at the
 // scene's own speed: 1,000 steps then cover burner, grip and pull (the original grips at 0.2 s).
 Scene early_grip_pull_spike_scene();
 

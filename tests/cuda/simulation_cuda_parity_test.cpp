@@ -117,7 +117,7 @@ TEST_P(CudaParity, NeighbourPairsAndCountsMatchTheCpuAfterTenSteps) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ThesisScenes, CudaParity,
-                         ::testing::Values(ParityCase{"CoolingCube", cooling_cube_scene},
+                         ::testing::Values(ParityCase{"CoolingCube", thesis_cooling_cube_scene},
                                            ParityCase{"PullSpike", early_grip_pull_spike_scene},
                                            ParityCase{"FreeSurface", free_surface_scene}),
                          [](const ::testing::TestParamInfo<ParityCase>& info) {
@@ -200,7 +200,7 @@ TEST(CudaSnapshot, RestoreThenContinueEqualsAnUninterruptedRunBitForBit) {
 TEST(CudaSnapshot, RestartFieldsRoundTripThroughTheCpuBackendInFloatAndDouble) {
   GS_REQUIRE_CUDA_DEVICE();
   for (const Precision precision : {Precision::kFloat, Precision::kDouble}) {
-    Scene scene = cooling_cube_scene();
+    Scene scene = thesis_cooling_cube_scene();
     scene.setup.solver.precision = precision;
     const Snapshot gpu = run_scene(scene, BackendKind::kCuda, 20)->snapshot();
     std::unique_ptr<Simulation> cpu = run_scene(scene, BackendKind::kCpu, 0);
@@ -244,7 +244,7 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
 
 TEST(CudaFinite, ANonFiniteStateStopsTheRunWithARunError) {
   GS_REQUIRE_CUDA_DEVICE();
-  const Scene scene = cooling_cube_scene();
+  const Scene scene = thesis_cooling_cube_scene();
   cuda::Options every_step;
   every_step.finite_check_every = 1;
   std::unique_ptr<Simulation> sim = run_scene(scene, BackendKind::kCuda, 2, every_step);

@@ -41,11 +41,11 @@ TEST(FalconSampleSession, FileIsWhatTheGeneratorWrites) {
 }
 
 // The scene side of scenarios/pull-spike.yaml: a 16 mm cube centred at z = 0.02 m, top face at
-// z = 0.0275 m, its tweezers gripping at z = 0.026 m from 0.2 s and pulling 8 mm up by 0.8 s;
+// z = 0.0275 m, its tweezers gripping at z = 0.0265 m from 0.4 s and pulling 8 mm up by 1 s;
 // scenarios/falcon/pull-spike-falcon.yaml keeps the default mapping.
 TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
   const FalconDriver d(read_falcon_log(kSessionPath), FalconSpec{});
-  constexpr double kTop = 0.0275, kGripZ = 0.026;
+  constexpr double kTop = 0.0275, kGripZ = 0.0265;
   double heat_start = -1, heat_end = -1, grip_start = -1, grip_end = -1;
   double grip_z = 0, release_z = 0;
   for (double t = 0; t <= d.duration(); t += 1e-3) {
@@ -71,9 +71,9 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
     }
   }
   EXPECT_EQ(heat_start, 0.0);
-  EXPECT_NEAR(heat_end, 0.2, 0.005);  // then the bench torch takes over
+  EXPECT_NEAR(heat_end, 0.4, 0.005);  // then the bench torch takes over
   EXPECT_GT(grip_start, heat_end);
-  EXPECT_LT(grip_start - heat_end, 0.01);  // the skin freezes within ~0.03 s outside a flame
+  EXPECT_LT(grip_start - heat_end, 0.01);  // the softened skin cools outside a flame
   EXPECT_NEAR(grip_z, kGripZ, 1e-6);       // where the scripted tweezers grip
   EXPECT_GT(release_z - grip_z, 0.0075);   // pulls up like scenarios/pull-spike.yaml (8 mm)
   EXPECT_NEAR(grip_end, d.duration(), 1e-3);
@@ -82,11 +82,12 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
 // `glasssim replay scenarios/falcon/pull-spike-session.csv --scenario
 // scenarios/falcon/pull-spike-falcon.yaml` through the library: that scenario (the pull-spike body
 // and its bench torch) driven by the session for its solver.steps, as app/cmd_replay.cpp drives it;
-// the neck splits and leaves a spike on the body, as long as the scripted scene's (2.5 spacings,
-// tests/core ThesisScenes.PullSpike).
+// the neck splits and leaves a spike on the body, as the scripted scene's does (0.5 spacings,
+// tests/core GlassScenes.PullSpike).
 TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
   if (!slow_tests_enabled())
-    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (40000 steps, 1.5-8 min)";
+    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (4000 implicit steps, 15-30 min on a "
+                    "busy 2-core machine)";
   const Scenario scene = load_scenario(kScenePath);
   const FalconDriver d(read_falcon_log(kSessionPath), scene.falcon);
   auto sim = make_simulation(scene);
@@ -105,7 +106,7 @@ TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
   EXPECT_GE(shape.pieces, 2);
   std::printf("%d pieces; main piece %d of %d particles; spike %.2f mm above the shoulder\n",
               shape.pieces, shape.main_piece_size, end.count, shape.spike * 1e3);
-  EXPECT_GT(shape.spike, 2.5 * scene.body.spacing);
+  EXPECT_GT(shape.spike, 0.5 * scene.body.spacing);
 }
 
 }  // namespace

@@ -2,13 +2,21 @@
 # enough to simulate in a few seconds on 2 cores with the CPU backend. An 8^3 gather at 1000 degC
 # cools in air while the flame heats its top; at 0.01 s the tweezers grip the top and pull it up
 # 4 mm by 0.032 s: the frames at steps 400, 1000 and 1600 show cooling, the pull and the neck.
+# It keeps the thesis's model (the thesis preset with the overrides scenarios/pull-spike.yaml had
+# until session 8: a 1000 degC gather, sigma 0.3e-3 N/m, attraction 200 m/s^2), which is cheap to
+# step at this dt; the shipped pull-spike now runs glass as it is (docs/physics.md).
 # Changing anything here changes the goldens: run tools/update-goldens and look at them.
-base: ../../scenarios/pull-spike.yaml
+base: ../../scenarios/presets/thesis.yaml
 name: golden-scene
 description: cool an 8^3 gather, heat its top, grip and start a pull (golden frames)
 body:
   particles_per_side: 8
+  temperature: 1000
   holder: {kind: rod, radius: 2.0e-3, height: 2.0e-3}
+material:
+  surface_tension: 0.3e-3
+physics:
+  tweezers: {attraction: 200.0}
 solver:
   steps: 1600                   # 0.032 s at dt = 2e-5 s
   backend: cpu                  # the goldens pin the CPU backend's state on every host
