@@ -3,12 +3,14 @@
 # precisions, measured against the smallest explicit step in double at the same simulated time.
 #   glasssim tradeoff scenarios/sweeps/cooling-cube-tradeoff.yaml --error temperature_l2_degC
 #   tools/plot-tradeoff cooling-cube-tradeoff/tradeoff.csv
-# Heat in SI rates: the thesis preset's per-step increments would make each dt other physics
-# (docs/accuracy.md, "Convergence"). Eight cases, about 10 min on two CPU cores.
+# The cube at the thesis's 1500 degC with viscosity capped at 100 Pa s (VFT gives ~85 there), so
+# that the explicit rows are stable at these steps; the shipped scene's 1100 degC (8e3 Pa s) would
+# need an explicit dt of ~1e-7 s. Eight cases, about 10 min on two CPU cores.
 base: ../cooling-cube.yaml
 out: cooling-cube-tradeoff
 set:
-  physics.heat.model: si
+  body.temperature: 1500
+  physics.viscosity.max: 100
   solver.end_time: 0.15
   outputs.frame_every: 0
 grid:
