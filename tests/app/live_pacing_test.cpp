@@ -33,8 +33,8 @@ std::string tiny(const std::filesystem::path& out) {
   return " --scenario " + kScene + " --out " + out.string() +
          " --set body.particles_per_side=3 --set body.spacing=4e-3 --set "
          "physics.viscosity.enabled=false"
-         " --set solver.dt=5e-4 --set solver.steps=400 --set outputs.frame_every=0"
-         " --set outputs.dump_every=0 --quiet";
+         " --set solver.dt=5e-4 --set solver.steps=400 --set outputs.frame_interval=0"
+         " --set outputs.dump_interval=0 --quiet";
 }
 
 TEST(LivePacing, ASmallSceneRunsInRealTime) {

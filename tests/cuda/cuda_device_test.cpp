@@ -5,6 +5,7 @@
 
 #include "backends/backends.h"
 #include "core/error.h"
+#include "core/initial_state.h"
 #include "tests/cuda/cuda_test_support.h"
 
 namespace gs {
@@ -47,12 +48,12 @@ TEST(CudaDevice, NameIsReportedAndAutoPicksCuda) {
 TEST(CudaDevice, MoreParticlesThanDeviceMemoryHoldsIsRunErrorWithBothSizes) {
   GS_REQUIRE_CUDA_DEVICE();
   SimulationSetup setup = thesis_cooling_cube_scene().setup;
-  setup.body.particles_per_side = 1200;
+  setup.body.particles_per_side = kMaxParticlesPerSide;  // 894^3: the most a scene may ask
   setup.body.center = {0, 0, 0.7};
   setup.physics.domain_min = {-1, -1, 0};
   setup.physics.domain_max = {1, 1, 2};
   EXPECT_THAT(make_simulation_error(setup),
-              MatchesRegex("1728000000 particles need [0-9]+\\.[0-9][0-9] GiB of device memory, "
+              MatchesRegex("714516984 particles need [0-9]+\\.[0-9][0-9] GiB of device memory, "
                            "[0-9]+\\.[0-9][0-9] GiB free"));
 }
 

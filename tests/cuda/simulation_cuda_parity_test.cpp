@@ -231,10 +231,13 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
     total += seconds;
     EXPECT_GT(seconds, 0.0) << name;
   }
-  // The recipe's fused passes (core/step.h), in step order.
-  EXPECT_THAT(names,
-              ::testing::ElementsAre("grid", "neighbors+density",
-                                     "color+temperature+viscosity+tools", "forces", "integrate"));
+  // The recipe's fused passes (core/step.h), in the order they first ran: the derived fields of
+  // the state before step 1, then the step's passes, the rigid pieces' among them (the scene's
+  // VFT viscosity can freeze glass).
+  EXPECT_THAT(names, ::testing::ElementsAre("grid", "neighbors+density", "derived fields",
+                                            "color+temperature+viscosity+tools", "forces",
+                                            "rigid reset", "rigid mark", "rigid labels",
+                                            "rigid forces", "integrate", "rigid pieces"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
   ASSERT_EQ(steps.size(), 1u);
