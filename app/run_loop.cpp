@@ -138,6 +138,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         (final_state || schedule.dump_due(step, sim->time()))) {
       drain_frames();
       dump->write_frame(sim->snapshot());
+      sim->mark_restart_point();
       dumped_step = step;
     }
     if (frames && step != drawn_step && schedule.frame_due(step, sim->time())) {

@@ -29,10 +29,34 @@ struct CgVectors {
   Vec3Field<double> x, b, r, z, d, q;
 };
 
+// The host step before every preconditioner pass of a two-level preconditioner (a coarse level's
+// restriction and solve of the residual r); NoCoarse: none, and each iteration's residual update
+// and preconditioner share one pass.
+struct NoCoarse {
+  bool active() const { return false; }
+  void operator()(Vec3Field<double>) const {}
+};
+
 // (r . r, r . z) in one reduction.
 struct CgDots {
   double rr = 0, rz = 0;
 };
+
+// z = M^-1 r after the coarse level's host step, returning r . z (two-level preconditioners).
+template <typename Exec, typename Precondition, typename Coarse>
+double cg_precondition_pass(Exec& exec, int n, const CgVectors& v,
+                            const Precondition& precondition, const Coarse& coarse) {
+  coarse(v.r);
+  const Vec3Field<double> r = v.r, z = v.z;
+  return exec.parallel_reduce(
+      "cg precondition", n, 0.0,
+      [=] GS_HD(int i) {
+        const Vec3<double> ri = r.get(i), zi = precondition(i, ri);
+        z.set(i, zi);
+        return dot(ri, zi);
+      },
+      [] GS_HD(double s, double t) { return s + t; });
+}
 
 // Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
 // executor and returns in . out (one pass: a parallel_reduce whose map writes out);
@@ -40,12 +64,16 @@ struct CgDots {
 // |r| <= tolerance * scale: the caller says what size of residual matters (|b| is no such measure
 // where b holds large terms that cancel in the solution; 0: |b|). residual_given: v.r already
 // holds b - A x (the caller built x from vectors whose products with A it had).
+// coarse.active(): coarse(r) runs on the host before each preconditioner pass (which may then
+// read what it computed).
 // Each iteration is three passes: A d with d . A d, the update of x, r, z with r . r and r . z,
-// and the new direction.
-template <typename Exec, typename Apply, typename Precondition>
+// and the new direction; with an active coarse level the update of x and r (with r . r) and that
+// of z (with r . z) are two passes with coarse(r) between them.
+template <typename Exec, typename Apply, typename Precondition, typename Coarse = NoCoarse>
 CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& apply,
                             const Precondition& precondition, const CgSettings& settings,
-                            double scale = 0, bool residual_given = false) {
+                            double scale = 0, bool residual_given = false,
+                            const Coarse& coarse = {}) {
   const Vec3Field<double> x = v.x, b = v.b, r = v.r, z = v.z, d = v.d, q = v.q;
   const auto add = [] GS_HD(double s, double t) { return s + t; };
   const auto add_dots = [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; };
@@ -60,33 +88,41 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     return result;
   }
   if (!residual_given) apply(x, q);
+  const bool two_level = coarse.active();
   CgDots dots = exec.parallel_reduce(
       "cg update", n, CgDots{},
       [=] GS_HD(int i) {
         const Vec3<double> ri = residual_given ? r.get(i) : b.get(i) - q.get(i);
-        const Vec3<double> zi = precondition(i, ri);
         r.set(i, ri);
+        if (two_level) return CgDots{dot(ri, ri), 0};
+        const Vec3<double> zi = precondition(i, ri);
         z.set(i, zi);
         d.set(i, zi);
         return CgDots{dot(ri, ri), dot(ri, zi)};
       },
       add_dots);
+  if (two_level) {
+    dots.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
+    exec.parallel_for("cg update", n, [=] GS_HD(int i) { d.set(i, z.get(i)); });
+  }
   const double threshold = settings.tolerance * settings.tolerance * ss;
   while (dots.rr > threshold && result.iterations < settings.max_iterations) {
     const double dq = apply(d, q);
     if (!(dq > 0)) break;  // A is not positive definite on d (or NaN): stop, not converged
     const double alpha = dots.rz / dq;
-    const CgDots next = exec.parallel_reduce(
+    CgDots next = exec.parallel_reduce(
         "cg update", n, CgDots{},
         [=] GS_HD(int i) {
           x.set(i, x.get(i) + alpha * d.get(i));
           const Vec3<double> ri = r.get(i) - alpha * q.get(i);
-          const Vec3<double> zi = precondition(i, ri);
           r.set(i, ri);
+          if (two_level) return CgDots{dot(ri, ri), 0};
+          const Vec3<double> zi = precondition(i, ri);
           z.set(i, zi);
           return CgDots{dot(ri, ri), dot(ri, zi)};
         },
         add_dots);
+    if (two_level && next.rr > threshold) next.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
     const double beta = next.rz / dots.rz;
     dots = next;
     ++result.iterations;

@@ -73,6 +73,10 @@ enum class HeatModel { kSi, kThesisPerStep };
 // rho0 h^2 / (15 mu)) or the implicit solve of Weiler et al. 2018 (no viscous dt bound).
 enum class ViscositySolver { kExplicit, kImplicit };
 
+// The implicit solve's preconditioner: block Jacobi alone, or with the coarse level of
+// piecewise-rigid aggregates (core/rigid_aggregates_vanek1996.h).
+enum class ViscosityPreconditioner { kBlockJacobi, kTwoLevel };
+
 // What a wall does to the tangential velocity of glass touching it (core/wall_contact_coulomb.h).
 enum class WallCondition { kFreeSlip, kNoSlip, kFriction };
 
@@ -108,6 +112,7 @@ struct PhysicsSpec {
   double viscosity_tolerance = 1.0e-4;  // [-] implicit: CG stops at |r| <= tolerance |v_ref|
   int viscosity_max_iterations = 500;   // [-] implicit: CG iteration cap per step
   bool viscosity_warm_start = true;     // implicit: start from the previous step's change
+  ViscosityPreconditioner viscosity_preconditioner = ViscosityPreconditioner::kTwoLevel;
   long long viscosity_unconverged_limit = 100;  // [-] implicit: capped solves before exit 1
 
   bool heat = true;  // conduction + air cooling + burner (2.18-2.20)

@@ -79,6 +79,11 @@ class Simulation {
   virtual Snapshot snapshot() const = 0;
   // Replaces the state with a snapshot of the same setup (throws InputError when it does not fit).
   virtual void restore(const Snapshot& snapshot) = 0;
+  // Says that the state now is a restart point (a dump frame a run may resume from): state the
+  // solver keeps across steps and a snapshot does not hold (the implicit solve's coarse level,
+  // core/rigid_aggregates_vanek1996.h) is rebuilt at the next step, as after restore(), so that a
+  // resumed run repeats this run bit for bit.
+  virtual void mark_restart_point() = 0;
   virtual StepStats stats() const = 0;
   // The force [N] of the gripped glass on each tweezers of the last step's commands, without the
   // rest of stats() (for force feedback every step; empty before the first step).

@@ -31,6 +31,7 @@
 #include "core/kernels_muller2003.h"
 #include "core/neighbor_grid.h"
 #include "core/particle_state.h"
+#include "core/rigid_aggregates_vanek1996.h"
 #include "core/step_params.h"
 #include "core/vec3.h"
 #include "core/wall_contact_coulomb.h"
@@ -218,12 +219,40 @@ GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleVie
 }
 
 // The solver's scratch, allocated once by the backend: the CG vectors, the inverse diagonal
-// blocks and prescribed marks (n entries each) and the pair coefficients.
+// blocks and prescribed marks (n entries each), the pair coefficients and the coarse level.
 struct WeilerBuffers {
   CgVectors cg;
   Sym3* block = nullptr;          // [-] (n) inverse 3x3 diagonal blocks of A
   std::uint8_t* fixed = nullptr;  // [-] (n) 1 where the step prescribes the velocity
   WeilerPairCoeffs pairs;
+  // The two-level preconditioner's coarse level (core/rigid_aggregates_vanek1996.h), kept by the
+  // backend between steps; null or off: block Jacobi alone.
+  RigidAggregates* coarse = nullptr;
+};
+
+// s_ij of visit k of particle i as the coarse assembly asks for it (a named functor: nvcc wants
+// no lambda inside the lambda that captures it).
+template <typename Real>
+struct WeilerCoeffAt {
+  WeilerPairCoeffs c;
+  ParticleView<Real> p;
+  StepParams<Real> sp;
+  GS_HD double operator()(int i, int k, int j, Real r2) const {
+    return weiler_coeff(c, p, sp, i, k, j, r2);
+  }
+};
+
+// The coarse level's host step between CG's residual and preconditioner passes.
+template <typename Real, typename Exec>
+struct WeilerCoarseStep {
+  Exec& exec;
+  const RigidAggregates* coarse;  // null: none
+  ParticleView<Real> p;
+  const std::uint8_t* fixed;
+  bool active() const { return coarse != nullptr; }
+  void operator()(Vec3Field<double> r) const {
+    if (coarse) solve_rigid_aggregates(exec, *coarse, p, fixed, r);
+  }
 };
 
 // out = A in on the executor, returning in . out (a named functor: nvcc allows device lambdas in
@@ -329,9 +358,25 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     x.set(i, x.get(i) + c * g.get(i));
     r.set(i, r.get(i) - c * ag.get(i));
   });
-  const auto jacobi = [=] GS_HD(int i, const Vec3<double>& ri) { return block[i] * ri; };
+  // Block Jacobi, plus the coarse level's rigid motions where it is on (rebuilt every
+  // kRebuildSteps solves, or when the backend asks: core/rigid_aggregates_vanek1996.h).
+  RigidAggregates* const coarse = w.coarse && w.coarse->on ? w.coarse : nullptr;
+  CoarseView cv;
+  if (coarse) {
+    if (coarse->rebuild || coarse->age >= kRebuildSteps)
+      rebuild_rigid_aggregates(exec, *coarse, pairs, p, dt, WeilerCoeffAt<Real>{coeffs, p, sp},
+                               fixed);
+    ++coarse->age;
+    cv = {coarse->grid, coarse->buf.aggregate_of_id, coarse->buf.center, coarse->buf.e};
+  }
+  const bool two_level = coarse != nullptr;
+  const auto precondition = [=] GS_HD(int i, const Vec3<double>& ri) {
+    const Vec3<double> zi = block[i] * ri;
+    return two_level && !fixed[i] ? zi + cv.prolong(p, i) : zi;
+  };
   const CgResult result =
-      conjugate_gradient(exec, p.n, w.cg, apply, jacobi, settings, std::sqrt(ref2), true);
+      conjugate_gradient(exec, p.n, w.cg, apply, precondition, settings, std::sqrt(ref2), true,
+                         WeilerCoarseStep<Real, Exec>{exec, coarse, p, fixed});
   const bool converged = result.converged;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     // Held, frozen, gripped: the integrator sets their velocity (and their change is none).

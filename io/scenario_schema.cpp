@@ -185,6 +185,14 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(flag<S>("physics.viscosity.warm_start",
                       "implicit: start CG from the previous step's change of velocity",
                       [](S& s) { return &s.physics.viscosity_warm_start; }));
+  t.push_back(choice<S, ViscosityPreconditioner>(
+      "physics.viscosity.preconditioner",
+      "implicit: CG's preconditioner: two_level, block Jacobi with a coarse level of the rigid "
+      "motions of 4-spacing aggregates (docs/physics.md; ~5x fewer iterations on glass), or "
+      "block_jacobi alone",
+      {{"two_level", ViscosityPreconditioner::kTwoLevel},
+       {"block_jacobi", ViscosityPreconditioner::kBlockJacobi}},
+      [](S& s) { return &s.physics.viscosity_preconditioner; }));
   t.push_back(number<S>("physics.viscosity.unconverged_limit", "-", between(0, 1e12),
                         "implicit: solves that may stop at max_iterations (each a counted "
                         "warning) before the run stops with exit 1",

@@ -67,6 +67,16 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
   w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
+  if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {
+    coarse_.fine = fine_grid(nb.grid);
+    const std::size_t cells = static_cast<std::size_t>(coarse_.fine.cells());
+    coarse_ints_.assign(cells + n, 0);
+    constexpr std::size_t m = kMaxCoarseDofs;
+    coarse_doubles_.assign(3 * kMaxAggregates + m * m + 4 * m, 0.0);
+    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, coarse_doubles_.data());
+    coarse_.on = true;
+    w.coarse = &coarse_;
+  }
   if (ph.viscosity_warm_start) {
     warm_start_.assign(3 * n, Real(0));
     buffers_.viscosity_warm_start = {warm_start_.data(), warm_start_.data() + n,
@@ -106,6 +116,7 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   load_snapshot(s, buffers_.particles, tools_);
   params_.tweezers_count = 0;  // no tool acts before the next step (its lists are stale too)
   if (!warm_start_.empty()) load_warm_start(s, warm_start_);
+  coarse_.rebuild = true;
   step_index_ = s.step;
   time_ = s.time;
   if (stepper_.adaptive()) {

@@ -24,6 +24,7 @@ class CpuSimulation final : public Simulation {
   void step(const ToolCommands& tools) override;
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
+  void mark_restart_point() override { coarse_.rebuild = true; }
   StepStats stats() const override;
   std::vector<Vec3d> grip_reactions() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
@@ -53,6 +54,11 @@ class CpuSimulation final : public Simulation {
   std::vector<std::uint8_t> solver_fixed_;
   std::vector<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   std::vector<Real> warm_start_;
+  // The two-level preconditioner's coarse level; restore() and mark_restart_point() ask for its
+  // rebuild at the next solve, so that a resumed run repeats the run's preconditioners bit for bit.
+  std::vector<int> coarse_ints_;
+  std::vector<double> coarse_doubles_;
+  RigidAggregates coarse_;
   ViscositySolveStats solve_stats_;
 };
 

@@ -128,6 +128,16 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
   w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
+  if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {
+    coarse_.fine = fine_grid(nb.grid);
+    const std::size_t cells = static_cast<std::size_t>(coarse_.fine.cells());
+    coarse_ints_ = DeviceBuffer<int>(cells + n);
+    constexpr std::size_t m = kMaxCoarseDofs;
+    coarse_doubles_ = DeviceBuffer<double>(3 * kMaxAggregates + m * m + 4 * m);
+    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, coarse_doubles_.data());
+    coarse_.on = true;
+    w.coarse = &coarse_;
+  }
   if (ph.viscosity_warm_start) {
     warm_start_ = DeviceBuffer<Real>(3 * n);
     GS_CUDA_CHECK(cudaMemsetAsync(warm_start_.data(), 0, warm_start_.bytes(), stream_.get()));
@@ -219,6 +229,7 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
     warm_start_.upload(warm.data(), warm.size(), stream_.get());
   }
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
+  coarse_.rebuild = true;
   tools_ = tools;
   params_.tweezers_count = 0;  // no tool acts before the next step (its lists are stale too)
   step_index_ = snapshot.step;

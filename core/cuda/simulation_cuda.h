@@ -37,6 +37,7 @@ class CudaSimulation final : public Simulation {
   void step(const ToolCommands& tools) override;
   Snapshot snapshot() const override;
   void restore(const Snapshot& snapshot) override;
+  void mark_restart_point() override { coarse_.rebuild = true; }
   StepStats stats() const override;
   std::vector<Vec3d> grip_reactions() const override;
   std::vector<std::pair<std::string, double>> pass_times() const override;
@@ -90,6 +91,11 @@ class CudaSimulation final : public Simulation {
   DeviceBuffer<std::uint8_t> solver_fixed_;
   DeviceBuffer<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   DeviceBuffer<Real> warm_start_;
+  // The two-level preconditioner's coarse level; restore() and mark_restart_point() ask for its
+  // rebuild at the next solve (a resumed run repeats the run's preconditioners).
+  DeviceBuffer<int> coarse_ints_;
+  DeviceBuffer<double> coarse_doubles_;
+  RigidAggregates coarse_;
   ViscositySolveStats solve_stats_;
 };
 

@@ -155,7 +155,10 @@ TEST(ImplicitViscosity, OneAndTwoThreadsAndAResumedRunGiveTheSameBits) {
   const Scene one = implicit_bench_scene(1), two = implicit_bench_scene(2);
   std::unique_ptr<Simulation> a = cpu::make_simulation(one.setup);
   std::unique_ptr<Simulation> b = cpu::make_simulation(two.setup);
-  run_scene(*a, one, 30);
+  // a passes a restart point (a dump) at step 15 where b is snapshotted and resumed.
+  run_scene(*a, one, 15);
+  a->mark_restart_point();
+  run_scene(*a, one, 15);
   run_scene(*b, two, 15);
   // Resume b from its own snapshot (warm start included) in a fresh simulation.
   std::unique_ptr<Simulation> c = cpu::make_simulation(two.setup);

@@ -68,7 +68,9 @@ TEST(AdaptiveDt, OneAndTwoThreadsGiveTheSameBits) {
 TEST(AdaptiveDt, AResumedRunContinuesBitIdentically) {
   const Scene sc = adaptive_scene(2);
   cpu::CpuSimulation<float> whole(sc.setup), first(sc.setup), resumed(sc.setup);
-  run(whole, sc, 40);
+  run(whole, sc, 20);
+  whole.mark_restart_point();  // a dump where `first` is snapshotted
+  run(whole, sc, 20);
   run(first, sc, 20);
   const Snapshot middle = first.snapshot();
   EXPECT_GT(middle.max_acceleration, 0);

@@ -2,7 +2,9 @@
 // (core/conjugate_gradient.h): the system matrix is symmetric positive definite (so CG applies),
 // the step conserves linear and angular momentum to round-off whatever the tolerance, it is stable
 // from 1e-1 to 1e10 Pa s at a large dt, it gives the same bits on 1 and 2 threads, and it
-// reproduces the viscous decay of a periodic shear wave, u = U sin(k y) exp(-nu k^2 t).
+// reproduces the viscous decay of a periodic shear wave, u = U sin(k y) exp(-nu k^2 t). The
+// two-level preconditioner's coarse level (core/rigid_aggregates_vanek1996.h) inverts Z^T A Z, and
+// solves the same system to the tolerance in a fraction of block Jacobi's iterations.
 #include "core/viscosity_weiler2018.h"
 
 #include <gtest/gtest.h>
@@ -58,6 +60,22 @@ struct HostSolver {
   WeilerBuffers w;
 };
 
+// The coarse level's scratch on the host for a body in `grid`; on() points the solver at it.
+struct HostCoarse {
+  explicit HostCoarse(const GridView<double>& grid, int n) {
+    agg.fine = fine_grid(grid);
+    const std::size_t cells = static_cast<std::size_t>(agg.fine.cells());
+    constexpr std::size_t m = kMaxCoarseDofs;
+    ints.assign(cells + n, 0);
+    doubles.assign(3 * kMaxAggregates + m * m + 4 * m, 0.0);
+    agg.buf = rigid_aggregates_buffers(ints.data(), cells, doubles.data());
+    agg.on = true;
+  }
+  std::vector<int> ints;
+  std::vector<double> doubles;
+  RigidAggregates agg;
+};
+
 // A jittered side^3 lattice with SPH densities, per-particle viscosities spread log-uniformly
 // over [mu_lo, mu_hi] and random velocities.
 struct Body {
@@ -92,8 +110,12 @@ struct Body {
   ParticleView<double> view() const { return cloud.view(); }
   ListPairs<double> pairs() const { return {cloud.neighbors(), cloud.view()}; }
   // Runs the implicit step on `threads` threads; the accelerations land in p.ax..az.
-  CgResult solve(const CgSettings& settings, int threads = 1, int capacity = kNeighborCapacity) {
+  // two_level: with the coarse level (core/rigid_aggregates_vanek1996.h).
+  CgResult solve(const CgSettings& settings, int threads = 1, int capacity = kNeighborCapacity,
+                 bool two_level = false) {
     HostSolver solver(view().n, capacity);
+    HostCoarse coarse(cloud.neighbors().grid, view().n);
+    if (two_level) solver.w.coarse = &coarse.agg;
     cpu::OpenMpExecutor exec(threads);
     return viscosity_weiler2018(exec, pairs(), view(), sp, solver.w, Vec3Field<double>{}, settings);
   }
@@ -198,12 +220,95 @@ TEST(ViscosityWeiler2018, LatticeScaleTendsToTheContinuumFactorForWideKernels) {
 
 TEST(ViscosityWeiler2018, GivesTheSameBitsOnOneAndTwoThreads) {
   // 1,728 particles: two reduction chunks and loops above the executor's parallel threshold.
-  Body one(1e2, 1e6, 5, 12), two(1e2, 1e6, 5, 12);
-  const CgResult r1 = one.solve({1e-8, 200}, 1), r2 = two.solve({1e-8, 200}, 2);
-  EXPECT_EQ(r1.iterations, r2.iterations);
-  const int n = one.view().n;
-  EXPECT_EQ(std::memcmp(one.view().ax, two.view().ax, sizeof(double) * n), 0);
-  EXPECT_EQ(std::memcmp(one.view().az, two.view().az, sizeof(double) * n), 0);
+  for (const bool two_level : {false, true}) {
+    Body one(1e2, 1e6, 5, 12), two(1e2, 1e6, 5, 12);
+    const CgResult r1 = one.solve({1e-8, 200}, 1, kNeighborCapacity, two_level),
+                   r2 = two.solve({1e-8, 200}, 2, kNeighborCapacity, two_level);
+    EXPECT_EQ(r1.iterations, r2.iterations) << two_level;
+    const int n = one.view().n;
+    EXPECT_EQ(std::memcmp(one.view().ax, two.view().ax, sizeof(double) * n), 0) << two_level;
+    EXPECT_EQ(std::memcmp(one.view().az, two.view().az, sizeof(double) * n), 0) << two_level;
+  }
+}
+
+// The coarse level's matrix is Z^T A Z and the sweep inverts it: for any coarse vector e,
+// restricting A Z e and applying the stored inverse gives e back. A 10^3 body in 4 mm coarse
+// cells (27 aggregates of 8 to 64 particles), every seventh particle prescribed.
+TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
+  Body body(1e2, 1e8, 7, 10);
+  ParticleView<double> p = body.view();
+  const int n = p.n;
+  std::vector<std::uint8_t> fixed(n, 0);
+  for (int i = 0; i < n; i += 7) fixed[i] = 1;
+  HostCoarse coarse(body.cloud.neighbors().grid, n);
+  cpu::OpenMpExecutor exec(1);
+  const WeilerCoeffAt<double> coeff{{}, p, body.sp};
+  rebuild_rigid_aggregates(exec, coarse.agg, body.pairs(), p, body.sp.dt, coeff, fixed.data());
+  ASSERT_EQ(coarse.agg.aggregates, 27);
+  const int m = 6 * coarse.agg.aggregates;
+  std::vector<double> e(m), u(3 * n), au(3 * n);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (double& v : e) v = unit(rng);
+  const auto field = [n](std::vector<double>& v) {
+    return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
+  };
+  std::copy(e.begin(), e.end(), coarse.agg.buf.e);
+  const CoarseView cv{coarse.agg.grid, coarse.agg.buf.aggregate_of_id, coarse.agg.buf.center,
+                      coarse.agg.buf.e};
+  for (int i = 0; i < n; ++i) field(u).set(i, fixed[i] ? Vec3d{} : cv.prolong(p, i));
+  for (int i = 0; i < n; ++i)
+    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i));
+  solve_rigid_aggregates(exec, coarse.agg, p, fixed.data(), field(au));
+  double err = 0, size = 0, stiff = 0;
+  for (int k = 0; k < m; ++k) {
+    err = std::max(err, std::fabs(coarse.agg.buf.e[k] - e[k]));
+    size = std::max(size, std::fabs(e[k]));
+  }
+  for (int k = 0; k < 3 * n; ++k) stiff = std::max(stiff, std::fabs(au[k]));
+  std::printf("  coarse round trip: max |e' - e| = %.2e of max |e| %.2e (max |A Z e| %.2e)\n", err,
+              size, stiff);
+  EXPECT_LT(err, 1e-8 * size);
+  EXPECT_GT(stiff, 1e2 * size);  // A Z e is far from Z e: the pair terms are in the test
+}
+
+// A stiff gripped body (1e6 Pa s, dt 2e-4 s: mu dt / (rho h^2) ~ 2e4, the bottom layer held, a
+// column of the top moving at 10 mm/s): the two-level solve reaches the same velocities within the
+// tolerance's bound (|dv| <= |r| <= tol |v_ref| each) in under half of block Jacobi's
+// iterations.
+TEST(ViscosityWeiler2018, TwoLevelSolvesTheSameSystemInHalfTheIterations) {
+  const auto setup = [](Body& b) {
+    ParticleView<double> p = b.view();
+    b.sp.dt = 2e-4;
+    b.sp.tool[0].vz = 0.01;
+    for (int i = 0; i < p.n; ++i) {
+      p.viscosity[i] = 1e6;
+      p.vx[i] = p.vy[i] = p.vz[i] = 0;
+      if (p.z[i] < 0.5 * kSpacing) p.flags[i] = flag::kFixed;
+      if (p.z[i] > 10.5 * kSpacing && std::fabs(p.x[i] - 6 * kSpacing) < 2 * kSpacing &&
+          std::fabs(p.y[i] - 6 * kSpacing) < 2 * kSpacing)
+        p.flags[i] = flag::kGripped;
+    }
+  };
+  Body jacobi(1, 1, 9, 12), two(1, 1, 9, 12);
+  setup(jacobi);
+  setup(two);
+  const double tol = 1e-6;
+  const CgResult rj = jacobi.solve({tol, 2000}, 1, kNeighborCapacity, false);
+  const CgResult r2 = two.solve({tol, 2000}, 1, kNeighborCapacity, true);
+  std::printf("  iterations: block Jacobi %d, two-level %d\n", rj.iterations, r2.iterations);
+  ASSERT_TRUE(rj.converged);
+  ASSERT_TRUE(r2.converged);
+  EXPECT_LT(2 * r2.iterations, rj.iterations);
+  const ParticleView<double> a = jacobi.view(), b = two.view();
+  double diff2 = 0, ref2 = 0;
+  for (int i = 0; i < a.n; ++i) {
+    const Vec3d da{a.ax[i] - b.ax[i], a.ay[i] - b.ay[i], a.az[i] - b.az[i]};
+    diff2 += length_squared(jacobi.sp.dt * da);
+    if (a.flags[i] & flag::kGripped) ref2 += 1e-4;  // |v_ref|^2: the gripped particles' (0.01)^2
+  }
+  EXPECT_GT(ref2, 0);
+  EXPECT_LT(std::sqrt(diff2), 2 * tol * std::sqrt(ref2));
 }
 
 // The pair coefficients are stored once per step and read by every iteration; visits past the
