@@ -20,15 +20,28 @@ std::string canonical_name(const fs::path& path) {
   return ec ? path.lexically_normal().string() : canonical.string();
 }
 
-// steps and end_time say the same thing: whichever one a file (or --set) gives replaces both of
-// what came before, so only a file giving both at once contradicts itself.
-void drop_replaced_run_length(TreeNode& below, const TreeNode& above) {
-  const TreeNode* solver = above.find("solver");
-  TreeNode* old_solver = below.find("solver");
-  if (solver == nullptr || old_solver == nullptr) return;
-  if (solver->find("steps") == nullptr && solver->find("end_time") == nullptr) return;
-  old_solver->erase("steps");
-  old_solver->erase("end_time");
+// Pairs of keys that say the same thing in two units: the run length (steps or end_time) and the
+// dump and frame cadences (every so many steps or every so many simulated seconds). Whichever one
+// of a pair a file (or --set) gives replaces both of what came before, so only a file giving both
+// at once contradicts itself.
+struct KeyPair {
+  const char* section;
+  const char* first;
+  const char* second;
+};
+constexpr KeyPair kReplacingPairs[] = {{"solver", "steps", "end_time"},
+                                       {"outputs", "dump_every", "dump_interval"},
+                                       {"outputs", "frame_every", "frame_interval"}};
+
+void drop_replaced_pairs(TreeNode& below, const TreeNode& above) {
+  for (const KeyPair& k : kReplacingPairs) {
+    const TreeNode* section = above.find(k.section);
+    TreeNode* old_section = below.find(k.section);
+    if (section == nullptr || old_section == nullptr) continue;
+    if (section->find(k.first) == nullptr && section->find(k.second) == nullptr) continue;
+    old_section->erase(k.first);
+    old_section->erase(k.second);
+  }
 }
 
 // `body` (one body) and `bodies` (several) are two forms of the scene's glass: a file that gives
@@ -79,7 +92,7 @@ TreeNode resolve_base(TreeNode root, const std::string& origin, std::vector<std:
     return root;
   }
   below.erase("name");  // a scenario's name is its own, never its base's
-  drop_replaced_run_length(below, root);
+  drop_replaced_pairs(below, root);
   drop_replaced_bodies(below, root);
   merge_tree(below, root);
   return below;
@@ -89,10 +102,13 @@ void apply_overrides(TreeNode& root, const std::vector<std::string>& overrides,
                      Problems& problems) {
   for (const std::string& text : overrides) {
     const std::string path = apply_override(root, text, problems);
-    TreeNode* solver = root.find("solver");
-    if (solver == nullptr) continue;
-    if (path == "solver.steps") solver->erase("end_time");
-    if (path == "solver.end_time") solver->erase("steps");
+    for (const KeyPair& k : kReplacingPairs) {
+      TreeNode* section = root.find(k.section);
+      if (section == nullptr) continue;
+      const std::string prefix = std::string(k.section) + ".";
+      if (path == prefix + k.first) section->erase(k.second);
+      if (path == prefix + k.second) section->erase(k.first);
+    }
   }
 }
 

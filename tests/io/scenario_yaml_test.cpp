@@ -223,6 +223,51 @@ TEST(ScenarioYaml, OverridesSetScalarsVectorsAndListEntries) {
   EXPECT_EQ(s.description, "hot and thin");
 }
 
+// A cadence comes in steps (dump_every, frame_every) or in simulated seconds (dump_interval,
+// frame_interval), and a positive interval replaces the step count: a --set of either must replace
+// the file's value of the other, or `--set outputs.frame_every=0` leaves the file's frame_interval
+// (the shipped scenes' cadence) making frames.
+TEST(ScenarioYaml, OverrideOfACadenceReplacesTheFilesOtherCadence) {
+  const std::string yaml =
+      "render: {enabled: true}\n"
+      "outputs: {dump_interval: 0.05, frame_interval: 0.05}\n";
+  const Scenario off =
+      load_scenario_text(yaml, "s.yaml", {"outputs.frame_every=0", "outputs.dump_every=7"});
+  EXPECT_EQ(off.outputs.frame_every, 0);
+  EXPECT_EQ(off.outputs.frame_interval, 0.0);
+  EXPECT_EQ(off.outputs.dump_every, 7);
+  EXPECT_EQ(off.outputs.dump_interval, 0.0);
+
+  const std::string in_steps =
+      "render: {enabled: true}\n"
+      "outputs: {dump_every: 10, frame_every: 20}\n";
+  const Scenario timed = load_scenario_text(
+      in_steps, "s.yaml", {"outputs.frame_interval=0.1", "outputs.dump_interval=0"});
+  EXPECT_EQ(timed.outputs.frame_interval, 0.1);
+  EXPECT_EQ(timed.outputs.frame_every, OutputSpec{}.frame_every);
+  EXPECT_EQ(timed.outputs.dump_interval, 0.0);
+  EXPECT_EQ(timed.outputs.dump_every, OutputSpec{}.dump_every);  // not the file's 10
+
+  // Without a --set of the pair, the file keeps both of its cadences.
+  const Scenario kept = load_scenario_text(yaml, "s.yaml", {"outputs.report=false"});
+  EXPECT_EQ(kept.outputs.frame_interval, 0.05);
+  EXPECT_EQ(kept.outputs.dump_interval, 0.05);
+}
+
+// The same between a file and its base: the file's cadence in steps replaces the base's in seconds.
+TEST(ScenarioYaml, ACadenceInAFileReplacesItsBasesOtherCadence) {
+  Files files("cadence");
+  files.write("base.yaml",
+              "render: {enabled: true}\n"
+              "outputs: {dump_interval: 0.05, frame_interval: 0.05}\n");
+  const Scenario s = load_scenario(files.write("top.yaml",
+                                               "base: base.yaml\n"
+                                               "outputs: {frame_every: 0}\n"));
+  EXPECT_EQ(s.outputs.frame_every, 0);
+  EXPECT_EQ(s.outputs.frame_interval, 0.0);
+  EXPECT_EQ(s.outputs.dump_interval, 0.05);  // the other pair is the base's
+}
+
 TEST(ScenarioYaml, BadOverridesNameTheOverride) {
   EXPECT_EQ(problems_of("", {"solver.dt=abc"}),
             "--set solver.dt=abc: solver.dt: expected a number or auto, got 'abc' (allowed: 0 < x "
