@@ -1,22 +1,22 @@
-# Thesis ch. 3.3: the whole cube at 1500 degC cools in air, no tools. Surface particles
-# (rho <= 0.98 rho0) lose heat to air at 40 degC; conduction carries heat outward from the core.
-# At 1500 degC the whole cube is fluid, so this scene uses dt = 5e-6 s and a 100 Pa s viscosity
-# clamp (explicit limit rho0 h^2 / (15 mu) = 6.0e-6 s): the skin freezes (below ~869 degC) after
-# about 8,000 steps, before the cube can slump, and then holds the shape.
+# Thesis ch. 3.3 with glass as it is (presets/glass.yaml; docs/physics.md, "Cooling cube"): a cube
+# cools in air, no tools. Surface particles (offset detection, each with its exposed area) lose
+# heat to air at 40 degC (SI, 150 W/(m^2 K)); conduction carries heat outward from the core.
+# - 1100 degC (8.3e3 Pa s), not the thesis's 1500 degC: at 1500 degC (85 Pa s) real glass slumps
+#   within a fraction of a second; at 1100 degC the cube keeps its shape on the rod (its weight
+#   strains it ~1.4 % per second, less as it stiffens);
+# - 0.5 s: real cooling is slow (the lumped time M c / (h A) is ~50 s, the Biot number h L / k ~1),
+#   so the scene shows the first half second: the skin cools, the core not yet.
 # Kept in sync with gs::cooling_cube_scene() (core/thesis_scenes.cpp); tested by
-# ThesisScenes.CoolingCube* (tests/core/thesis_scenes_test.cpp). See docs/physics.md for which
-# side cools first and why.
-base: presets/thesis.yaml
+# GlassScenes.CoolingCube* (tests/core/thesis_scenes_test.cpp).
+base: presets/glass.yaml
 name: cooling-cube
-description: a 16^3 glass cube at 1500 degC cooling in air (thesis 3.3)
+description: a 16^3 glass cube at 1100 degC cooling in air (thesis 3.3, glass as it is)
 body:
-  temperature: 1500
+  temperature: 1100
 physics:
-  viscosity: {max: 100.0}
   tweezers: {enabled: false}
 solver:
-  dt: 5.0e-6
-  steps: 30000                  # 0.15 s; about 1 min on two cores
+  end_time: 0.5                 # 2500 steps of 2e-4 s
 camera:
   keyframes:
     - {t: 0, position: [0.0, -0.08, 0.035], target: [0.0, 0.0, 0.02]}
@@ -25,5 +25,5 @@ light:
     - {t: 0, position: [0.05, -0.05, 0.08]}
 outputs:
   directory: out/cooling-cube
-  dump_every: 1000
-  frame_every: 1000
+  dump_interval: 0.05
+  frame_interval: 0.05

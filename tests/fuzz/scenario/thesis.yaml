@@ -33,9 +33,10 @@ physics:
     enabled: true
     model: thesis
     air_temperature: 40         # [degC] T_r (2.19)
+    surface_detection: density  # the thesis's surface particles: a density deficit
     surface_density_ratio: 0.98 # rho <= 0.98 rho0 is a surface particle
     thesis: {lambda: 0.0002, alpha: 0.0001, alpha_b: 0.001}  # per step (2.18-2.20)
-  surface_tension: {enabled: true}
+  surface_tension: {enabled: true, model: morris2000}  # the thesis's colour-field CSF
   tweezers: {enabled: true, attraction: 2.0, grip_temperature: 900}  # (2.39) k_p [m/s^2]
   domain: {min: [-0.05, -0.05, 0.0], max: [0.05, 0.05, 0.1], restitution: 0.0}
 solver:
