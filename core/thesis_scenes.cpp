@@ -1,14 +1,24 @@
 #include "core/thesis_scenes.h"
 
 namespace gs {
+namespace {
 
-SimulationSetup thesis_preset() {
+// The body of both presets (thesis ch. 3): a 16 mm cube of 16^3 particles centred at z = 0.02 m
+// on a rod (one layer of particles, radius 3 mm, 4 mm high), as in lampworking.
+SimulationSetup cube_on_a_rod() {
   SimulationSetup s;
   s.body.particles_per_side = 16;
   s.body.spacing = 1.0e-3;
   s.body.center = {0, 0, 0.02};
-  s.body.temperature = 1500;
   s.body.holder = {HolderKind::kRod, 1, 3.0e-3, 4.0e-3};
+  return s;
+}
+
+}  // namespace
+
+SimulationSetup thesis_preset() {
+  SimulationSetup s = cube_on_a_rod();
+  s.body.temperature = 1500;
   s.physics.heat_model = HeatModel::kThesisPerStep;
   s.physics.surface_detection = SurfaceDetection::kDensity;
   s.physics.surface_tension_model = SurfaceTensionModel::kMorris2000;
@@ -60,11 +70,7 @@ Scene thesis_pull_spike_scene() {
 }
 
 SimulationSetup glass_preset() {
-  SimulationSetup s;
-  s.body.particles_per_side = 16;
-  s.body.spacing = 1.0e-3;
-  s.body.center = {0, 0, 0.02};
-  s.body.holder = {HolderKind::kRod, 1, 3.0e-3, 4.0e-3};
+  SimulationSetup s = cube_on_a_rod();
   // Unclamped VFT through the implicit solve; colder than 729 degC (1e8 Pa s) is rigid.
   s.physics.viscosity_solver = ViscositySolver::kImplicit;
   s.physics.viscosity_max = 1.0e8;

@@ -85,59 +85,77 @@ bool completed_report(const fs::path& path) {
   return bytes_of(path).find("\"status\": \"completed\"") != std::string::npos;
 }
 
-TEST(Sweep, AKilledSweepResumesWithoutRerunningItsFinishedCases) {
-  const fs::path dir = scratch_dir("sweep-kill");
-  const std::string file = write_file(
-      dir / "kill-sweep.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
-                                   "out: " + (dir / "out").string() + "\n" +
-                                   "set: {solver.steps: 200, outputs.frame_every: 0, "
-                                   "solver.backend: cpu}\n"
-                                   "grid:\n"
-                                   "  body.temperature: [1300, 1301, 1302, 1303]\n");
-  const std::string folders[] = {"body.temperature=1300", "body.temperature=1301",
-                                 "body.temperature=1302", "body.temperature=1303"};
+// A sweep of tiny.yaml over `cases` body temperatures 1300, 1301, ... degC (case folders
+// body.temperature=1300, ...), each `steps` steps long.
+std::string kill_sweep_file(const fs::path& dir, int cases, int steps, const std::string& set) {
+  std::string temperatures;
+  for (int i = 0; i < cases; ++i) temperatures += (i ? ", " : "") + std::to_string(1300 + i);
+  return write_file(dir / "kill-sweep.yaml",
+                    "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
+                        "out: " + (dir / "out").string() + "\n" + "set: {solver.steps: " +
+                        std::to_string(steps) + ", outputs.frame_every: 0, solver.backend: cpu" +
+                        set + "}\ngrid:\n  body.temperature: [" + temperatures + "]\n");
+}
+
+fs::path case_report(const fs::path& dir, int i) {
+  return dir / "out" / ("body.temperature=" + std::to_string(1300 + i)) / "report.json";
+}
+
+// Runs `glasssim sweep ARGS` and SIGKILLs it as soon as the first case has its report: the sweep
+// is then inside a later case.
+void kill_sweep_after_its_first_case(const fs::path& dir, const std::string& args) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const std::string command = "exec " + std::string(GS_GLASSSIM_EXE) + " sweep " + file + " > " +
+    const std::string command = "exec " + std::string(GS_GLASSSIM_EXE) + " sweep " + args + " > " +
                                 (dir / "killed.log").string() + " 2>&1";
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // SIGKILL as soon as the first case has its report: the sweep is then inside the second case.
-  const fs::path first = dir / "out" / folders[0] / "report.json";
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!completed_report(first) && std::chrono::steady_clock::now() < give_up)
+  while (!completed_report(case_report(dir, 0)) && std::chrono::steady_clock::now() < give_up)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status))
       << "the sweep ended before the kill: " << bytes_of(dir / "killed.log");
-  std::map<int, std::string> finished;  // case index -> its report's bytes
-  for (int i = 0; i < 4; ++i) {
-    const fs::path report = dir / "out" / folders[i] / "report.json";
-    if (completed_report(report)) finished[i] = bytes_of(report);
-  }
-  ASSERT_GE(finished.size(), 1u);
-  ASSERT_LT(finished.size(), 4u) << "every case had finished before the kill";
+}
 
-  const Result again = run_glasssim("sweep " + file);
+// After the kill: some but not all of the `cases` had finished; `glasssim sweep ARGS` again runs
+// only the others, and every row says completed after `steps` steps, the finished ones "earlier"
+// with the report (its wall time included) the killed sweep wrote.
+void expect_the_resume_runs_only_the_unfinished(const fs::path& dir, const std::string& args,
+                                                int cases, int steps) {
+  std::map<int, std::string> finished;  // case index -> its report's bytes
+  for (int i = 0; i < cases; ++i)
+    if (completed_report(case_report(dir, i))) finished[i] = bytes_of(case_report(dir, i));
+  ASSERT_GE(finished.size(), 1u);
+  ASSERT_LT(finished.size(), std::size_t(cases)) << "every case had finished before the kill";
+
+  const Result again = run_glasssim("sweep " + args);
   ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find(std::to_string(finished.size()) + " of 4 cases finished earlier"),
+  EXPECT_NE(again.output.find(std::to_string(finished.size()) + " of " + std::to_string(cases) +
+                              " cases finished earlier"),
             std::string::npos)
       << again.output;
   const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
-  ASSERT_EQ(rows.size(), 4u);
-  for (int i = 0; i < 4; ++i) {
+  ASSERT_EQ(rows.size(), std::size_t(cases));
+  for (int i = 0; i < cases; ++i) {
     EXPECT_EQ(rows[i].at("status"), "completed");
-    EXPECT_EQ(rows[i].at("steps"), "200");
+    EXPECT_EQ(rows[i].at("steps"), std::to_string(steps));
     EXPECT_EQ(rows[i].at("rank"), finished.count(i) ? "earlier" : "0") << "case " << i;
-    // Not run again: the report (its wall time included) is the one the killed sweep wrote.
     if (finished.count(i)) {
-      EXPECT_EQ(bytes_of(dir / "out" / folders[i] / "report.json"), finished[i]) << "case " << i;
+      EXPECT_EQ(bytes_of(case_report(dir, i)), finished[i]) << "case " << i;
     }
   }
+}
+
+TEST(Sweep, AKilledSweepResumesWithoutRerunningItsFinishedCases) {
+  const fs::path dir = scratch_dir("sweep-kill");
+  const std::string file = kill_sweep_file(dir, 4, 200, "");
+  ASSERT_NO_FATAL_FAILURE(kill_sweep_after_its_first_case(dir, file));
+  expect_the_resume_runs_only_the_unfinished(dir, file, 4, 200);
 }
 
 TEST(Sweep, ABadValueIsReportedWhereTheSweepFileGaveIt) {
@@ -243,61 +261,13 @@ bool process_mentions(const std::string& text) {
 // progress), the resumed sweep runs only the cases not finished.
 TEST(Sweep, AKilledSweepOfTwoJobsResumes) {
   const fs::path dir = scratch_dir("sweep-jobs-kill");
-  const std::string file = write_file(
-      dir / "kill-sweep.yaml", "base: " + std::string(GS_SOURCE_DIR) + "/tests/app/tiny.yaml\n" +
-                                   "out: " + (dir / "out").string() + "\n" +
-                                   "set: {solver.steps: 400, outputs.frame_every: 0, "
-                                   "solver.backend: cpu, solver.threads: 1}\n"
-                                   "grid:\n"
-                                   "  body.temperature: [1300, 1301, 1302, 1303, 1304, 1305]\n");
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const std::string command = "exec " + std::string(GS_GLASSSIM_EXE) + " sweep --jobs 2 " + file +
-                                " > " + (dir / "killed.log").string() + " 2>&1";
-    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  const fs::path first = dir / "out" / "body.temperature=1300" / "report.json";
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!completed_report(first) && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  ::kill(child, SIGKILL);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status))
-      << "the sweep ended before the kill: " << bytes_of(dir / "killed.log");
+  const std::string file = kill_sweep_file(dir, 6, 400, ", solver.threads: 1");
+  ASSERT_NO_FATAL_FAILURE(kill_sweep_after_its_first_case(dir, "--jobs 2 " + file));
   const auto orphans_end = std::chrono::steady_clock::now() + std::chrono::seconds(30);
   while (process_mentions(file) && std::chrono::steady_clock::now() < orphans_end)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   ASSERT_FALSE(process_mentions(file)) << "a case's process outlived its killed sweep";
-  std::map<int, std::string> finished;  // case index -> its report's bytes
-  for (int i = 0; i < 6; ++i) {
-    const fs::path report =
-        dir / "out" / ("body.temperature=130" + std::to_string(i)) / "report.json";
-    if (completed_report(report)) finished[i] = bytes_of(report);
-  }
-  ASSERT_GE(finished.size(), 1u);
-  ASSERT_LT(finished.size(), 6u) << "every case had finished before the kill";
-
-  const Result again = run_glasssim("sweep --jobs 2 " + file);
-  ASSERT_EQ(again.exit_code, 0) << again.output;
-  EXPECT_NE(again.output.find(std::to_string(finished.size()) + " of 6 cases finished earlier"),
-            std::string::npos)
-      << again.output;
-  const std::vector<Row> rows = read_csv(dir / "out" / "sweep.csv");
-  ASSERT_EQ(rows.size(), 6u);
-  for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(rows[i].at("status"), "completed");
-    EXPECT_EQ(rows[i].at("steps"), "400");
-    EXPECT_EQ(rows[i].at("rank"), finished.count(i) ? "earlier" : "0") << "case " << i;
-    if (finished.count(i)) {
-      EXPECT_EQ(
-          bytes_of(dir / "out" / ("body.temperature=130" + std::to_string(i)) / "report.json"),
-          finished[i])
-          << "case " << i;
-    }
-  }
+  expect_the_resume_runs_only_the_unfinished(dir, "--jobs 2 " + file, 6, 400);
 }
 
 #ifdef GS_MPIRUN

@@ -3,20 +3,15 @@
 // in simulated time when the step turns adaptive, the precedence (defaults < bases < the file <
 // quality < --set), errors at FILE:LINE:COLUMN, and the resolved YAML reading back the same.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 
 #include "core/error.h"
 #include "core/initial_state.h"
 #include "io/quality_presets.h"
 #include "io/scenario_yaml.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
-
-namespace fs = std::filesystem;
 
 // A scene of 16 particles a side 1 mm apart, a fixed step, its run and outputs counted in steps.
 const char* kScene =
@@ -101,27 +96,8 @@ TEST(QualityPresets, SetWinsOverTheQualityAndAResolutionGivenByHandIsNotScaled) 
   EXPECT_EQ(fixed.body.particles_per_side, 20);
 }
 
-// A fresh directory of scenario files for one test, removed when the test ends.
-class Files {
- public:
-  explicit Files(const std::string& name)
-      : dir_(fs::path(testing::TempDir()) /
-             ("glasssim-quality-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Files() { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-
- private:
-  fs::path dir_;
-};
-
 TEST(QualityPresets, ABaseGivesItsQualityAndTheFileOrSetReplacesIt) {
-  Files files("base");
+  const Scratch files("quality-base");
   files.write("quick.yaml", std::string(kScene) + "quality: draft\n");
   const std::string inherits = files.write("a.yaml", "base: quick.yaml\n");
   const std::string own = files.write("b.yaml", "base: quick.yaml\nquality: reference\n");

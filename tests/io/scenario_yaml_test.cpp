@@ -1,20 +1,15 @@
 // Loading scenarios: defaults, presets, base: chains (merge, cycles, errors located in the base),
 // --set overrides, end_time, and the resolved YAML reading back to the same scenario.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 
 #include "core/error.h"
 #include "io/material_presets.h"
 #include "io/scenario_fields.h"
 #include "io/scenario_yaml.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
-
-namespace fs = std::filesystem;
 
 std::string problems_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
   try {
@@ -24,27 +19,6 @@ std::string problems_of(const std::string& yaml, const std::vector<std::string>&
   }
   return "";
 }
-
-// A fresh directory of scenario files for one test, removed when the test ends.
-class Files {
- public:
-  explicit Files(const std::string& name)
-      : dir_(fs::path(testing::TempDir()) /
-             ("glasssim-scenario-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Files() { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path.string();
-  }
-
- private:
-  fs::path dir_;
-};
 
 // YAML 1.1 (PyYAML) takes "2e-05" for a string: an exponent needs a mantissa point there.
 TEST(ScenarioYaml, NumbersAreWrittenAsYaml11FloatsThatReadBackExactly) {
@@ -146,7 +120,7 @@ TEST(ScenarioYaml, EndTimeGivesRoundedSteps) {
 }
 
 TEST(ScenarioYaml, BaseChainMergesMapsAndThisFileWins) {
-  Files files("base");
+  const Scratch files("scenario-base");
   files.write("presets/glass.yaml",
               "name: glass\n"
               "body: {particles_per_side: 10, temperature: 1400}\n"
@@ -256,7 +230,7 @@ TEST(ScenarioYaml, OverrideOfACadenceReplacesTheFilesOtherCadence) {
 
 // The same between a file and its base: the file's cadence in steps replaces the base's in seconds.
 TEST(ScenarioYaml, ACadenceInAFileReplacesItsBasesOtherCadence) {
-  Files files("cadence");
+  const Scratch files("scenario-cadence");
   files.write("base.yaml",
               "render: {enabled: true}\n"
               "outputs: {dump_interval: 0.05, frame_interval: 0.05}\n");
@@ -303,7 +277,7 @@ TEST(ScenarioYaml, ProblemsOfFileAndOverridesComeTogether) {
 }
 
 TEST(ScenarioYaml, ResolvedYamlReadsBackToTheSameScenario) {
-  Files files("roundtrip");
+  const Scratch files("scenario-roundtrip");
   files.write("base.yaml",
               "material: {preset: soda_lime, surface_tension: 0.25}\n"
               "body: {temperature: 1234.5678901234567, holder: {kind: bottom_layer, layers: 2}}\n");
