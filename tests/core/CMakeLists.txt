@@ -33,7 +33,10 @@ add_executable(glasssim_core_tests
 )
 target_link_libraries(glasssim_core_tests PRIVATE glasssim_backends glasssim_analysis
   glasssim_test_headers GTest::gtest_main glasssim_warnings)
-gtest_discover_tests(glasssim_core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# The unit copies of the scene tests skip even where GLASSSIM_SLOW_TESTS=1 is exported, so that
+# `ctest` (and make sanitize's `-L unit`) runs each scene once, as its slow.* test.
+gtest_discover_tests(glasssim_core_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS unit ENVIRONMENT_MODIFICATION "GLASSSIM_SLOW_TESTS=unset:")
 foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike GlassScenes.CoolingCube
         GlassScenes.PullSpike
         ImplicitViscosity.BodyAtAMillionPascalSecondsHoldsItsShapeForASecond
@@ -45,6 +48,8 @@ foreach(scene ThesisScenes.CoolingCube ThesisScenes.PullSpike GlassScenes.Coolin
         SurfaceTensionAkinci2013.LaplaceCalibrationAtThreeSpacings
         SurfaceTensionAkinci2013.RelaxesNearTheLinearRateAtThreeSpacings)
   add_test(NAME slow.${scene} COMMAND glasssim_core_tests --gtest_filter=${scene}*)
-  set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900
+  # COST: ctest -j starts the minutes-long scenes first, so that the short tests fill the other
+  # core around them instead of a scene running alone at the end (a fresh clone has no cost data).
+  set_tests_properties(slow.${scene} PROPERTIES LABELS slow TIMEOUT 900 COST 300
                        ENVIRONMENT "GLASSSIM_SLOW_TESTS=1")
 endforeach()

@@ -1,5 +1,4 @@
 #include "io/falcon/falcon_session.h"
-#include "tests/core/test_cloud.h"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <numeric>
 #include <sstream>
 #include <vector>
 
 #include "backends/backends.h"
-#include "core/thesis_scenes.h"
+#include "core/tool_path.h"
 #include "io/falcon/falcon_driver.h"
 #include "io/scenario_yaml.h"
 
@@ -79,34 +77,99 @@ TEST(FalconSampleSession, HeatsTheTopThenGripsAndPullsUp) {
   EXPECT_NEAR(grip_end, d.duration(), 1e-3);
 }
 
+const std::string kScriptedScenePath = std::string(GS_SOURCE_DIR) + "/scenarios/pull-spike.yaml";
+
+// The active flames of one step's commands.
+std::vector<BurnerCommand> flames(const ToolCommands& c) {
+  std::vector<BurnerCommand> on;
+  for (const BurnerCommand& b : c.burners)
+    if (b.heat) on.push_back(b);
+  return on;
+}
+
 // `glasssim replay scenarios/falcon/pull-spike-session.csv --scenario
-// scenarios/falcon/pull-spike-falcon.yaml` through the library: that scenario (the pull-spike body
-// and its bench torch) driven by the session for its solver.steps, as app/cmd_replay.cpp drives it;
-// the neck splits and leaves a spike on the body, as the scripted scene's does (0.5 spacings,
-// tests/core GlassScenes.PullSpike).
-TEST(FalconSampleSession, ReplaySplitsTheGlassAndLeavesASpike) {
-  if (!slow_tests_enabled())
-    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (4000 implicit steps, 15-30 min on a "
-                    "busy 2-core machine)";
-  const Scenario scene = load_scenario(kScenePath);
-  const FalconDriver d(read_falcon_log(kSessionPath), scene.falcon);
-  auto sim = make_simulation(scene);
-  const double dt = scene.solver.dt;
-  const double h = scene.physics.smoothing_length_ratio * scene.body.spacing;
-  std::vector<int> piece;
-  while (sim->step_index() < scene.solver.steps) {
-    const double t = sim->time() + dt;
-    sim->step(with_bench_torches(d.at(t), scene.heat_passes, t));
-    if (sim->step_index() % 5000 == 0)
-      std::printf("t %.2f s: gripped %d pieces %d\n", sim->time(), sim->stats().gripped,
-                  test::connected_pieces(sim->snapshot().find("position")->f32, h, &piece));
+// scenarios/falcon/pull-spike-falcon.yaml` commands the tools of scenarios/pull-spike.yaml, as
+// app/cmd_replay.cpp drives them (the session through the Falcon mapping, with the scene's bench
+// torch), at each of its 5000 steps: the same flames (position within 1 um) and the tweezers
+// gripping at the same steps and places (within 1 um), but for the hand's flame dipping to the grip
+// point in the last 20 ms before the grip at 0.4 s and one session sample (4 ms) after it. So the
+// replay pulls the spike GlassScenes.PullSpike pulls (tests/core, simulated to the separation), up
+// to that dip; ReplayStepsAsTheScriptedScene checks the steps themselves.
+TEST(FalconSampleSession, CommandsAreThoseOfTheScriptedPullSpikeButForTheDip) {
+  const Scenario falcon_scene = load_scenario(kScenePath);
+  const Scenario scripted = load_scenario(kScriptedScenePath);
+  const FalconDriver d(read_falcon_log(kSessionPath), falcon_scene.falcon);
+  ASSERT_EQ(falcon_scene.solver.steps, scripted.solver.steps);
+  const double dt = scripted.solver.dt;
+  int compared = 0, gripped = 0;
+  for (long long k = 1; k <= scripted.solver.steps; ++k) {
+    const double t = k * dt;
+    if (t > 0.38 - 1e-9 && t < 0.404 + 1e-9) continue;  // the dip, the switch to pull
+    if (std::abs(t - 0.6) < 0.5 * dt) continue;  // the flames go out within rounding of 0.6 s
+    const ToolCommands replay = with_bench_torches(d.at(t), falcon_scene.heat_passes, t);
+    const ToolCommands script = evaluate_tool_paths(scripted.tools, scripted.heat_passes, t);
+    const std::vector<BurnerCommand> a = flames(replay), b = flames(script);
+    ASSERT_EQ(a.size(), b.size()) << "t " << t;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_LT(length(a[i].position - b[i].position), 1e-6) << "t " << t;
+      EXPECT_EQ(a[i].radius, b[i].radius) << "t " << t;
+      EXPECT_EQ(a[i].temperature, b[i].temperature) << "t " << t;
+    }
+    ASSERT_EQ(replay.tweezers.size(), 1u);
+    ASSERT_EQ(script.tweezers.size(), 1u);
+    const TweezersCommand& w = replay.tweezers[0];
+    const TweezersCommand& v = script.tweezers[0];
+    ASSERT_EQ(w.grip, v.grip) << "t " << t;
+    if (w.grip) {
+      EXPECT_LT(length(w.position - v.position), 1e-6) << "t " << t;
+      EXPECT_EQ(w.radius, v.radius);
+      ++gripped;
+    }
+    ++compared;
   }
-  const Snapshot end = sim->snapshot();
-  const test::SplitShape shape = test::measure_split(end.find("position")->f32, h);
-  EXPECT_GE(shape.pieces, 2);
-  std::printf("%d pieces; main piece %d of %d particles; spike %.2f mm above the shoulder\n",
-              shape.pieces, shape.main_piece_size, end.count, shape.spike * 1e3);
-  EXPECT_GT(shape.spike, 0.5 * scene.body.spacing);
+  EXPECT_GT(compared, 4800);  // all but the ~120 steps of the dip and the switch
+  EXPECT_GT(gripped, 2900);   // the pull, 0.404 to 1 s
+}
+
+// The replay's first 0.05 s (250 steps, the heating) step as the scripted scene's: the Falcon
+// scenario (its base chain), the driver's commands and the bench torch reach the simulation as the
+// scripted tools do, particle for particle. Together with the commands above, the replay is the
+// scripted pull-spike but for the dip; a replay of the whole second (5000 implicit steps, 6 CPU
+// minutes) is left to `glasssim replay` (README, "Novint Falcon").
+TEST(FalconSampleSession, ReplayStepsAsTheScriptedScene) {
+  if (!slow_tests_enabled())
+    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (2 x 250 implicit steps)";
+  const Scenario falcon_scene = load_scenario(kScenePath);
+  const Scenario scripted = load_scenario(kScriptedScenePath);
+  const FalconDriver d(read_falcon_log(kSessionPath), falcon_scene.falcon);
+  auto replay = make_simulation(falcon_scene);
+  auto script = make_simulation(scripted);
+  const double dt = scripted.solver.dt;
+  for (int k = 0; k < 250; ++k) {
+    const double t = replay->time() + dt;
+    replay->step(with_bench_torches(d.at(t), falcon_scene.heat_passes, t));
+    script->step(evaluate_tool_paths(scripted.tools, scripted.heat_passes, script->time() + dt));
+  }
+  const Snapshot a = replay->snapshot(), b = script->snapshot();
+  ASSERT_EQ(a.count, b.count);
+  double dx = 0, dtemp = 0, heated = 0;
+  const auto& xa = a.find("position")->f32;
+  const auto& xb = b.find("position")->f32;
+  const auto& ta = a.find("temperature")->f32;
+  const auto& tb = b.find("temperature")->f32;
+  for (std::size_t i = 0; i < xa.size(); ++i) dx = std::max(dx, double(std::abs(xa[i] - xb[i])));
+  for (std::size_t i = 0; i < ta.size(); ++i) {
+    dtemp = std::max(dtemp, double(std::abs(ta[i] - tb[i])));
+    heated = std::max(heated, double(tb[i]) - scripted.body.temperature);
+  }
+  std::printf(
+      "after %.3f s: positions within %.3g m, temperatures within %.3g K; the flame has "
+      "heated the top by %.1f K\n",
+      replay->time(), dx, dtemp, heated);
+  EXPECT_EQ(replay->time(), script->time());
+  EXPECT_GT(heated, 10.0);  // the flame has done something to compare
+  EXPECT_LT(dx, 1e-7);      // 1e-4 spacings
+  EXPECT_LT(dtemp, 1e-3);
 }
 
 }  // namespace
