@@ -22,7 +22,10 @@ build: configure
 install: build
 	cmake --install $(BUILD) $(if $(PREFIX),--prefix $(PREFIX))
 
-demo: build
+# The demo needs the binary only: building the test suites too (half the objects, three quarters
+# of the compile time) would more than double a fresh clone's wait for it.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target glasssim
 	tools/demo $(BUILD)
 
 # Tests run side by side, one OpenMP thread each: two 2-thread processes on 2 cores would spend
