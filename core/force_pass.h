@@ -81,15 +81,31 @@ GS_HD GS_INLINE void store_acceleration(const ParticleView<Real>& p, int i, cons
   p.az[i] = a.z;
 }
 
+// Where the force pass marks the rigid (frozen) particles for the rigid pieces' labelling
+// (core/rigid_pieces_carlson2004.h): label[i] = i if rigid, else -1, and *any = 1 if any is. The
+// pass visits every particle once after this step's viscosity and reads no neighbour's label, so
+// marking there costs no pass (and no barrier) of its own. label null: no marks.
+struct RigidMarks {
+  int* label = nullptr;  // [-] (n)
+  int* any = nullptr;    // [-] (1) set to 1 where a particle is rigid (every writer writes 1)
+  GS_HD GS_INLINE void mark(std::uint32_t f, int i) const {
+    if (label == nullptr) return;
+    const bool rigid = (f & flag::kFrozen) != 0;
+    label[i] = rigid ? i : -1;
+    if (rigid) *any = 1;
+  }
+};
+
 // The force pass: the acceleration of particle i, its pair sums over its neighbours shared by the
 // group's lanes. Whether and which sums a particle needs depends on it alone: a group takes one
-// branch.
+// branch. It also marks the rigid particles (RigidMarks).
 template <typename Real>
 struct ForcePass {
   using real = Real;
   ParticleView<Real> p;
   NeighborView<Real> nb;
   StepParams<Real> sp;
+  RigidMarks marks;
 
   template <LaneGroup G>
   GS_HD void operator()(int i, G g) const {
@@ -98,7 +114,10 @@ struct ForcePass {
       GlassForces::group_sum(s, acting, g);
       return s;
     });
-    if (g.rank == 0) store_acceleration(p, i, a);
+    if (g.rank == 0) {
+      store_acceleration(p, i, a);
+      marks.mark(p.flags[i], i);
+    }
   }
 };
 

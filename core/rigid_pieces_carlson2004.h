@@ -9,7 +9,7 @@
 // dt V + R(omega dt) (x_i - X) (Rodrigues), which keeps its shape exactly. Forces inside a piece
 // cancel in its momentum, so pairs of one piece are skipped, and pairs of two pieces feel pressure
 // only. Pieces are the connected components of frozen particles over the neighbour pairs, labelled
-// by the smallest slot in each (min-label propagation with pointer jumping: the same fixpoint for
+// by the smallest slot in each (a union-find whose roots are the smaller slot: the same labels for
 // any thread count). A piece holding a held particle (the holder) stays put, one holding a gripped
 // particle moves with its tweezers; a piece that would cross a wall is moved back as a whole,
 // keeps `restitution` of its normal velocity and takes the wall's condition on its tangential
@@ -67,8 +67,8 @@ struct RigidPiecesCarlson2004 {
     return i;
   }
 
-  // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop, after mark() gave
-  // every rigid slot its own label: union-find over the rigid neighbour pairs, the root of each
+  // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop, after the force
+  // pass's marks (marks()) gave every rigid slot its own label: union-find over the rigid neighbour pairs, the root of each
   // union the smaller slot (so each piece's label is its smallest slot, whatever the order of the
   // unions), then a counting sort of the rigid slots by label (piece_start, member: slot order
   // within each piece). O(n) with ~27 neighbours each; serial because one task costs one barrier,
@@ -89,14 +89,17 @@ struct RigidPiecesCarlson2004 {
     for (int i = 0; i < n; ++i) {
       if (lab[i] < 0) continue;
       int fluid = 0;
+      int a = find(lab, i);  // the root of i's piece, kept through its unions (the smaller root)
       for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real) {
         if (lab[j] < 0) {
           fluid = 1;
           return;
         }
         if (j >= i) return;
-        const int a = find(lab, i), b = find(lab, j);
-        if (a != b) lab[a > b ? a : b] = a < b ? a : b;
+        const int b = find(lab, j);
+        if (a == b) return;
+        lab[a > b ? a : b] = a < b ? a : b;
+        a = a < b ? a : b;
       });
       r.border[i] = fluid;
     }
@@ -115,19 +118,20 @@ struct RigidPiecesCarlson2004 {
       if (lab[i] >= 0) r.member[cursor[lab[i]]++] = i;
   }
 
-  // The labels and members of this step's pieces, and their counts in r.count. A rigid slot is
-  // labelled by itself and flags count[2] in parallel first, so that the serial loop runs only
-  // where something is rigid.
+  // Where the force pass marks the rigid particles for label(): none without the VFT viscosity
+  // (nothing freezes).
+  template <typename Real>
+  static RigidMarks marks(const RigidBuffers& r, const ParticleView<Real>& p) {
+    if (!p.viscosity) return {};
+    return {r.label, r.count + 2};
+  }
+
+  // The labels and members of this step's pieces, and their counts in r.count, from the force
+  // pass's marks; one task, which returns at once where nothing is rigid (count[2] 0, which it
+  // leaves 0 for the next step's marks).
   template <typename Real, Executor Exec>
   static void label(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                     const NeighborView<Real>& nb) {
-    int* const lab = r.label;
-    int* const c = r.count;
-    exec.parallel_for("rigid reset", 1, [=] GS_HD(int) { c[2] = 0; });
-    exec.parallel_for("rigid mark", p.n, [=] GS_HD(int i) {
-      lab[i] = rigid(p.flags[i]) ? i : -1;
-      if (lab[i] >= 0) c[2] = 1;  // every writer writes the same value
-    });
     exec.parallel_for("rigid labels", 1, [=] GS_HD(int) { label_serial(r, p, nb); });
   }
 
@@ -151,7 +155,7 @@ struct RigidPiecesCarlson2004 {
   }
 
   // Labels the pieces and sets the acceleration of every rigid particle (after the force pass,
-  // which leaves them none); returns whether any particle can be rigid (VFT viscosity on). A
+  // which leaves them none and marks them); returns whether any particle can be rigid (VFT viscosity on). A
   // particle off the border of its piece has no pair to sum: its acceleration is that of no
   // neighbours (gravity), the same bits as the loop that skips every pair.
   template <typename Real, Executor Exec>

@@ -149,7 +149,8 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
   const ParticleView<Real> p = b.particles;
   if (!tools_done && ParticleTerms::any(sp.particle_terms))
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
-  run_neighbor_pass(exec, "forces", ForcePass<Real>{p, nb, sp}, records);
+  run_neighbor_pass(exec, "forces",
+                    ForcePass<Real>{p, nb, sp, RigidPiecesCarlson2004::marks(b.rigid, p)}, records);
   const bool rigid = RigidPiecesCarlson2004::forces(exec, b.rigid, p, nb, sp);
   if (sp.viscosity_implicit)
     b.viscosity_result =

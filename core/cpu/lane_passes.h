@@ -101,7 +101,7 @@ LaneRecords<Real> run_lanes(Exec& exec, const char* label, const ColorTemperatur
 // particle whose list overflowed is done alone by the grid scan.
 template <typename Real, typename L, int W = L::width>
 void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, const Real* records,
-                 const StepParams<Real>& sp, const LaneBlock<W>& b) {
+                 const StepParams<Real>& sp, const RigidMarks& marks, const LaneBlock<W>& b) {
   using V = typename L::value;
   check_records(p, records, b);
   // The terms that act on some lane's particle that takes the glass forces: a gripped, held or
@@ -158,6 +158,7 @@ void force_lanes(const ParticleView<Real>& p, const NeighborView<Real>& nb, cons
                          if (nb.count[i] >= nb.capacity) return glass_sums(p, nb, sp, acting_i, i);
                          return GlassForces::lane<Real>(s, l);
                        }));
+    marks.mark(p.flags[i], i);
   }
 }
 
@@ -168,9 +169,10 @@ LaneRecords<Real> run_lanes(Exec& exec, const char* label, const ForcePass<Real>
   const ParticleView<Real> p = pass.p;
   const NeighborView<Real> nb = pass.nb;
   const StepParams<Real> sp = pass.sp;
+  const RigidMarks marks = pass.marks;
   const Real* const records = rec.data;
   exec.parallel_for_blocks(label, p.n, L::width, [=](int i0) {
-    force_lanes<Real, L>(p, nb, records, sp, lane_block<L::width>(nb, p.n, i0));
+    force_lanes<Real, L>(p, nb, records, sp, marks, lane_block<L::width>(nb, p.n, i0));
   });
   return rec;
 }

@@ -99,6 +99,8 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
+  // The counts start at 0: the labelling runs only once the force pass has marked a rigid one.
+  GS_CUDA_CHECK(cudaMemsetAsync(rigid_scratch_.data(), 0, rigid_scratch_.bytes(), stream_.get()));
   exec_.set_cell_sort(&sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());

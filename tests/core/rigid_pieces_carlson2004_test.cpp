@@ -13,6 +13,7 @@
 
 #include "core/cpu/simulation_cpu.h"
 #include "core/snapshot.h"
+#include "core/thesis_scenes.h"
 #include "core/vec3.h"
 #include "tests/core/pulled_block.h"
 
@@ -224,13 +225,12 @@ TEST(RigidPiecesCarlson2004, OneAndTwoThreadsGiveTheSameBits) {
 
 // The cost, a measurement (slow label: GLASSSIM_SLOW_TESTS=1; it checks the rigid part only, a
 // shared machine's timings assert nothing): steps/s of a 16^3 body at 1500 degC against the
-// same body with its lowest 90 % at 300 degC (rigid), default physics, back to back, each after
-// 20 steps of warm-up; prints both, the ratio and the passes of the step.
-TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
-  if (!std::getenv("GLASSSIM_SLOW_TESTS")) GTEST_SKIP() << "cost: set GLASSSIM_SLOW_TESTS=1";
-  SimulationSetup s;
+// same body with its lowest 90 % at 300 degC (rigid), back to back, each after 20 steps of
+// warm-up, for the default physics and for the glass preset (implicit viscosity); prints both,
+// the ratio and the passes of the step.
+void measure_rigid_cost(const char* name, SimulationSetup s, int steps) {
   s.solver.backend = BackendKind::kCpu;
-  const int steps = 200;
+  s.body.temperature = 1500;
   double rate[2];
   for (int cold : {0, 1}) {
     cpu::CpuSimulation<float> sim(s);
@@ -242,9 +242,12 @@ TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rate[cold] = steps / wall;
     const StepStats st = sim.stats();
-    std::printf("%s: %d particles, %d rigid in %d pieces, %.1f steps/s (%s)\n",
+    std::printf("%s, %s: %d particles, %d rigid in %d pieces, %.1f steps/s (%s)\n", name,
                 cold ? "90 % cold" : "all hot", sim.count(), st.frozen, st.rigid_pieces, rate[cold],
                 sim.backend_name().c_str());
+    if (st.viscosity_solve.solves > 0)
+      std::printf("  CG iterations per solve %.1f\n",
+                  double(st.viscosity_solve.iterations) / double(st.viscosity_solve.solves));
     for (const auto& [label, seconds] : sim.pass_times())
       std::printf("  %-36s %.3f s\n", label.c_str(), seconds);
     if (cold) {
@@ -252,7 +255,13 @@ TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
       EXPECT_EQ(st.rigid_pieces, 1);
     }
   }
-  std::printf("ratio cold / hot: %.2f\n", rate[1] / rate[0]);
+  std::printf("%s: ratio cold / hot: %.2f\n", name, rate[1] / rate[0]);
+}
+
+TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
+  if (!std::getenv("GLASSSIM_SLOW_TESTS")) GTEST_SKIP() << "cost: set GLASSSIM_SLOW_TESTS=1";
+  measure_rigid_cost("default physics", SimulationSetup{}, 200);
+  measure_rigid_cost("glass preset", glass_preset(), 100);
 }
 
 }  // namespace

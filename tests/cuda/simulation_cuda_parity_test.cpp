@@ -236,8 +236,8 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
   // VFT viscosity can freeze glass).
   EXPECT_THAT(names, ::testing::ElementsAre("grid", "neighbors+density", "derived fields",
                                             "color+temperature+viscosity+tools", "forces",
-                                            "rigid reset", "rigid mark", "rigid labels",
-                                            "rigid forces", "integrate", "rigid pieces"));
+                                            "rigid labels", "rigid forces", "integrate",
+                                            "rigid pieces"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
   ASSERT_EQ(steps.size(), 1u);
