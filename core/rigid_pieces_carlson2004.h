@@ -37,15 +37,18 @@ struct RigidBuffers {
   int* piece_start = nullptr;  // [-] (n + 2) first member of the piece of root slot r
   int* member = nullptr;       // [-] (n) rigid slots grouped by piece, in slot order within each
   int* border = nullptr;       // [-] (n) 1: a rigid particle with a neighbour outside its piece
-  // [-] (3) this step's rigid particles, rigid pieces, and 1 where any particle is rigid: on the
-  // device with the labels, so that the step needs no value on the host (a CUDA graph replays it).
+  // [-] (5) this step's rigid particles, rigid pieces, 1 where any particle is rigid, and the
+  // rigid particle-steps since the start as count[3] + 2^30 count[4] (ints: the scratch is int):
+  // on the device with the labels, so that the step needs no value on the host (a CUDA graph
+  // replays it).
   int* count = nullptr;
+  long long particle_steps() const { return count[3] + (static_cast<long long>(count[4]) << 30); }
 };
 
 // [-] ints of scratch RigidBuffers need for n particles, and the buffers in `scratch` (host or
 // device memory of that many ints).
 inline std::size_t rigid_scratch_size(int n) {
-  return 5 * static_cast<std::size_t>(n) + 5;
+  return 5 * static_cast<std::size_t>(n) + 7;
 }
 inline RigidBuffers rigid_buffers(int* scratch, int n) {
   RigidBuffers r;
@@ -84,6 +87,9 @@ struct RigidPiecesCarlson2004 {
     if (c[2] == 0) return;
     c[2] = 0;
     for (int i = 0; i < n; ++i) c[0] += lab[i] >= 0 ? 1 : 0;
+    c[3] += c[0];  // n < 2^30 (check_setup's largest scene): no overflow before the carry
+    c[4] += c[3] >> 30;
+    c[3] &= (1 << 30) - 1;
     // Every rigid neighbour is in the same piece (the pieces are the components of these
     // pairs), so a particle with no fluid neighbour has no pair outside its piece: `border` 0.
     for (int i = 0; i < n; ++i) {

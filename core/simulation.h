@@ -46,6 +46,7 @@ struct StepStats {
   long long neighbor_pairs = 0;                           // pairs within h, each counted once
   int gripped = 0, frozen = 0, surface = 0, clamped = 0;  // particle counts
   int rigid_pieces = 0;                 // connected pieces of frozen glass in the last step
+  long long rigid_particle_steps = 0;   // [-] rigid particles summed over the steps since built
   ViscositySolveStats viscosity_solve;  // implicit viscosity solves so far (backend's record)
   // [N] per tweezers of the last step's commands: the force of its gripped glass on it (zero
   // while open; core/grip_reaction.h), as Simulation::grip_reactions()

@@ -38,6 +38,9 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.kinetic_energy = stats.kinetic_energy;
   r.rigid_fraction = sim.count() > 0 ? double(stats.frozen) / sim.count() : 0;
   r.rigid_pieces = stats.rigid_pieces;
+  const double particle_steps = double(r.steps) * sim.count();
+  r.rigid_particle_steps_fraction =
+      particle_steps > 0 ? double(stats.rigid_particle_steps) / particle_steps : 0;
   const ViscositySolveStats& solve = stats.viscosity_solve;
   r.viscosity_solves = solve.solves;
   r.viscosity_iterations_mean = solve.mean_iterations();
@@ -90,6 +93,7 @@ std::string run_report_json(const RunReport& report) {
   json.value("kinetic_energy_J", report.kinetic_energy);
   json.value("rigid_fraction", report.rigid_fraction);
   json.value("rigid_pieces", report.rigid_pieces);
+  json.value("rigid_particle_steps_fraction", report.rigid_particle_steps_fraction);
   if (report.viscosity_solves > 0) {
     json.begin_object("implicit_viscosity");
     json.value("solves", report.viscosity_solves);

@@ -33,6 +33,9 @@ struct RunReport {
   double kinetic_energy = 0;          // [J] at the end of the run
   double rigid_fraction = 0;          // [-] frozen (rigid) particles / all, at the end of the run
   int rigid_pieces = 0;               // [-] connected rigid pieces at the end of the run
+  // [-] rigid particle-steps / all particle-steps of this invocation: the share of the glass's
+  // steps that took no fluid force (docs/performance.md: what that saves)
+  double rigid_particle_steps_fraction = 0;
   // Implicit viscosity (physics.viscosity.solver: implicit); the object is left out when 0 solves.
   long long viscosity_solves = 0;        // [-] solves of this run
   double viscosity_iterations_mean = 0;  // [-] CG iterations per step

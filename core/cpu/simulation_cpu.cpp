@@ -121,6 +121,7 @@ StepStats CpuSimulation<Real>::stats() const {
   StepStats st =
       compute_stats(buffers_.particles, buffers_.neighbors.grid, params_, setup_.body.temperature);
   st.rigid_pieces = buffers_.rigid.count[1];
+  st.rigid_particle_steps = buffers_.rigid.particle_steps();
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

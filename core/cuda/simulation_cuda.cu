@@ -237,11 +237,14 @@ template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
-  int pieces = 0;
-  GS_CUDA_CHECK(cudaMemcpyAsync(&pieces, buffers_.rigid.count + 1, sizeof(int),
+  int counts[5] = {};
+  GS_CUDA_CHECK(cudaMemcpyAsync(counts, buffers_.rigid.count, sizeof counts,
                                 cudaMemcpyDeviceToHost, stream_.get()));
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
-  st.rigid_pieces = pieces;
+  st.rigid_pieces = counts[1];
+  RigidBuffers host_counts;
+  host_counts.count = counts;
+  st.rigid_particle_steps = host_counts.particle_steps();
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

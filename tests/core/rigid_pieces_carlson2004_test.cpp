@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "core/cpu/simulation_cpu.h"
@@ -16,6 +17,7 @@
 #include "core/thesis_scenes.h"
 #include "core/vec3.h"
 #include "tests/core/pulled_block.h"
+#include "tests/core/test_cloud.h"
 
 namespace gs {
 namespace {
@@ -188,6 +190,82 @@ TEST(RigidPiecesCarlson2004, AGrippedColdPieceFollowsItsTweezers) {
   const Vec3d moved = direction * (speed * steps * s.solver.dt);
   for (std::size_t i = 0; i < x.size(); ++i)
     ASSERT_LT(length(x[i] - x0[i] - moved), 2 * speed * s.solver.dt) << i;
+}
+
+// The labelling on random clouds with random frozen particles, against a breadth-first search
+// over the pairs r < h: every piece labelled by its smallest slot, the border marked where a
+// frozen particle has a non-frozen neighbour, the members grouped by piece in slot order, and
+// the rigid particle-steps counted.
+TEST(RigidPiecesCarlson2004, LabelsAreTheSmallestSlotOfEachConnectedPiece) {
+  const double h = 0.1;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    test::TestCloud<float> cloud(test::random_cloud(600, {0, 0, 0}, {1, 1, 0.3}, seed), {0, 0, 0},
+                                 {1, 1, 0.3}, h);
+    const ParticleView<float> p = cloud.view();
+    const NeighborView<float>& nb = cloud.neighbors();
+    const RigidBuffers& r = cloud.buffers().rigid;
+    const int n = p.n;
+    std::mt19937 random(seed);
+    for (int i = 0; i < n; ++i) p.flags[i] = random() % 10 < 6 ? flag::kFrozen : 0;
+    const RigidMarks marks = RigidPiecesCarlson2004::marks(r, p);
+    for (int step = 1; step <= 2; ++step) {
+      for (int i = 0; i < n; ++i) marks.mark(p.flags[i], i);  // as the force pass does
+      RigidPiecesCarlson2004::label(cloud.exec(), r, p, nb);
+      // The reference: breadth-first search from each unvisited frozen slot, in slot order.
+      std::vector<int> ref(n, -1), border(n, 0);
+      int pieces = 0, rigid = 0;
+      for (int s = 0; s < n; ++s) {
+        if (!RigidPiecesCarlson2004::rigid(p.flags[s]) || ref[s] >= 0) continue;
+        ++pieces;
+        std::vector<int> queue{s};
+        ref[s] = s;
+        for (std::size_t q = 0; q < queue.size(); ++q)
+          for_each_neighbor(nb, p, queue[q], [&](int j, float, float, float, float) {
+            if (RigidPiecesCarlson2004::rigid(p.flags[j]) && ref[j] < 0) {
+              ref[j] = s;
+              queue.push_back(j);
+            }
+          });
+      }
+      for (int i = 0; i < n; ++i) {
+        if (ref[i] < 0) continue;
+        ++rigid;
+        for_each_neighbor(nb, p, i, [&](int j, float, float, float, float) {
+          if (ref[j] < 0) border[i] = 1;
+        });
+        ASSERT_EQ(r.border[i], border[i]) << i;
+      }
+      ASSERT_GT(pieces, 1);
+      for (int i = 0; i < n; ++i) ASSERT_EQ(r.label[i], ref[i]) << i;
+      EXPECT_EQ(r.count[0], rigid);
+      EXPECT_EQ(r.count[1], pieces);
+      EXPECT_EQ(r.count[2], 0);  // left 0 for the next step's marks
+      EXPECT_EQ(r.particle_steps(), static_cast<long long>(step) * rigid);
+      for (int root = 0; root < n; ++root) {
+        if (ref[root] != root) continue;
+        int last = -1;
+        for (int k = r.piece_start[root]; k < r.piece_start[root + 1]; ++k) {
+          ASSERT_EQ(ref[r.member[k]], root);
+          ASSERT_GT(r.member[k], last);
+          last = r.member[k];
+        }
+      }
+    }
+  }
+}
+
+// The run report's rigid share: rigid particle-steps are counted every step, none while nothing
+// is rigid.
+TEST(RigidPiecesCarlson2004, CountsTheRigidParticleSteps) {
+  SimulationSetup s = cold_cube();
+  cpu::CpuSimulation<float> cold(s);
+  for (int k = 0; k < 30; ++k) cold.step({});
+  EXPECT_EQ(cold.stats().rigid_particle_steps, 30LL * cold.count());
+  s.body.temperature = 1500;
+  cpu::CpuSimulation<float> hot(s);
+  for (int k = 0; k < 30; ++k) hot.step({});
+  EXPECT_EQ(hot.stats().frozen, 0);
+  EXPECT_EQ(hot.stats().rigid_particle_steps, 0);
 }
 
 // Cools the lowest `fraction` of the particles (by height) to 300 degC, through a snapshot.

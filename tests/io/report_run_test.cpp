@@ -43,6 +43,7 @@ RunReport sample_report() {
   r.kinetic_energy = 1.25e-7;
   r.rigid_fraction = 0.25;
   r.rigid_pieces = 2;
+  r.rigid_particle_steps_fraction = 0.125;
   r.pass_seconds = {{"neighbors", 0.75}, {"density", 0.5}};
   r.dump_path = "out/pull.h5";
   r.dump_frames = 16;
@@ -77,6 +78,7 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "kinetic_energy_J": 1.25e-07,
   "rigid_fraction": 0.25,
   "rigid_pieces": 2,
+  "rigid_particle_steps_fraction": 0.125,
   "pass_seconds": [
     {
       "name": "neighbors",
