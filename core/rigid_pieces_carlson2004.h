@@ -71,12 +71,13 @@ struct RigidPiecesCarlson2004 {
   }
 
   // Labels and groups the pieces of particles 0 .. n - 1 in one serial loop, after the force
-  // pass's marks (marks()) gave every rigid slot its own label: union-find over the rigid neighbour pairs, the root of each
-  // union the smaller slot (so each piece's label is its smallest slot, whatever the order of the
-  // unions), then a counting sort of the rigid slots by label (piece_start, member: slot order
-  // within each piece). O(n) with ~27 neighbours each; serial because one task costs one barrier,
-  // where the rounds of a parallel labelling cost one each (on a loaded 2-core machine a barrier
-  // costs more than this loop at 4096 particles). With nothing rigid it returns at once.
+  // pass's marks (marks()) gave every rigid slot its own label: union-find over the rigid
+  // neighbour pairs, the root of each union the smaller slot (so each piece's label is its
+  // smallest slot, whatever the order of the unions), then a counting sort of the rigid slots by
+  // label (piece_start, member: slot order within each piece). O(n) with ~27 neighbours each;
+  // serial because one task costs one barrier, where the rounds of a parallel labelling cost one
+  // each (on a loaded 2-core machine a barrier costs more than this loop at 4096 particles). With
+  // nothing rigid it returns at once.
   template <typename Real>
   GS_HD static void label_serial(const RigidBuffers& r, const ParticleView<Real>& p,
                                  const NeighborView<Real>& nb) {
@@ -161,9 +162,9 @@ struct RigidPiecesCarlson2004 {
   }
 
   // Labels the pieces and sets the acceleration of every rigid particle (after the force pass,
-  // which leaves them none and marks them); returns whether any particle can be rigid (VFT viscosity on). A
-  // particle off the border of its piece has no pair to sum: its acceleration is that of no
-  // neighbours (gravity), the same bits as the loop that skips every pair.
+  // which leaves them none and marks them); returns whether any particle can be rigid (VFT
+  // viscosity on). A particle off the border of its piece has no pair to sum: its acceleration is
+  // that of no neighbours (gravity), the same bits as the loop that skips every pair.
   template <typename Real, Executor Exec>
   static bool forces(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                      const NeighborView<Real>& nb, const StepParams<Real>& sp) {

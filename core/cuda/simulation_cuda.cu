@@ -238,8 +238,8 @@ StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
   int counts[5] = {};
-  GS_CUDA_CHECK(cudaMemcpyAsync(counts, buffers_.rigid.count, sizeof counts,
-                                cudaMemcpyDeviceToHost, stream_.get()));
+  GS_CUDA_CHECK(cudaMemcpyAsync(counts, buffers_.rigid.count, sizeof counts, cudaMemcpyDeviceToHost,
+                                stream_.get()));
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
   st.rigid_pieces = counts[1];
   RigidBuffers host_counts;

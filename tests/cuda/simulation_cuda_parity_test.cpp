@@ -112,6 +112,9 @@ TEST_P(CudaParity, NeighbourPairsAndCountsMatchTheCpuAfterTenSteps) {
               1e-2 * static_cast<double>(cpu.neighbor_pairs));
   EXPECT_EQ(gpu.surface, cpu.surface);
   EXPECT_EQ(gpu.frozen, cpu.frozen);
+  // The force pass's rigid marks and the labelling: the same pieces and rigid particle-steps.
+  EXPECT_EQ(gpu.rigid_pieces, cpu.rigid_pieces);
+  EXPECT_EQ(gpu.rigid_particle_steps, cpu.rigid_particle_steps);
   EXPECT_EQ(gpu.gripped, cpu.gripped);
   EXPECT_NEAR(gpu.kinetic_energy, cpu.kinetic_energy, 1e-4 * cpu.kinetic_energy);
 }
@@ -234,10 +237,10 @@ TEST(CudaPassTimes, TimedModeNamesEveryPassOfTheRecipeAndGraphModeTimesWholeStep
   // The recipe's fused passes (core/step.h), in the order they first ran: the derived fields of
   // the state before step 1, then the step's passes, the rigid pieces' among them (the scene's
   // VFT viscosity can freeze glass).
-  EXPECT_THAT(names, ::testing::ElementsAre("grid", "neighbors+density", "derived fields",
-                                            "color+temperature+viscosity+tools", "forces",
-                                            "rigid labels", "rigid forces", "integrate",
-                                            "rigid pieces"));
+  EXPECT_THAT(names,
+              ::testing::ElementsAre("grid", "neighbors+density", "derived fields",
+                                     "color+temperature+viscosity+tools", "forces", "rigid labels",
+                                     "rigid forces", "integrate", "rigid pieces"));
   EXPECT_LE(total, wall);
   const auto steps = run_scene(scene, BackendKind::kCuda, 20)->pass_times();
   ASSERT_EQ(steps.size(), 1u);
