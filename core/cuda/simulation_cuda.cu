@@ -99,6 +99,8 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
+  // The counts start at 0: the labelling runs only once the force pass has marked a rigid one.
+  GS_CUDA_CHECK(cudaMemsetAsync(rigid_scratch_.data(), 0, rigid_scratch_.bytes(), stream_.get()));
   exec_.set_cell_sort(&sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
@@ -246,11 +248,14 @@ template <typename Real>
 StepStats CudaSimulation<Real>::stats() const {
   download();
   StepStats st = compute_stats(host_.view(), grid_, params_, setup_.body.temperature);
-  int pieces = 0;
-  GS_CUDA_CHECK(cudaMemcpyAsync(&pieces, buffers_.rigid.count + 1, sizeof(int),
-                                cudaMemcpyDeviceToHost, stream_.get()));
+  int counts[5] = {};
+  GS_CUDA_CHECK(cudaMemcpyAsync(counts, buffers_.rigid.count, sizeof counts, cudaMemcpyDeviceToHost,
+                                stream_.get()));
   GS_CUDA_CHECK(cudaStreamSynchronize(stream_.get()));
-  st.rigid_pieces = pieces;
+  st.rigid_pieces = counts[1];
+  RigidBuffers host_counts;
+  host_counts.count = counts;
+  st.rigid_particle_steps = host_counts.particle_steps();
   st.grip_reaction = grip_reactions();
   st.viscosity_solve = solve_stats_;
   return st;

@@ -9,12 +9,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <vector>
 
 #include "core/cpu/simulation_cpu.h"
 #include "core/snapshot.h"
+#include "core/thesis_scenes.h"
 #include "core/vec3.h"
 #include "tests/core/pulled_block.h"
+#include "tests/core/test_cloud.h"
 
 namespace gs {
 namespace {
@@ -189,6 +192,82 @@ TEST(RigidPiecesCarlson2004, AGrippedColdPieceFollowsItsTweezers) {
     ASSERT_LT(length(x[i] - x0[i] - moved), 2 * speed * s.solver.dt) << i;
 }
 
+// The labelling on random clouds with random frozen particles, against a breadth-first search
+// over the pairs r < h: every piece labelled by its smallest slot, the border marked where a
+// frozen particle has a non-frozen neighbour, the members grouped by piece in slot order, and
+// the rigid particle-steps counted.
+TEST(RigidPiecesCarlson2004, LabelsAreTheSmallestSlotOfEachConnectedPiece) {
+  const double h = 0.1;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    test::TestCloud<float> cloud(test::random_cloud(600, {0, 0, 0}, {1, 1, 0.3}, seed), {0, 0, 0},
+                                 {1, 1, 0.3}, h);
+    const ParticleView<float> p = cloud.view();
+    const NeighborView<float>& nb = cloud.neighbors();
+    const RigidBuffers& r = cloud.buffers().rigid;
+    const int n = p.n;
+    std::mt19937 random(seed);
+    for (int i = 0; i < n; ++i) p.flags[i] = random() % 10 < 6 ? flag::kFrozen : 0;
+    const RigidMarks marks = RigidPiecesCarlson2004::marks(r, p);
+    for (int step = 1; step <= 2; ++step) {
+      for (int i = 0; i < n; ++i) marks.mark(p.flags[i], i);  // as the force pass does
+      RigidPiecesCarlson2004::label(cloud.exec(), r, p, nb);
+      // The reference: breadth-first search from each unvisited frozen slot, in slot order.
+      std::vector<int> ref(n, -1), border(n, 0);
+      int pieces = 0, rigid = 0;
+      for (int s = 0; s < n; ++s) {
+        if (!RigidPiecesCarlson2004::rigid(p.flags[s]) || ref[s] >= 0) continue;
+        ++pieces;
+        std::vector<int> queue{s};
+        ref[s] = s;
+        for (std::size_t q = 0; q < queue.size(); ++q)
+          for_each_neighbor(nb, p, queue[q], [&](int j, float, float, float, float) {
+            if (RigidPiecesCarlson2004::rigid(p.flags[j]) && ref[j] < 0) {
+              ref[j] = s;
+              queue.push_back(j);
+            }
+          });
+      }
+      for (int i = 0; i < n; ++i) {
+        if (ref[i] < 0) continue;
+        ++rigid;
+        for_each_neighbor(nb, p, i, [&](int j, float, float, float, float) {
+          if (ref[j] < 0) border[i] = 1;
+        });
+        ASSERT_EQ(r.border[i], border[i]) << i;
+      }
+      ASSERT_GT(pieces, 1);
+      for (int i = 0; i < n; ++i) ASSERT_EQ(r.label[i], ref[i]) << i;
+      EXPECT_EQ(r.count[0], rigid);
+      EXPECT_EQ(r.count[1], pieces);
+      EXPECT_EQ(r.count[2], 0);  // left 0 for the next step's marks
+      EXPECT_EQ(r.particle_steps(), static_cast<long long>(step) * rigid);
+      for (int root = 0; root < n; ++root) {
+        if (ref[root] != root) continue;
+        int last = -1;
+        for (int k = r.piece_start[root]; k < r.piece_start[root + 1]; ++k) {
+          ASSERT_EQ(ref[r.member[k]], root);
+          ASSERT_GT(r.member[k], last);
+          last = r.member[k];
+        }
+      }
+    }
+  }
+}
+
+// The run report's rigid share: rigid particle-steps are counted every step, none while nothing
+// is rigid.
+TEST(RigidPiecesCarlson2004, CountsTheRigidParticleSteps) {
+  SimulationSetup s = cold_cube();
+  cpu::CpuSimulation<float> cold(s);
+  for (int k = 0; k < 30; ++k) cold.step({});
+  EXPECT_EQ(cold.stats().rigid_particle_steps, 30LL * cold.count());
+  s.body.temperature = 1500;
+  cpu::CpuSimulation<float> hot(s);
+  for (int k = 0; k < 30; ++k) hot.step({});
+  EXPECT_EQ(hot.stats().frozen, 0);
+  EXPECT_EQ(hot.stats().rigid_particle_steps, 0);
+}
+
 // Cools the lowest `fraction` of the particles (by height) to 300 degC, through a snapshot.
 void cool_bottom(Simulation& sim, double fraction) {
   Snapshot snap = sim.snapshot();
@@ -224,13 +303,12 @@ TEST(RigidPiecesCarlson2004, OneAndTwoThreadsGiveTheSameBits) {
 
 // The cost, a measurement (slow label: GLASSSIM_SLOW_TESTS=1; it checks the rigid part only, a
 // shared machine's timings assert nothing): steps/s of a 16^3 body at 1500 degC against the
-// same body with its lowest 90 % at 300 degC (rigid), default physics, back to back, each after
-// 20 steps of warm-up; prints both, the ratio and the passes of the step.
-TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
-  if (!std::getenv("GLASSSIM_SLOW_TESTS")) GTEST_SKIP() << "cost: set GLASSSIM_SLOW_TESTS=1";
-  SimulationSetup s;
+// same body with its lowest 90 % at 300 degC (rigid), back to back, each after 20 steps of
+// warm-up, for the default physics and for the glass preset (implicit viscosity); prints both,
+// the ratio and the passes of the step.
+void measure_rigid_cost(const char* name, SimulationSetup s, int steps) {
   s.solver.backend = BackendKind::kCpu;
-  const int steps = 200;
+  s.body.temperature = 1500;
   double rate[2];
   for (int cold : {0, 1}) {
     cpu::CpuSimulation<float> sim(s);
@@ -242,9 +320,12 @@ TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rate[cold] = steps / wall;
     const StepStats st = sim.stats();
-    std::printf("%s: %d particles, %d rigid in %d pieces, %.1f steps/s (%s)\n",
+    std::printf("%s, %s: %d particles, %d rigid in %d pieces, %.1f steps/s (%s)\n", name,
                 cold ? "90 % cold" : "all hot", sim.count(), st.frozen, st.rigid_pieces, rate[cold],
                 sim.backend_name().c_str());
+    if (st.viscosity_solve.solves > 0)
+      std::printf("  CG iterations per solve %.1f\n",
+                  double(st.viscosity_solve.iterations) / double(st.viscosity_solve.solves));
     for (const auto& [label, seconds] : sim.pass_times())
       std::printf("  %-36s %.3f s\n", label.c_str(), seconds);
     if (cold) {
@@ -252,7 +333,13 @@ TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
       EXPECT_EQ(st.rigid_pieces, 1);
     }
   }
-  std::printf("ratio cold / hot: %.2f\n", rate[1] / rate[0]);
+  std::printf("%s: ratio cold / hot: %.2f\n", name, rate[1] / rate[0]);
+}
+
+TEST(RigidPiecesCarlson2004, ANinetyPercentRigidBodyCostsLessThanAHotOne) {
+  if (!std::getenv("GLASSSIM_SLOW_TESTS")) GTEST_SKIP() << "cost: set GLASSSIM_SLOW_TESTS=1";
+  measure_rigid_cost("default physics", SimulationSetup{}, 200);
+  measure_rigid_cost("glass preset", glass_preset(), 100);
 }
 
 }  // namespace

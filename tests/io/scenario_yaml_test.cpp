@@ -1,20 +1,15 @@
 // Loading scenarios: defaults, presets, base: chains (merge, cycles, errors located in the base),
 // --set overrides, end_time, and the resolved YAML reading back to the same scenario.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 
 #include "core/error.h"
 #include "io/material_presets.h"
 #include "io/scenario_fields.h"
 #include "io/scenario_yaml.h"
+#include "tests/io/scratch_dir.h"
 
 namespace gs {
 namespace {
-
-namespace fs = std::filesystem;
 
 std::string problems_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
   try {
@@ -24,27 +19,6 @@ std::string problems_of(const std::string& yaml, const std::vector<std::string>&
   }
   return "";
 }
-
-// A fresh directory of scenario files for one test, removed when the test ends.
-class Files {
- public:
-  explicit Files(const std::string& name)
-      : dir_(fs::path(testing::TempDir()) /
-             ("glasssim-scenario-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Files() { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << text;
-    return path.string();
-  }
-
- private:
-  fs::path dir_;
-};
 
 // YAML 1.1 (PyYAML) takes "2e-05" for a string: an exponent needs a mantissa point there.
 TEST(ScenarioYaml, NumbersAreWrittenAsYaml11FloatsThatReadBackExactly) {
@@ -146,7 +120,7 @@ TEST(ScenarioYaml, EndTimeGivesRoundedSteps) {
 }
 
 TEST(ScenarioYaml, BaseChainMergesMapsAndThisFileWins) {
-  Files files("base");
+  const Scratch files("scenario-base");
   files.write("presets/glass.yaml",
               "name: glass\n"
               "body: {particles_per_side: 10, temperature: 1400}\n"
@@ -223,6 +197,51 @@ TEST(ScenarioYaml, OverridesSetScalarsVectorsAndListEntries) {
   EXPECT_EQ(s.description, "hot and thin");
 }
 
+// A cadence comes in steps (dump_every, frame_every) or in simulated seconds (dump_interval,
+// frame_interval), and a positive interval replaces the step count: a --set of either must replace
+// the file's value of the other, or `--set outputs.frame_every=0` leaves the file's frame_interval
+// (the shipped scenes' cadence) making frames.
+TEST(ScenarioYaml, OverrideOfACadenceReplacesTheFilesOtherCadence) {
+  const std::string yaml =
+      "render: {enabled: true}\n"
+      "outputs: {dump_interval: 0.05, frame_interval: 0.05}\n";
+  const Scenario off =
+      load_scenario_text(yaml, "s.yaml", {"outputs.frame_every=0", "outputs.dump_every=7"});
+  EXPECT_EQ(off.outputs.frame_every, 0);
+  EXPECT_EQ(off.outputs.frame_interval, 0.0);
+  EXPECT_EQ(off.outputs.dump_every, 7);
+  EXPECT_EQ(off.outputs.dump_interval, 0.0);
+
+  const std::string in_steps =
+      "render: {enabled: true}\n"
+      "outputs: {dump_every: 10, frame_every: 20}\n";
+  const Scenario timed = load_scenario_text(
+      in_steps, "s.yaml", {"outputs.frame_interval=0.1", "outputs.dump_interval=0"});
+  EXPECT_EQ(timed.outputs.frame_interval, 0.1);
+  EXPECT_EQ(timed.outputs.frame_every, OutputSpec{}.frame_every);
+  EXPECT_EQ(timed.outputs.dump_interval, 0.0);
+  EXPECT_EQ(timed.outputs.dump_every, OutputSpec{}.dump_every);  // not the file's 10
+
+  // Without a --set of the pair, the file keeps both of its cadences.
+  const Scenario kept = load_scenario_text(yaml, "s.yaml", {"outputs.report=false"});
+  EXPECT_EQ(kept.outputs.frame_interval, 0.05);
+  EXPECT_EQ(kept.outputs.dump_interval, 0.05);
+}
+
+// The same between a file and its base: the file's cadence in steps replaces the base's in seconds.
+TEST(ScenarioYaml, ACadenceInAFileReplacesItsBasesOtherCadence) {
+  const Scratch files("scenario-cadence");
+  files.write("base.yaml",
+              "render: {enabled: true}\n"
+              "outputs: {dump_interval: 0.05, frame_interval: 0.05}\n");
+  const Scenario s = load_scenario(files.write("top.yaml",
+                                               "base: base.yaml\n"
+                                               "outputs: {frame_every: 0}\n"));
+  EXPECT_EQ(s.outputs.frame_every, 0);
+  EXPECT_EQ(s.outputs.frame_interval, 0.0);
+  EXPECT_EQ(s.outputs.dump_interval, 0.05);  // the other pair is the base's
+}
+
 TEST(ScenarioYaml, BadOverridesNameTheOverride) {
   EXPECT_EQ(problems_of("", {"solver.dt=abc"}),
             "--set solver.dt=abc: solver.dt: expected a number or auto, got 'abc' (allowed: 0 < x "
@@ -258,7 +277,7 @@ TEST(ScenarioYaml, ProblemsOfFileAndOverridesComeTogether) {
 }
 
 TEST(ScenarioYaml, ResolvedYamlReadsBackToTheSameScenario) {
-  Files files("roundtrip");
+  const Scratch files("scenario-roundtrip");
   files.write("base.yaml",
               "material: {preset: soda_lime, surface_tension: 0.25}\n"
               "body: {temperature: 1234.5678901234567, holder: {kind: bottom_layer, layers: 2}}\n");
