@@ -182,12 +182,13 @@ void serial_scatter(Exec& exec, const char* label, int n, const Fn& fn) {
   }
 }
 
-// Entry rc = r m + c of step k of Goodnight's sweep of the m x m symmetric matrix mat, pivot
-// holding row k before the step. After every k the matrix is minus its inverse. A pivot below
-// 1e-12 of its diagonal (the rotations of an aggregate of one or two particles, or of particles on
-// a line) is dropped: its row and column become zero, the inverse of the rest.
-GS_HD GS_INLINE void sweep_entry(double* mat, const double* pivot, const double* diagonal, int m,
-                                 int k, int rc) {
+// Entry rc = r m + c of step k of Goodnight's sweep of the m x m symmetric matrix mat, with row k
+// before the step in pivot and pivot / mat_kk in scaled. After every k the matrix is minus its
+// inverse. A pivot below 1e-12 of its diagonal (the rotations of an aggregate of one or two
+// particles, or of particles on a line) is dropped: its row and column become zero, the inverse
+// of the rest.
+GS_HD GS_INLINE void sweep_entry(double* mat, const double* pivot, const double* scaled,
+                                 const double* diagonal, int m, int k, int rc) {
   const int r = rc / m, c = rc % m;
   const double d = pivot[k];
   if (!(d > 1e-12 * diagonal[k])) {
@@ -197,11 +198,11 @@ GS_HD GS_INLINE void sweep_entry(double* mat, const double* pivot, const double*
   if (r == k && c == k)
     mat[rc] = -1 / d;
   else if (r == k)
-    mat[rc] = pivot[c] / d;
+    mat[rc] = scaled[c];
   else if (c == k)
-    mat[rc] = pivot[r] / d;
+    mat[rc] = scaled[r];
   else
-    mat[rc] -= pivot[r] * pivot[c] / d;
+    mat[rc] -= pivot[r] * scaled[c];
 }
 
 // Marks the coarse cells of the free particles of `grid` in cell_aggregate (1, else 0) and
@@ -313,22 +314,41 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   });
   // Goodnight's sweep over every row turns the matrix into minus its inverse: m steps of one
   // pass each, as m kernels on a GPU and as one serial loop on other executors (m barriers of a
-  // parallel loop cost more than the arithmetic on a busy CPU).
+  // parallel loop cost more than the arithmetic on a busy CPU), whose rows other than k are the
+  // same arithmetic as sweep_entry's in a loop the compiler vectorises.
   double* const pivot = b.pivot;
+  double* const scaled = b.y;  // free until the solve
   double* const diagonal = b.diagonal;
   exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) { diagonal[k] = mat[k * m + k]; });
   if constexpr (kHasGroups<Exec>) {
     for (int k = 0; k < m; ++k) {
-      exec.parallel_for("viscosity coarse", m, [=] GS_HD(int c) { pivot[c] = mat[k * m + c]; });
+      exec.parallel_for("viscosity coarse", m, [=] GS_HD(int c) {
+        pivot[c] = mat[k * m + c];
+        scaled[c] = mat[k * m + c] / mat[k * m + k];
+      });
       exec.parallel_for("viscosity coarse", m * m, [=] GS_HD(int rc) {
-        sweep_entry(mat, pivot, diagonal, m, k, rc);
+        sweep_entry(mat, pivot, scaled, diagonal, m, k, rc);
       });
     }
   } else {
     exec.parallel_for("viscosity coarse", 1, [=](int) {
       for (int k = 0; k < m; ++k) {
-        for (int c = 0; c < m; ++c) pivot[c] = mat[k * m + c];
-        for (int rc = 0; rc < m * m; ++rc) sweep_entry(mat, pivot, diagonal, m, k, rc);
+        const double d = mat[k * m + k];
+        for (int c = 0; c < m; ++c) {
+          pivot[c] = mat[k * m + c];
+          scaled[c] = mat[k * m + c] / d;
+        }
+        const bool dropped = !(d > 1e-12 * diagonal[k]);
+        for (int r = 0; r < m; ++r) {
+          double* const row = mat + static_cast<long long>(r) * m;
+          if (r == k || dropped) {
+            for (int c = 0; c < m; ++c) sweep_entry(mat, pivot, scaled, diagonal, m, k, r * m + c);
+            continue;
+          }
+          const double pr = pivot[r];
+          for (int c = 0; c < m; ++c) row[c] -= pr * scaled[c];
+          sweep_entry(mat, pivot, scaled, diagonal, m, k, r * m + k);  // column k, undoing c = k
+        }
       }
     });
   }
