@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 
 #include "core/cpu/lane_passes.h"
@@ -151,10 +152,14 @@ void step(Exec& exec, StepBuffers<Real>& b, const StepParams<Real>& sp) {
     exec.parallel_for("viscosity+tools", p.n, [=] GS_HD(int i) { particle_terms(p, sp, i); });
   run_neighbor_pass(exec, "forces", ForcePass<Real>{p, nb, sp}, records);
   const bool rigid = RigidPiecesCarlson2004::forces(exec, b.rigid, p, nb, sp);
-  if (sp.viscosity_implicit)
+  if (sp.viscosity_implicit) {
+    // A backend (or test) that did not allocate the solve's scratch would write through null.
+    if (b.viscosity_solver.fixed == nullptr)
+      throw std::logic_error("step: the implicit viscosity solve has no scratch (WeilerBuffers)");
     b.viscosity_result =
         viscosity_weiler2018(exec, ListPairs<Real>{nb, p}, p, sp, b.viscosity_solver,
                              b.viscosity_warm_start, b.viscosity_settings);
+  }
   exec.parallel_for("integrate", p.n, [=] GS_HD(int i) {
     integrate_symplectic_euler(p, sp, i);
     if (!RigidPiecesCarlson2004::rigid(p.flags[i])) wall_contact_coulomb(p, sp, i);

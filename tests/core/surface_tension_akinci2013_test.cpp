@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <vector>
 
 #include "core/initial_state.h"
@@ -79,6 +80,9 @@ struct Drop {
               support_ratio > 2 ? 256 : 64) {
     const ParticleView<double> p = cloud.view();
     for (int i = 0; i < p.n; ++i) p.temperature[i] = 1500;
+    if (solver == ViscositySolver::kImplicit)
+      cloud.allocate_viscosity_solver(
+          {setup.physics.viscosity_tolerance, setup.physics.viscosity_max_iterations});
   }
   void run(int steps) {
     for (int k = 0; k < steps; ++k) step(cloud.exec(), cloud.buffers(), sp);
@@ -286,6 +290,29 @@ void stretch(Drop& d, double e) {
     p.y[i] = c.y + (p.y[i] - c.y) * across;
     p.z[i] = c.z + (p.z[i] - c.z) * (1 + e);
   }
+}
+
+// The implicit viscosity solve (Weiler 2018) on the drop at h = 3 spacings (~120 neighbours,
+// more than the 64 list slots of the backends; here 256): every solve converges and the free
+// drop's momentum stays zero. Session 8's segfault here was the fixture's, not the solver's: the
+// test cloud gave the step no solve scratch (WeilerBuffers), and the solve wrote through null at
+// any support; the step now refuses such buffers.
+TEST(SurfaceTensionAkinci2013, ImplicitViscositySolvesTheDropAtThreeSpacings) {
+  Drop drop(prolate_drop(16, 0.15), SurfaceTensionModel::kAkinci2013, 3,
+            ViscositySolver::kImplicit);
+  for (int k = 0; k < 5; ++k) {
+    drop.run(1);
+    const CgResult r = drop.cloud.buffers().viscosity_result;
+    EXPECT_TRUE(r.converged) << k;
+    EXPECT_GT(r.iterations, 0) << k;
+  }
+  const Vec3d m = drop.momentum();
+  EXPECT_GT(drop.max_speed(), 1e-6);
+  EXPECT_LT(std::sqrt(dot(m, m)), 1e-10 * drop.sp.mass * drop.cloud.view().n * drop.max_speed());
+
+  Drop bare(prolate_drop(6, 0.0), SurfaceTensionModel::kAkinci2013, 3);
+  bare.sp.viscosity_implicit = true;  // a step told to solve, with no scratch allocated
+  EXPECT_THROW(bare.run(1), std::logic_error);
 }
 
 // The static surface tension, separated from the dynamics: a lattice sphere d across settles for

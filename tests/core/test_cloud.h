@@ -3,6 +3,7 @@
 // set.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "analysis/body_pieces.h"
@@ -51,6 +52,28 @@ class TestCloud {
     sort();
   }
 
+  // The implicit viscosity solve's scratch (sp.viscosity_implicit), as the backends allocate it:
+  // the CG vectors, blocks, prescribed marks and one pair coefficient per neighbour-list slot; no
+  // warm start.
+  void allocate_viscosity_solver(const CgSettings& settings) {
+    const std::size_t n = static_cast<std::size_t>(buffers_.particles.n);
+    solver_vectors_.assign(18 * n, 0.0);
+    solver_blocks_.assign(n, Sym3{});
+    solver_fixed_.assign(n, 0);
+    const NeighborView<Real>& nb = buffers_.neighbors;
+    solver_pairs_.assign(n * static_cast<std::size_t>(nb.capacity), 0.0);
+    WeilerBuffers& w = buffers_.viscosity_solver;
+    double* next = solver_vectors_.data();
+    for (Vec3Field<double>* f : {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q}) {
+      *f = {next, next + n, next + 2 * n};
+      next += 3 * n;
+    }
+    w.block = solver_blocks_.data();
+    w.fixed = solver_fixed_.data();
+    w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
+    buffers_.viscosity_settings = settings;
+  }
+
   void sort() { sort_into_cells(exec_, buffers_); }
   ParticleView<Real> view() const { return buffers_.particles; }
   const NeighborView<Real>& neighbors() const { return buffers_.neighbors; }
@@ -60,6 +83,9 @@ class TestCloud {
  private:
   HostParticles<Real> a_, b_;
   std::vector<int> cell_, order_, start_, list_, count_, rigid_;
+  std::vector<double> solver_vectors_, solver_pairs_;
+  std::vector<Sym3> solver_blocks_;
+  std::vector<std::uint8_t> solver_fixed_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };
