@@ -20,12 +20,14 @@ namespace gs {
 struct PressureWcsph {
   template <typename Real>
   struct Params {
-    Real stiffness = 0;  // [m^2/s^2] k_p = c^2 (2.15)
+    Real stiffness = 0;   // [m^2/s^2] k_p = c^2 (2.15)
+    bool tensile = true;  // false: no pressure below zero
   };
 
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    return {static_cast<Real>(s.physics.speed_of_sound * s.physics.speed_of_sound)};
+    return {static_cast<Real>(s.physics.speed_of_sound * s.physics.speed_of_sound),
+            s.physics.pressure_tensile};
   }
   static void add_limits(const SimulationSetup& s, double, double max_speed,
                          std::vector<StabilityLimit>& out) {
@@ -38,7 +40,8 @@ struct PressureWcsph {
   // (2.15) p = k_p (rho - rho0), from the density pass.
   template <typename Real, typename SP>
   GS_HD static Real pressure(const Params<Real>& q, const SP& sp, Real rho) {
-    return q.stiffness * (rho - sp.rho0);
+    const Real p = q.stiffness * (rho - sp.rho0);
+    return q.tensile || p > Real(0) ? p : Real(0);
   }
 
   // (2.14) a_i = -sum_j m (p_i + p_j) / (2 rho_i rho_j) grad W_spiky(r_ij): the sums are

@@ -96,6 +96,7 @@ struct PhysicsSpec {
 
   double smoothing_length_ratio = 2.0;  // [-] kernel support h over lattice spacing
   double speed_of_sound = 3.0;          // [m/s] WCSPH stiffness k_p = c^2 (2.15)
+  bool pressure_tensile = true;         // false: p = max(0, k_p (rho - rho0)) (no tension)
 
   bool viscosity = true;            // VFT viscosity (2.16, 2.17)
   double viscosity_min = 1.0;       // [Pa s] clamp below (hot end)

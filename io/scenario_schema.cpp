@@ -152,6 +152,12 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.pressure.speed_of_sound", "m/s", above_to(0, 1e4),
                         "WCSPH stiffness k_p = c^2 (2.15)",
                         [](S& s) { return &s.physics.speed_of_sound; }));
+  t.push_back(
+      flag<S>("physics.pressure.tensile",
+              "true: p = k_p (rho - rho0) below rho0 too (2.15; the thesis's), which gives a "
+              "free surface a tension of its own; false: p >= 0, surface tension from the "
+              "surface_tension model alone (docs/physics.md)",
+              [](S& s) { return &s.physics.pressure_tensile; }));
   t.push_back(flag<S>("physics.viscosity.enabled", "VFT viscosity (2.16, 2.17)",
                       [](S& s) { return &s.physics.viscosity; }));
   t.push_back(

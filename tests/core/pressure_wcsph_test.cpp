@@ -75,6 +75,21 @@ TEST(PressureWcsph, RestLatticeInteriorHasZeroPressure) {
   EXPECT_DOUBLE_EQ(PressureWcsph::pressure(j.sp.glass_forces, j.sp, rho0), 0.0);
 }
 
+// physics.pressure.tensile: false keeps compression, drops tension (p >= 0); the default keeps
+// both.
+TEST(PressureWcsph, NonTensilePressureIsNeverNegative) {
+  SimulationSetup s;
+  const double rho0 = rest_density(s), k = s.physics.speed_of_sound * s.physics.speed_of_sound;
+  StepParams<double> sp = make_step_params<double>(s, rho0);
+  EXPECT_DOUBLE_EQ(PressureWcsph::pressure(sp.glass_forces, sp, 0.99 * rho0),
+                   k * (0.99 * rho0 - rho0));
+  s.physics.pressure_tensile = false;
+  sp = make_step_params<double>(s, rho0);
+  EXPECT_EQ(PressureWcsph::pressure(sp.glass_forces, sp, 0.99 * rho0), 0.0);
+  EXPECT_DOUBLE_EQ(PressureWcsph::pressure(sp.glass_forces, sp, 1.01 * rho0),
+                   k * (1.01 * rho0 - rho0));
+}
+
 TEST(PressureWcsph, ForceConservesMomentum) {
   Jittered j;
   const ParticleView<double> p = j.cloud.view();
