@@ -43,6 +43,13 @@ namespace gs {
 inline constexpr int kMaxAggregates = 96;                 // coarse rows 6 x 96 = 576 at most
 inline constexpr int kMaxCoarseDofs = 6 * kMaxAggregates;  // [-]
 inline constexpr int kRebuildSteps = 32;                  // solves between rebuilds
+// [-] Z^T A Z's diagonal is raised by this fraction before the sweep. An aggregate of collinear
+// particles (a last layer or column in its cell) has 5 independent rigid motions, not 6: the sixth
+// pivot is rounding noise (~m eps of the largest entries), which unregularised could pass the drop
+// test and wreck the inverse (CG diverged on a 6^3 body at 1e6 Pa s). 1e-9 lies 1e4 above that
+// noise and below the ~1e-8..1e-4 relative size of the genuine stiffness the identity gives a
+// whole-body rigid motion at 1e10..1e6 Pa s.
+inline constexpr double kCoarseRegularization = 1e-9;
 
 // The coarse cells: `factor` neighbour-grid cells per axis.
 struct CoarseGrid {
@@ -319,7 +326,10 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   double* const pivot = b.pivot;
   double* const scaled = b.y;  // free until the solve
   double* const diagonal = b.diagonal;
-  exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) { diagonal[k] = mat[k * m + k]; });
+  exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) {
+    diagonal[k] = mat[k * m + k];
+    mat[k * m + k] *= 1 + kCoarseRegularization;
+  });
   if constexpr (kHasGroups<Exec>) {
     for (int k = 0; k < m; ++k) {
       exec.parallel_for("viscosity coarse", m, [=] GS_HD(int c) {
