@@ -45,11 +45,11 @@ inline constexpr int kMaxCoarseDofs = 6 * kMaxAggregates;  // [-]
 inline constexpr int kRebuildSteps = 32;                  // solves between rebuilds
 // [-] Z^T A Z's diagonal is raised by this fraction before the sweep. An aggregate of collinear
 // particles (a last layer or column in its cell) has 5 independent rigid motions, not 6: the sixth
-// pivot is rounding noise (~m eps of the largest entries), which unregularised could pass the drop
-// test and wreck the inverse (CG diverged on a 6^3 body at 1e6 Pa s). 1e-9 lies 1e4 above that
-// noise and below the ~1e-8..1e-4 relative size of the genuine stiffness the identity gives a
-// whole-body rigid motion at 1e10..1e6 Pa s.
-inline constexpr double kCoarseRegularization = 1e-9;
+// pivot is rounding noise (~m eps of the largest entries), which unregularised passed the drop
+// test and wrecked the inverse (CG diverged on a 6^3 body at 1e6 Pa s). Measured, iterations per
+// step mean / max on that body over 1 s and on pull-spike mid-pull: 1e-11: 49.9 / 97 and 32.1 /
+// 133; 1e-9: 45.6 / 55 and 31.1 / 93; 1e-7: 44.7 / 48 and 29.9 / 60.
+inline constexpr double kCoarseRegularization = 1e-7;
 
 // The coarse cells: `factor` neighbour-grid cells per axis.
 struct CoarseGrid {

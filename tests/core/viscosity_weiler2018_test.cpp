@@ -232,7 +232,7 @@ TEST(ViscosityWeiler2018, GivesTheSameBitsOnOneAndTwoThreads) {
 }
 
 // The coarse level's matrix is Z^T A Z and the sweep inverts it: for any coarse vector e,
-// restricting A Z e and applying the stored inverse gives e back. A 10^3 body in 4 mm coarse
+// restricting A Z e and applying the stored inverse gives e back (to the regularisation). A 10^3 body in 4 mm coarse
 // cells (27 aggregates of 8 to 64 particles), every seventh particle prescribed.
 TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   Body body(1e2, 1e8, 7, 10);
@@ -246,30 +246,59 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   rebuild_rigid_aggregates(exec, coarse.agg, body.pairs(), p, body.sp.dt, coeff, fixed.data());
   ASSERT_EQ(coarse.agg.aggregates, 27);
   const int m = 6 * coarse.agg.aggregates;
-  std::vector<double> e(m), u(3 * n), au(3 * n);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  for (double& v : e) v = unit(rng);
   const auto field = [n](std::vector<double>& v) {
     return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
   };
-  std::copy(e.begin(), e.end(), coarse.agg.buf.e);
   const CoarseView cv{coarse.agg.grid, coarse.agg.buf.aggregate_of_id, coarse.agg.buf.center,
                       coarse.agg.buf.e};
-  for (int i = 0; i < n; ++i) field(u).set(i, fixed[i] ? Vec3d{} : cv.prolong(p, i));
-  for (int i = 0; i < n; ++i)
-    field(au).set(i, weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i));
-  solve_rigid_aggregates(exec, coarse.agg, p, fixed.data(), field(au));
-  double err = 0, size = 0, stiff = 0;
-  for (int k = 0; k < m; ++k) {
-    err = std::max(err, std::fabs(coarse.agg.buf.e[k] - e[k]));
-    size = std::max(size, std::fabs(e[k]));
-  }
+  // A Z v at the particles, and Z^T A Z v, from the fine operator (v in the solution buffer).
+  std::vector<double> u(3 * n), au(3 * n);
+  const auto fine_product = [&](const std::vector<double>& v) {
+    std::copy(v.begin(), v.end(), coarse.agg.buf.e);
+    for (int i = 0; i < n; ++i) field(u).set(i, fixed[i] ? Vec3d{} : cv.prolong(p, i));
+    for (int i = 0; i < n; ++i)
+      field(au).set(i, weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i));
+    std::vector<double> y(m, 0.0);
+    for (int i = 0; i < n; ++i) {
+      const int a = coarse.agg.buf.aggregate_of_id[p.id[i]];
+      if (a < 0 || fixed[i]) continue;
+      double mo[6];
+      const double* c = coarse.agg.buf.center + 3 * a;
+      CoarseView::moments(field(au).get(i), {p.x[i] - c[0], p.y[i] - c[1], p.z[i] - c[2]}, mo);
+      for (int k = 0; k < 6; ++k) y[6 * a + k] += mo[k];
+    }
+    return y;
+  };
+  std::vector<double> e(m);
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (double& v : e) v = unit(rng);
+  const std::vector<double> y = fine_product(e);
+  double stiff = 0;
   for (int k = 0; k < 3 * n; ++k) stiff = std::max(stiff, std::fabs(au[k]));
-  std::printf("  coarse round trip: max |e' - e| = %.2e of max |e| %.2e (max |A Z e| %.2e)\n", err,
-              size, stiff);
-  EXPECT_LT(err, 1e-8 * size);
-  EXPECT_GT(stiff, 1e2 * size);  // A Z e is far from Z e: the pair terms are in the test
+  // e' = the stored inverse applied to Z^T A Z e: the solve of (Z^T A Z + delta D) e' = Z^T A Z e,
+  // D the diagonal and delta kCoarseRegularization, so Z^T A Z (e' - e) + delta D e' = 0.
+  solve_rigid_aggregates(exec, coarse.agg, p, fixed.data(), field(au));
+  const std::vector<double> solved(coarse.agg.buf.e, coarse.agg.buf.e + m);
+  std::vector<double> diff(m);
+  double moved = 0, size = 0;
+  for (int k = 0; k < m; ++k) {
+    diff[k] = solved[k] - e[k];
+    moved = std::max(moved, std::fabs(diff[k]));
+  }
+  const std::vector<double> a_diff = fine_product(diff);
+  double err = 0;
+  for (int k = 0; k < m; ++k) {
+    err = std::max(err, std::fabs(a_diff[k] + kCoarseRegularization * coarse.agg.buf.diagonal[k] *
+                                                  solved[k]));
+    size = std::max(size, std::fabs(y[k]));
+  }
+  std::printf("  coarse round trip: max |e' - e| = %.2e (e in [-1, 1]); residual of the "
+              "regularised system %.2e of max |Z^T A Z e| %.2e (max |A Z e| %.2e)\n",
+              moved, err, size, stiff);
+  EXPECT_LT(err, 1e-9 * size);
+  EXPECT_LT(moved, 1e-2);        // the regularisation moves e little
+  EXPECT_GT(stiff, 1e2 * 1.0);  // A Z e is far from Z e (|e| <= 1): the pair terms are in the test
 }
 
 // A stiff gripped body (1e6 Pa s, dt 2e-4 s: mu dt / (rho h^2) ~ 2e4, the bottom layer held, a
