@@ -44,8 +44,8 @@ struct CgDots {
 
 // z = M^-1 r after the coarse level's host step, returning r . z (two-level preconditioners).
 template <typename Exec, typename Precondition, typename Coarse>
-double cg_precondition_pass(Exec& exec, int n, const CgVectors& v,
-                            const Precondition& precondition, const Coarse& coarse) {
+double cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const Precondition& precondition,
+                            const Coarse& coarse) {
   coarse(v.r);
   const Vec3Field<double> r = v.r, z = v.z;
   return exec.parallel_reduce(
@@ -122,7 +122,8 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
           return CgDots{dot(ri, ri), dot(ri, zi)};
         },
         add_dots);
-    if (two_level && next.rr > threshold) next.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
+    if (two_level && next.rr > threshold)
+      next.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
     const double beta = next.rz / dots.rz;
     dots = next;
     ++result.iterations;

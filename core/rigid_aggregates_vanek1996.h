@@ -7,20 +7,21 @@
 // Why: at glass viscosities mu dt / (rho h^2) is 1e3 and more, so A = I - dt L is a stiff
 // elastic-like operator whose rigid and near-rigid motions (a gather rocking on its rod, the
 // softened top turning against the rest) have eigenvalues near 1 against ~1e4 at the particle
-// scale: block Jacobi alone leaves CG ~150 iterations per step on pull-spike (16^3). An aggregate is
-// the free particles of one coarse cell (factor x factor x factor cells of the neighbour grid, 2 ->
-// 4 spacings at h = 2 spacings) and carries its 6 rigid motions u_i = t + w x (x_i - c), c the
+// scale: block Jacobi alone leaves CG ~150 iterations per step on pull-spike (16^3). An aggregate
+// is the free particles of one coarse cell (`factor` neighbour-grid cells per axis; factor 2 is 4
+// spacings at h = 2 spacings) and carries its 6 rigid motions u_i = t + w x (x_i - c), c the
 // coarse cell's centre; they span the near-rigid motions, and Weiler's pair terms act along x_ij,
 // so they vanish inside one aggregate's rigid motion and Z^T A Z needs only the pairs that cross
-// aggregates. On pull-spike during the pull: 28 iterations against 135-170.
+// aggregates. On pull-spike during the pull: 30 iterations against 155.
 //
-// Z^T A Z is dense (6 rows per aggregate, at most kMaxAggregates: a larger body takes coarser cells)
-// and is inverted by Goodnight's sweep once every kRebuildSteps solves, and at the first solve
-// after a snapshot or restore (so a resumed run repeats the same preconditioners bit for bit).
-// Between rebuilds each particle keeps its aggregate (by id) and the matrix is stale: a
-// preconditioner need only be symmetric positive definite, so staleness costs iterations, not
-// accuracy (28 -> 29 iterations after 24 steps on pull-spike). Particles prescribed in the current
-// step take no coarse correction (their rows are the identity and their residual is zero).
+// Z^T A Z is dense (6 rows per aggregate, at most kMaxAggregates: a larger body takes coarser
+// cells) and is inverted by Goodnight's sweep once every kRebuildSteps solves, and at the first
+// solve after a restore or a restart point (Simulation::mark_restart_point, a dump), so that a
+// resumed run repeats the run's preconditioners bit for bit. Between rebuilds each particle keeps
+// its aggregate (by id) and the matrix is stale: a preconditioner need only be symmetric positive
+// definite, so staleness costs iterations, not accuracy (28 -> 29 iterations after 24 steps on
+// pull-spike). Particles prescribed in the current step take no coarse correction (their rows are
+// the identity and their residual is zero).
 //
 // Sums into aggregates (the restriction Z^T r, the assembly) run as one serial loop in slot order
 // on executors without lane groups (the CPU: the same bits for any thread count; 6 additions per
@@ -40,9 +41,9 @@
 
 namespace gs {
 
-inline constexpr int kMaxAggregates = 96;                 // coarse rows 6 x 96 = 576 at most
+inline constexpr int kMaxAggregates = 96;                  // coarse rows 6 x 96 = 576 at most
 inline constexpr int kMaxCoarseDofs = 6 * kMaxAggregates;  // [-]
-inline constexpr int kRebuildSteps = 32;                  // solves between rebuilds
+inline constexpr int kRebuildSteps = 32;                   // solves between rebuilds
 // [-] Z^T A Z's diagonal is raised by this fraction before the sweep. An aggregate of collinear
 // particles (a last layer or column in its cell) has 5 independent rigid motions, not 6: the sixth
 // pivot is rounding noise (~m eps of the largest entries), which unregularised passed the drop
@@ -281,7 +282,8 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
     }
   });
   exec.parallel_for("viscosity coarse", p.n, [=] GS_HD(int i) {
-    b.aggregate_of_id[p.id[i]] = fixed[i] ? -1 : b.cell_aggregate[grid.cell_of(p.x[i], p.y[i], p.z[i])];
+    b.aggregate_of_id[p.id[i]] =
+        fixed[i] ? -1 : b.cell_aggregate[grid.cell_of(p.x[i], p.y[i], p.z[i])];
   });
   // Z^T A Z: the identity's sum_i Z_i^T Z_i and, for every pair across aggregates, w (a_I - a_J)
   // (a_I - a_J)^T with w = -dt s_ij >= 0 and a = [x_ij; d x x_ij] of each side (a fixed neighbour:
@@ -336,9 +338,8 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
         pivot[c] = mat[k * m + c];
         scaled[c] = mat[k * m + c] / mat[k * m + k];
       });
-      exec.parallel_for("viscosity coarse", m * m, [=] GS_HD(int rc) {
-        sweep_entry(mat, pivot, scaled, diagonal, m, k, rc);
-      });
+      exec.parallel_for("viscosity coarse", m * m,
+                        [=] GS_HD(int rc) { sweep_entry(mat, pivot, scaled, diagonal, m, k, rc); });
     }
   } else {
     exec.parallel_for("viscosity coarse", 1, [=](int) {

@@ -232,8 +232,9 @@ TEST(ViscosityWeiler2018, GivesTheSameBitsOnOneAndTwoThreads) {
 }
 
 // The coarse level's matrix is Z^T A Z and the sweep inverts it: for any coarse vector e,
-// restricting A Z e and applying the stored inverse gives e back (to the regularisation). A 10^3 body in 4 mm coarse
-// cells (27 aggregates of 8 to 64 particles), every seventh particle prescribed.
+// restricting A Z e and applying the stored inverse gives e back (to the regularisation). A 10^3
+// body in 4 mm coarse cells (27 aggregates of 8 to 64 particles), every seventh particle
+// prescribed.
 TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   Body body(1e2, 1e8, 7, 10);
   ParticleView<double> p = body.view();
@@ -289,15 +290,16 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   const std::vector<double> a_diff = fine_product(diff);
   double err = 0;
   for (int k = 0; k < m; ++k) {
-    err = std::max(err, std::fabs(a_diff[k] + kCoarseRegularization * coarse.agg.buf.diagonal[k] *
-                                                  solved[k]));
+    err = std::max(
+        err, std::fabs(a_diff[k] + kCoarseRegularization * coarse.agg.buf.diagonal[k] * solved[k]));
     size = std::max(size, std::fabs(y[k]));
   }
-  std::printf("  coarse round trip: max |e' - e| = %.2e (e in [-1, 1]); residual of the "
-              "regularised system %.2e of max |Z^T A Z e| %.2e (max |A Z e| %.2e)\n",
-              moved, err, size, stiff);
+  std::printf(
+      "  coarse round trip: max |e' - e| = %.2e (e in [-1, 1]); residual of the "
+      "regularised system %.2e of max |Z^T A Z e| %.2e (max |A Z e| %.2e)\n",
+      moved, err, size, stiff);
   EXPECT_LT(err, 1e-9 * size);
-  EXPECT_LT(moved, 1e-2);        // the regularisation moves e little
+  EXPECT_LT(moved, 1e-2);       // the regularisation moves e little
   EXPECT_GT(stiff, 1e2 * 1.0);  // A Z e is far from Z e (|e| <= 1): the pair terms are in the test
 }
 
