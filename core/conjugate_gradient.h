@@ -42,20 +42,21 @@ struct CgDots {
   double rr = 0, rz = 0;
 };
 
-// z = M^-1 r after the coarse level's host step, returning r . z (two-level preconditioners).
+// z = M^-1 r after the coarse level's host step, returning r . r and r . z in one reduction
+// (two-level preconditioners).
 template <typename Exec, typename Precondition, typename Coarse>
-double cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const Precondition& precondition,
+CgDots cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const Precondition& precondition,
                             const Coarse& coarse) {
   coarse(v.r);
   const Vec3Field<double> r = v.r, z = v.z;
   return exec.parallel_reduce(
-      "cg precondition", n, 0.0,
+      "cg precondition", n, CgDots{},
       [=] GS_HD(int i) {
         const Vec3<double> ri = r.get(i), zi = precondition(i, ri);
         z.set(i, zi);
-        return dot(ri, zi);
+        return CgDots{dot(ri, ri), dot(ri, zi)};
       },
-      [] GS_HD(double s, double t) { return s + t; });
+      [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; });
 }
 
 // Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
@@ -67,8 +68,8 @@ double cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const Precond
 // coarse.active(): coarse(r) runs on the host before each preconditioner pass (which may then
 // read what it computed).
 // Each iteration is three passes: A d with d . A d, the update of x, r, z with r . r and r . z,
-// and the new direction; with an active coarse level the update of x and r (with r . r) and that
-// of z (with r . z) are two passes with coarse(r) between them.
+// and the new direction; with an active coarse level the update of x and r and that of z (with
+// r . r and r . z) are two passes with coarse(r) between them.
 template <typename Exec, typename Apply, typename Precondition, typename Coarse = NoCoarse>
 CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& apply,
                             const Precondition& precondition, const CgSettings& settings,
@@ -102,7 +103,7 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
       },
       add_dots);
   if (two_level) {
-    dots.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
+    dots = cg_precondition_pass(exec, n, v, precondition, coarse);
     exec.parallel_for("cg update", n, [=] GS_HD(int i) { d.set(i, z.get(i)); });
   }
   const double threshold = settings.tolerance * settings.tolerance * ss;
@@ -110,20 +111,28 @@ CgResult conjugate_gradient(Exec& exec, int n, const CgVectors& v, const Apply& 
     const double dq = apply(d, q);
     if (!(dq > 0)) break;  // A is not positive definite on d (or NaN): stop, not converged
     const double alpha = dots.rz / dq;
-    CgDots next = exec.parallel_reduce(
-        "cg update", n, CgDots{},
-        [=] GS_HD(int i) {
-          x.set(i, x.get(i) + alpha * d.get(i));
-          const Vec3<double> ri = r.get(i) - alpha * q.get(i);
-          r.set(i, ri);
-          if (two_level) return CgDots{dot(ri, ri), 0};
-          const Vec3<double> zi = precondition(i, ri);
-          z.set(i, zi);
-          return CgDots{dot(ri, ri), dot(ri, zi)};
-        },
-        add_dots);
-    if (two_level && next.rr > threshold)
-      next.rz = cg_precondition_pass(exec, n, v, precondition, coarse);
+    CgDots next;
+    if (two_level) {
+      // The residual's update, then r . r with r . z after the coarse step: one value handed to
+      // the host per pass (the last iteration's coarse step is spent for nothing).
+      exec.parallel_for("cg update", n, [=] GS_HD(int i) {
+        x.set(i, x.get(i) + alpha * d.get(i));
+        r.set(i, r.get(i) - alpha * q.get(i));
+      });
+      next = cg_precondition_pass(exec, n, v, precondition, coarse);
+    } else {
+      next = exec.parallel_reduce(
+          "cg update", n, CgDots{},
+          [=] GS_HD(int i) {
+            x.set(i, x.get(i) + alpha * d.get(i));
+            const Vec3<double> ri = r.get(i) - alpha * q.get(i);
+            const Vec3<double> zi = precondition(i, ri);
+            r.set(i, ri);
+            z.set(i, zi);
+            return CgDots{dot(ri, ri), dot(ri, zi)};
+          },
+          add_dots);
+    }
     const double beta = next.rz / dots.rz;
     dots = next;
     ++result.iterations;
