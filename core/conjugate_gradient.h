@@ -56,7 +56,9 @@ CgDots cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const Precond
         z.set(i, zi);
         return CgDots{dot(ri, ri), dot(ri, zi)};
       },
-      [] GS_HD(CgDots s, CgDots t) { return CgDots{s.rr + t.rr, s.rz + t.rz}; });
+      [] GS_HD(CgDots s, CgDots t) {
+        return CgDots{s.rr + t.rr, s.rz + t.rz};
+      });
 }
 
 // Solves A x = b. apply(Vec3Field<double> in, Vec3Field<double> out) sets out = A in on the
