@@ -119,6 +119,20 @@ struct Drop {
   test::TestCloud<double> cloud;
 };
 
+// Runs `drop` to step `start`, samples ln of its l = 2 amplitude every `every` steps through
+// step `end` and returns the least-squares slope [1/s] (minus the decay rate).
+double l2_log_slope(Drop& drop, int start, int end, int every) {
+  drop.run(start);
+  double st = 0, sy = 0, stt = 0, sty = 0;
+  int k = 0;
+  for (int n = start; n <= end; n += every) {
+    const double t = n * kDt, y = std::log(drop.l2_amplitude());
+    st += t, sy += y, stt += t * t, sty += t * y, ++k;
+    if (n < end) drop.run(every);
+  }
+  return (k * sty - st * sy) / (k * stt - st * st);
+}
+
 double equivalent_radius(std::size_t n) {
   return std::cbrt(3.0 * static_cast<double>(n) / (4 * kPi)) * kSpacing;
 }
@@ -141,15 +155,7 @@ double relative_decay_rate(int d, SurfaceTensionModel model, double support_rati
   const int every = 100;
   const int start = static_cast<int>(0.3 / rate / kDt) / every * every;
   const int end = static_cast<int>(0.6 / rate / kDt) / every * every;
-  drop.run(start);
-  double st = 0, sy = 0, stt = 0, sty = 0;
-  int k = 0;
-  for (int n = start; n <= end; n += every) {
-    const double t = n * kDt, y = std::log(drop.l2_amplitude());
-    st += t, sy += y, stt += t * t, sty += t * y, ++k;
-    drop.run(every);
-  }
-  const double slope = (k * sty - st * sy) / (k * stt - st * st);
+  const double slope = l2_log_slope(drop, start, end, every);
   std::printf(
       "[ drop     ] %s, h = %.0f spacings, %s viscosity, %d across (R = %.2f mm, Oh = %.1f): "
       "l = 2 decay %.3f /s, (20/19) sigma / (mu R) = %.3f /s, ratio %.3f\n",
@@ -416,15 +422,7 @@ double smooth_drop_decay_rate(int d, bool tensile, bool surface_tension = true,
   const int every = 50;
   const int start = static_cast<int>(0.1 / rate / kDt) / every * every;
   const int end = static_cast<int>(0.4 / rate / kDt) / every * every;
-  drop.run(start);
-  double st = 0, sy = 0, stt = 0, sty = 0;
-  int k = 0;
-  for (int n = start; n <= end; n += every) {
-    const double t = n * kDt, y = std::log(drop.l2_amplitude());
-    st += t, sy += y, stt += t * t, sty += t * y, ++k;
-    if (n < end) drop.run(every);
-  }
-  const double slope = (k * sty - st * sy) / (k * stt - st * st);
+  const double slope = l2_log_slope(drop, start, end, every);
   std::printf(
       "[ smooth   ] %s, %s pressure, h = 3 spacings, implicit viscosity, %d across (R = %.2f "
       "mm; settled: inner pressure %.3f x 2 sigma / R): l = 2 decay %.3f /s, (20/19) sigma / "
