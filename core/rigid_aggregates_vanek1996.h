@@ -23,10 +23,10 @@
 // pull-spike). Particles prescribed in the current step take no coarse correction (their rows are
 // the identity and their residual is zero).
 //
-// Sums into aggregates (the restriction Z^T r, the assembly) run as one serial loop in slot order
-// on executors without lane groups (the CPU: the same bits for any thread count; 6 additions per
-// particle against a matrix product's ~700 flops) and with atomics on a GPU (rounding-level
-// differences, as its reductions).
+// Sums into aggregates run in slot order on executors without lane groups (the CPU: the same bits
+// for any thread count): the restriction Z^T r of every CG iteration over each aggregate's own
+// particles (grouped once per solve), the assembly as one serial loop. On a GPU they are atomics
+// (rounding-level differences, as its reductions).
 #pragma once
 
 #include <cmath>
@@ -108,16 +108,29 @@ struct RigidAggregatesBuffers {
   double* diagonal = nullptr;      // (kMaxCoarseDofs) diagonal of Z^T A Z, for the drop test
   double* y = nullptr;             // [m/s] (kMaxCoarseDofs) Z^T r
   double* e = nullptr;             // [m/s] (kMaxCoarseDofs) the coarse correction
+  // Host executors: this solve's particles (slots) of each aggregate, in slot order, for a
+  // restriction without shared sums.
+  int* member = nullptr;        // [-] (n) slots, aggregate by aggregate
+  int* member_start = nullptr;  // [-] (kMaxAggregates + 1) aggregate a's are [start[a], start[a+1])
 };
 
-// The buffers in one int block (fine cells + n) and one double block (3 kMaxAggregates +
-// kMaxCoarseDofs^2 + 4 kMaxCoarseDofs), as a backend allocates them.
+// What a backend allocates for n particles over `fine_cells` neighbour-grid cells: one int block
+// and one double block.
+inline std::size_t rigid_aggregates_ints(std::size_t fine_cells, std::size_t n) {
+  return fine_cells + 2 * n + kMaxAggregates + 1;
+}
+inline constexpr std::size_t kRigidAggregatesDoubles =
+    3 * kMaxAggregates + std::size_t{kMaxCoarseDofs} * kMaxCoarseDofs + 4 * kMaxCoarseDofs;
+
+// The buffers in those blocks.
 inline RigidAggregatesBuffers rigid_aggregates_buffers(int* ints, std::size_t fine_cells,
-                                                       double* doubles) {
+                                                       std::size_t n, double* doubles) {
   constexpr std::size_t m = kMaxCoarseDofs;
   RigidAggregatesBuffers b;
   b.cell_aggregate = ints;
   b.aggregate_of_id = ints + fine_cells;
+  b.member = b.aggregate_of_id + n;
+  b.member_start = b.member + n;
   b.center = doubles;
   b.matrix = b.center + 3 * kMaxAggregates;
   b.pivot = b.matrix + m * m;
@@ -365,7 +378,43 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   }
 }
 
-// e = (Z^T A Z)^-1 Z^T r for the residual r, into agg.buf.e; returns what the z pass reads.
+// Groups this solve's free particles by aggregate into b.member (host executors: the restriction
+// then sums each aggregate's particles in slot order, as the serial loop would, without shared
+// sums). Particles are reordered every step and `fixed` changes with it, so once per solve.
+template <typename Real, Executor Exec>
+void group_rigid_aggregates(Exec& exec, const RigidAggregates& agg, const ParticleView<Real>& p,
+                            const std::uint8_t* fixed) {
+  const RigidAggregatesBuffers b = agg.buf;
+  const int count = agg.aggregates;
+  exec.parallel_for("viscosity coarse solve", 1, [=](int) {
+    int* const start = b.member_start;
+    for (int a = 0; a <= count; ++a) start[a] = 0;
+    const auto aggregate = [=](int i) { return fixed[i] ? -1 : b.aggregate_of_id[p.id[i]]; };
+    for (int i = 0; i < p.n; ++i)
+      if (const int a = aggregate(i); a >= 0) ++start[a + 1];
+    for (int a = 0; a < count; ++a) start[a + 1] += start[a];
+    // start[a] as aggregate a's cursor: then it holds a's end, a + 1's start.
+    for (int i = 0; i < p.n; ++i)
+      if (const int a = aggregate(i); a >= 0) b.member[start[a]++] = i;
+    for (int a = count; a > 0; --a) start[a] = start[a - 1];
+    start[0] = 0;
+  });
+}
+
+// sum_c row[c] y[c] with eight partial sums (a vector register's worth of independent chains; a
+// fixed grouping, so the same bits for any thread count).
+GS_HD GS_INLINE double coarse_row_dot(const double* row, const double* y, int m) {
+  double s[8] = {};
+  int c = 0;
+  for (; c + 8 <= m; c += 8)
+    for (int k = 0; k < 8; ++k) s[k] += row[c + k] * y[c + k];
+  double tail = 0;
+  for (; c < m; ++c) tail += row[c] * y[c];
+  return ((s[0] + s[4]) + (s[1] + s[5])) + ((s[2] + s[6]) + (s[3] + s[7])) + tail;
+}
+
+// e = (Z^T A Z)^-1 Z^T r for the residual r, into agg.buf.e; returns what the z pass reads. On a
+// host executor, after this solve's group_rigid_aggregates.
 template <typename Real, Executor Exec>
 CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
                                   const ParticleView<Real>& p, const std::uint8_t* fixed,
@@ -373,24 +422,39 @@ CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
   const RigidAggregatesBuffers b = agg.buf;
   const int m = 6 * agg.aggregates;
   double* const y = b.y;
-  exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int k) { y[k] = 0; });
   const int* const agg_of = b.aggregate_of_id;
   const double* const center = b.center;
-  serial_scatter(exec, "viscosity coarse solve", p.n, [=] GS_HD(int i) {
-    const int a = agg_of[p.id[i]];
-    if (a < 0 || fixed[i]) return;
+  const auto moments_of = [=] GS_HD(int i, int a, double* u) {
     const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
                          p.z[i] - center[3 * a + 2]};
-    double u[6];
     CoarseView::moments(r.get(i), d, u);
-    for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
-  });
+  };
+  if constexpr (kHasGroups<Exec>) {
+    exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int k) { y[k] = 0; });
+    exec.parallel_for("viscosity coarse solve", p.n, [=] GS_HD(int i) {
+      const int a = agg_of[p.id[i]];
+      if (a < 0 || fixed[i]) return;
+      double u[6];
+      moments_of(i, a, u);
+      for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
+    });
+  } else {
+    const int* const member = b.member;
+    const int* const start = b.member_start;
+    exec.parallel_for("viscosity coarse solve", agg.aggregates, [=](int a) {
+      double s[6] = {};
+      for (int k = start[a]; k < start[a + 1]; ++k) {
+        double u[6];
+        moments_of(member[k], a, u);
+        for (int c = 0; c < 6; ++c) s[c] += u[c];
+      }
+      for (int c = 0; c < 6; ++c) y[6 * a + c] = s[c];
+    });
+  }
   const double* const mat = b.matrix;
   double* const e = b.e;
   exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int row) {
-    double s = 0;
-    for (int c = 0; c < m; ++c) s -= mat[row * m + c] * y[c];
-    e[row] = s;
+    e[row] = -coarse_row_dot(mat + static_cast<std::size_t>(row) * m, y, m);
   });
   return {agg.grid, agg_of, center, e};
 }

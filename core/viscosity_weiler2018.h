@@ -367,6 +367,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
       rebuild_rigid_aggregates(exec, *coarse, pairs, p, dt, WeilerCoeffAt<Real>{coeffs, p, sp},
                                fixed);
     ++coarse->age;
+    if constexpr (!kHasGroups<Exec>) group_rigid_aggregates(exec, *coarse, p, fixed);
     cv = {coarse->grid, coarse->buf.aggregate_of_id, coarse->buf.center, coarse->buf.e};
   }
   const bool two_level = coarse != nullptr;

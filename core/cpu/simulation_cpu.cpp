@@ -70,10 +70,9 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
   if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {
     coarse_.fine = fine_grid(nb.grid);
     const std::size_t cells = static_cast<std::size_t>(coarse_.fine.cells());
-    coarse_ints_.assign(cells + n, 0);
-    constexpr std::size_t m = kMaxCoarseDofs;
-    coarse_doubles_.assign(3 * kMaxAggregates + m * m + 4 * m, 0.0);
-    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, coarse_doubles_.data());
+    coarse_ints_.assign(rigid_aggregates_ints(cells, n), 0);
+    coarse_doubles_.assign(kRigidAggregatesDoubles, 0.0);
+    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, n, coarse_doubles_.data());
     coarse_.on = true;
     w.coarse = &coarse_;
   }

@@ -133,10 +133,9 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
   if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {
     coarse_.fine = fine_grid(nb.grid);
     const std::size_t cells = static_cast<std::size_t>(coarse_.fine.cells());
-    coarse_ints_ = DeviceBuffer<int>(cells + n);
-    constexpr std::size_t m = kMaxCoarseDofs;
-    coarse_doubles_ = DeviceBuffer<double>(3 * kMaxAggregates + m * m + 4 * m);
-    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, coarse_doubles_.data());
+    coarse_ints_ = DeviceBuffer<int>(rigid_aggregates_ints(cells, n));
+    coarse_doubles_ = DeviceBuffer<double>(kRigidAggregatesDoubles);
+    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, n, coarse_doubles_.data());
     coarse_.on = true;
     w.coarse = &coarse_;
   }

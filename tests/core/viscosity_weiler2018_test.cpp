@@ -65,10 +65,9 @@ struct HostCoarse {
   explicit HostCoarse(const GridView<double>& grid, int n) {
     agg.fine = fine_grid(grid);
     const std::size_t cells = static_cast<std::size_t>(agg.fine.cells());
-    constexpr std::size_t m = kMaxCoarseDofs;
-    ints.assign(cells + n, 0);
-    doubles.assign(3 * kMaxAggregates + m * m + 4 * m, 0.0);
-    agg.buf = rigid_aggregates_buffers(ints.data(), cells, doubles.data());
+    ints.assign(rigid_aggregates_ints(cells, n), 0);
+    doubles.assign(kRigidAggregatesDoubles, 0.0);
+    agg.buf = rigid_aggregates_buffers(ints.data(), cells, n, doubles.data());
     agg.on = true;
   }
   std::vector<int> ints;
@@ -279,6 +278,7 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   for (int k = 0; k < 3 * n; ++k) stiff = std::max(stiff, std::fabs(au[k]));
   // e' = the stored inverse applied to Z^T A Z e: the solve of (Z^T A Z + delta D) e' = Z^T A Z e,
   // D the diagonal and delta kCoarseRegularization, so Z^T A Z (e' - e) + delta D e' = 0.
+  group_rigid_aggregates(exec, coarse.agg, p, fixed.data());
   solve_rigid_aggregates(exec, coarse.agg, p, fixed.data(), field(au));
   const std::vector<double> solved(coarse.agg.buf.e, coarse.agg.buf.e + m);
   std::vector<double> diff(m);

@@ -39,17 +39,41 @@ TEST(CudaImplicitViscosity, TwentyStepsAgreeWithTheCpu) {
   }
 }
 
+// Straight: 40 steps through a restart point (a dump) at step 20; resumed: 20 steps, a snapshot,
+// a fresh simulation restored from it, 20 more.
+Deviation straight_against_resumed(const Scene& scene) {
+  std::unique_ptr<Simulation> straight = run_scene(scene, BackendKind::kCuda, 20);
+  straight->mark_restart_point();
+  advance(*straight, scene, 20);
+  const Snapshot middle = run_scene(scene, BackendKind::kCuda, 20)->snapshot();
+  EXPECT_NE(middle.find("viscosity_warm_start"), nullptr);
+  std::unique_ptr<Simulation> resumed = run_scene(scene, BackendKind::kCuda, 0);
+  resumed->restore(middle);
+  advance(*resumed, scene, 20);
+  return deviation(straight->snapshot(), resumed->snapshot());
+}
+
+// Block Jacobi: every sum of the solve is a fixed-order reduction, so the GPU repeats itself.
 TEST(CudaImplicitViscosity, RestoreThenContinueEqualsAnUninterruptedRunBitForBit) {
   GS_REQUIRE_CUDA_DEVICE();
   Scene scene = implicit_scene(Precision::kFloat);
   scene.setup.physics.viscosity_tolerance = 1e-4;
-  const Snapshot straight = run_scene(scene, BackendKind::kCuda, 40)->snapshot();
-  const Snapshot middle = run_scene(scene, BackendKind::kCuda, 20)->snapshot();
-  ASSERT_NE(middle.find("viscosity_warm_start"), nullptr);
-  std::unique_ptr<Simulation> resumed = run_scene(scene, BackendKind::kCuda, 0);
-  resumed->restore(middle);
-  advance(*resumed, scene, 20);
-  EXPECT_TRUE(deviation(straight, resumed->snapshot()).bit_identical);
+  scene.setup.physics.viscosity_preconditioner = ViscosityPreconditioner::kBlockJacobi;
+  EXPECT_TRUE(straight_against_resumed(scene).bit_identical);
+}
+
+// The two-level preconditioner sums into its aggregates with atomics on a GPU (core/
+// rigid_aggregates_vanek1996.h), so a resumed run (like any rerun) differs by rounding: bounded
+// by the float parity test's 1e-4 spacings.
+TEST(CudaImplicitViscosity, RestoreThenContinueWithTwoLevelAgreesToRounding) {
+  GS_REQUIRE_CUDA_DEVICE();
+  Scene scene = implicit_scene(Precision::kFloat);
+  scene.setup.physics.viscosity_tolerance = 1e-4;
+  const Deviation d = straight_against_resumed(scene);
+  std::printf("[ parity   ] two-level, resumed against straight (float, 40 steps): %s\n",
+              describe(d, scene.setup.body.spacing).c_str());
+  EXPECT_LE(d.max_position / scene.setup.body.spacing, 1e-4);
+  EXPECT_EQ(d.flag_mismatches, 0);
 }
 
 }  // namespace
