@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build install demo test sanitize fuzz bench clean format
+.PHONY: all deps configure build install demo docs-frames test sanitize fuzz bench clean format
 
 all: build
 
@@ -27,6 +27,12 @@ install: build
 demo: configure
 	cmake --build $(BUILD) -j $(JOBS) --target glasssim
 	tools/demo $(BUILD)
+
+# docs/physics.md's before/after frames of issue 14 (docs/images/surface-tension.png, walls.png,
+# cold-glass.png) from scenarios/docs/: about a minute of one core; prints what each shows.
+docs-frames: configure
+	cmake --build $(BUILD) -j $(JOBS) --target glasssim
+	tools/docs-frames --build $(BUILD)
 
 # Tests run side by side, one OpenMP thread each: two 2-thread processes on 2 cores would spend
 # their time waiting at barriers. Tests that need more threads ask for them (solver.threads).

@@ -74,8 +74,11 @@ TEST(ShippedScenes, LightMoveYamlIsTheCoreScene) {
 }
 
 TEST(ShippedScenes, EveryShippedSceneValidates) {
-  for (const char* file : {"pull-spike.yaml", "cooling-cube.yaml", "light-move.yaml",
-                           "rod-gather.yaml", "falcon/pull-spike-falcon.yaml"}) {
+  // docs/: the scenes of docs/physics.md's before/after frames (tools/docs-frames).
+  for (const char* file :
+       {"pull-spike.yaml", "cooling-cube.yaml", "light-move.yaml", "rod-gather.yaml",
+        "falcon/pull-spike-falcon.yaml", "docs/surface-tension.yaml", "docs/walls.yaml",
+        "docs/cold-glass.yaml"}) {
     const Scenario s = load_scenario(std::string(GS_SOURCE_DIR) + "/scenarios/" + file);
     EXPECT_NO_THROW(check_setup(s)) << file;
   }
