@@ -70,6 +70,23 @@ Layers layers(const Snapshot& s, double spacing) {
   return l;
 }
 
+// The thesis's scenes (ThesisScenes.*) under issue 14's changes, and why they still pass:
+// - surface tension: the thesis preset keeps the thesis's morris2000 CSF on density-flagged
+//   particles (the default is now akinci2013 with offset detection). With akinci2013 and offset
+//   detection pull-spike no longer splits: its surface keeps cooling and freezes before the pull
+//   (measured before rigid pieces, docs/physics.md "The thesis scenes").
+// - walls: the default floor is now no slip, but both bodies stand on the rod (lowest particle at
+//   12.5 mm, pull-spike sags ~1.5 mm): no particle reaches the floor, the condition acts on none.
+// - cold glass: frozen particles are rigid pieces now, no longer held in place: a piece joined to
+//   the held rod (the frozen skin, which reaches it) does not move, as the thesis's held particles
+//   did; one that is not moves as one body. Measured with rigid pieces (2026-12-24, pull-spike,
+//   1 thread; the docs' figures from before them, 28 -> 24 -> 16 gripped, a split at ~0.66 s and
+//   a ~2.8 mm spike, hold): frozen 1116 at step 2000 and 3328 at the end, gripped 28 from step
+//   12000, 24 at 30000, 16 from 32000, split between steps 32000 and 34000 (0.64-0.68 s) into a
+//   16-particle clump and the body (4080), spike 2.81 mm above the shoulder. CoolingCube's
+//   printed figures in docs/physics.md (1500 -> 796 degC, 2608 frozen) were measured before
+//   rigid pieces; its assertions pass with them.
+
 // Measured: the top layer is cooler than the bottom layer while the skin is still fluid (steps
 // 2,000-9,000, by 7-28 degC): gravity compresses the lower layers, so fewer of them count as
 // surface (rho <= 0.98 rho0) and lose heat to air, the thesis's explanation. Once the skin has
@@ -116,7 +133,7 @@ TEST(ThesisScenes, PullSpikeSplitsAndLeavesASpike) {
   EXPECT_GE(shape.pieces, 2);
   std::printf("main piece %d of %d particles; spike %.2f mm above the shoulder\n",
               shape.main_piece_size, end.count, shape.spike * 1e3);
-  EXPECT_GT(shape.spike, 2.5 * sc.setup.body.spacing);
+  EXPECT_GT(shape.spike, 2.5 * sc.setup.body.spacing);  // measured 2.81 mm (see above)
 }
 
 // Height and width of a snapshot's particles [m].
@@ -200,7 +217,10 @@ TEST(GlassScenes, PullSpikeNecksSeparatesAndLeavesASpike) {
       "separated at %.3f s; main piece %d of %d particles; spike %.2f mm above the "
       "shoulder\n",
       split_time, shape.main_piece_size, end.count, shape.spike * 1e3);
-  // Measured (docs/physics.md): separated between 0.90 and 0.95 s, spike 0.91 mm.
+  // Measured (docs/physics.md): separated between 0.900 and 0.925 s, spike 0.85 mm (0.90-0.95 s
+  // and 0.91 mm before the implicit solver's relative stopping test). The glass preset's
+  // akinci2013 surface tension cannot neck it in a second (capillary time mu R / sigma ~7 s at
+  // the softest): the pull does; the floor is never reached (the body stands on the rod).
   EXPECT_GE(shape.pieces, 2);
   EXPECT_GT(split_time, 0.85);
   EXPECT_GT(shape.spike, 0.5 * sc.setup.body.spacing);
