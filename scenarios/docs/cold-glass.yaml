@@ -1,5 +1,5 @@
 # docs/physics.md, "Rigid pieces of cold glass", frames (tools/docs-frames): a cold 10^3 cube
-# (600 degC: VFT 4e9 Pa s, past freeze_above = 1e8 Pa s, so every particle is rigid) let go
+# (600 degC: VFT 6e10 Pa s, past freeze_above = 1e8 Pa s, so every particle is rigid) let go
 # 10.5 mm above the floor with nothing holding it: it falls as one rigid piece, lands after
 # sqrt(2 x 10.5 mm / g) = 0.046 s and rests on the floor. The thesis held frozen particles in
 # place, so it would have hung where it started for good; that cannot be selected any more. Seen

@@ -1,10 +1,10 @@
 # docs/physics.md, "Surface tension", before/after frames (tools/docs-frames): a free 12^3 cube of
 # hot glass with no gravity, heat or tools, at a constant 10 Pa s and sigma 0.3 N/m, for 0.5 s.
-# As it stands it takes the default, akinci2013 (offset surface detection), which rounds it toward
-# a sphere; tools/docs-frames runs it again with the thesis's CSF,
+# As it stands it takes the default, akinci2013 (no surface flag needed), which rounds it toward a
+# sphere; tools/docs-frames runs it again with the thesis's CSF,
 #   --set physics.surface_tension.model=morris2000
-# (which acts on the thesis's density-flagged particles whatever physics.heat.surface_detection
-# says), which keeps it a cube: its force vanishes once the free surface has settled. The capillary time
+# (on the thesis's density-flagged particles whatever physics.heat.surface_detection says), which
+# keeps it a cube: its force vanishes once the free surface has settled. The capillary time
 # mu R / sigma is 0.2 s; the explicit viscous limit rho0 h^2 / (15 mu) is 6e-5 s.
 name: surface-tension
 description: a free 12^3 cube at 10 Pa s and 0.3 N/m rounding under surface tension (docs frames)

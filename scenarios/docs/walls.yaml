@@ -1,13 +1,14 @@
 # docs/physics.md, "Integration and domain" (walls), before/after frames (tools/docs-frames): a hot
 # 12^3 cube at a constant 10 Pa s standing on the floor slumps under gravity for 0.1 s (the
 # gravity-viscous time mu / (rho0 g L) is 0.04 s), seen from the side at the floor's height (the
-# floor is the frame's middle row). As it stands the floor is
-# no slip (the default); tools/docs-frames runs it again with the thesis's free slip
+# floor is the frame's middle row). As it stands the floor is no slip (the default);
+# tools/docs-frames runs it again with the thesis's free slip
 #   --set physics.walls.floor.condition=free_slip
 # and with Coulomb friction (condition friction, coefficient 0.5). Surface tension is the thesis's
 # morris2000 on density-flagged particles, in effect absent on a settled surface, so that the
-# floor alone differs (akinci2013's cohesion rounds this cube instead of letting it slump:
-# docs/physics.md); no heat or tools.
+# floor alone differs (with akinci2013, the default, its cohesion rounds this cube rather than
+# letting it slump: top 9.75 mm at 0.1 s against 7.16, 64 of the 144 base particles stay within
+# 1e-6 m on no slip against 100); no heat or tools.
 name: walls
 description: a hot 12^3 cube slumping on the floor, no slip (docs frames)
 body:
