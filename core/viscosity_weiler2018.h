@@ -140,6 +140,23 @@ GS_HD GS_INLINE double weiler_coeff(const WeilerPairCoeffs& c, const ParticleVie
   return weiler_pair(sp, p.viscosity[i], p.viscosity[j], p.density[i], p.density[j], r2);
 }
 
+// A's rows as a host product reads them fastest (allocated by the CPU backend; null rec: the
+// product walks the neighbour list, as on a GPU). With y_ij = sqrt(-dt s_ij) x_ij (s_ij <= 0),
+//   (A u)_i = B_i u_i - sum_{j free} (u_j . y_ij) y_ij,  B_i = I + sum_j y_ij y_ij^T,
+// the same operator as weiler_apply (to rounding; B_i is the diagonal block): per pair one
+// record read in order and u_j, where the list product gathers x_j and fixed[j] as well and
+// recomputes x_ij. Written by weiler_setup_row each step.
+struct WeilerRowRecord {
+  double y[3];  // [sqrt(1/m^2) m] y_ij
+  int j;        // free neighbour
+};
+struct WeilerRows {
+  WeilerRowRecord* rec = nullptr;  // (n capacity) row i's records from rec + i capacity
+  Sym3* block = nullptr;           // (n) B_i
+  int* count = nullptr;            // (n) records of row i; -1: past capacity (the list product)
+  int capacity = 0;
+};
+
 // (L v)_i over all neighbours, v given for every particle (the prescribed ones included).
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const ParticleView<Real>& p,
@@ -177,6 +194,26 @@ GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView
   return ui - double(sp.dt) * lap;
 }
 
+// Row i of A u from the rows' records (rows.rec set), or the list where the row did not fit.
+template <typename Real, typename Pairs>
+GS_HD GS_INLINE Vec3<double> weiler_apply_rows(const WeilerRows& rows, const Pairs& pairs,
+                                               const ParticleView<Real>& p,
+                                               const StepParams<Real>& sp,
+                                               const WeilerPairCoeffs& c, const std::uint8_t* fixed,
+                                               Vec3Field<double> u, int i) {
+  const Vec3<double> ui = u.get(i);
+  if (fixed[i]) return ui;
+  const int count = rows.count[i];
+  if (count < 0) return weiler_apply(pairs, p, sp, c, fixed, u, i);
+  Vec3<double> a = rows.block[i] * ui;
+  const WeilerRowRecord* const rec = rows.rec + static_cast<long long>(i) * rows.capacity;
+  for (int k = 0; k < count; ++k) {
+    const Vec3<double> y{rec[k].y[0], rec[k].y[1], rec[k].y[2]};
+    a -= dot(u.get(rec[k].j), y) * y;
+  }
+  return a;
+}
+
 // What one step's setup gives a row: the inverse of A's 3x3 diagonal block (the block-Jacobi
 // preconditioner; I for a prescribed particle) and the prescribed neighbours' coupling
 // dt sum_j s_ij (v_j . x_ij) x_ij (b_i = v*_i less it).
@@ -191,19 +228,29 @@ struct WeilerRow {
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleView<Real>& p,
                                            const StepParams<Real>& sp, const WeilerPairCoeffs& c,
-                                           const std::uint8_t* fixed, Vec3Field<double> v, int i) {
+                                           const WeilerRows& rows, const std::uint8_t* fixed,
+                                           Vec3Field<double> v, int i) {
   Sym3 d{1, 1, 1, 0, 0, 0};
   Vec3<double> known;
   if (fixed[i]) return {d, known};
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   const double dt = sp.dt;
-  int k = 0;
+  int k = 0, stored = 0;
+  WeilerRowRecord* const rec =
+      rows.rec ? rows.rec + static_cast<long long>(i) * rows.capacity : nullptr;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     const int visit = k++;
     if (j == i) return;
     const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
     if (visit < c.capacity) *c.at(i, visit) = s;
     const double x = dx, y = dy, z = dz, cd = -dt * s;
+    if (rec && !fixed[j] && cd > 0) {
+      if (stored < rows.capacity) {
+        const double w = std::sqrt(cd);
+        rec[stored] = {{w * x, w * y, w * z}, j};
+      }
+      ++stored;
+    }
     d.xx += cd * x * x;
     d.yy += cd * y * y;
     d.zz += cd * z * z;
@@ -215,6 +262,10 @@ GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleVie
       known += (s * dot(v.get(j), xij)) * xij;
     }
   });
+  if (rec) {
+    rows.block[i] = d;
+    rows.count[i] = stored <= rows.capacity ? stored : -1;
+  }
   return {inverse(d), dt * known};
 }
 
@@ -225,6 +276,7 @@ struct WeilerBuffers {
   Sym3* block = nullptr;          // [-] (n) inverse 3x3 diagonal blocks of A
   std::uint8_t* fixed = nullptr;  // [-] (n) 1 where the step prescribes the velocity
   WeilerPairCoeffs pairs;
+  WeilerRows rows;  // the host product's records (core/cpu); none: the list product
   // The two-level preconditioner's coarse level (core/rigid_aggregates_vanek1996.h), kept by the
   // backend between steps; null or off: block Jacobi alone.
   RigidAggregates* coarse = nullptr;
@@ -264,17 +316,20 @@ struct WeilerApply {
   ParticleView<Real> p;
   StepParams<Real> sp;
   WeilerPairCoeffs coeffs;
+  WeilerRows rows;
   const std::uint8_t* fixed;
   double operator()(Vec3Field<double> in, Vec3Field<double> out) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
     const WeilerPairCoeffs c = coeffs;
+    const WeilerRows ro = rows;
     const std::uint8_t* const f = fixed;
     return exec.parallel_reduce(
         "viscosity cg", pv.n, 0.0,
         [=] GS_HD(int i) {
-          const Vec3<double> ai = weiler_apply(pr, pv, s, c, f, in, i);
+          const Vec3<double> ai = ro.rec ? weiler_apply_rows(ro, pr, pv, s, c, f, in, i)
+                                         : weiler_apply(pr, pv, s, c, f, in, i);
           out.set(i, ai);
           return dot(in.get(i), ai);
         },
@@ -310,6 +365,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   Sym3* const block = w.block;
   std::uint8_t* const fixed = w.fixed;
   const WeilerPairCoeffs coeffs = w.pairs;
+  const WeilerRows rows = w.rows;
   const double dt = sp.dt;
   const auto vstar_of = [=] GS_HD(int i) {
     return Vec3<double>{p.vx[i] + dt * p.ax[i], p.vy[i] + dt * p.ay[i], p.vz[i] + dt * p.az[i]};
@@ -331,7 +387,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
       },
       add);
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
-    const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, fixed, x, i);
+    const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, rows, fixed, x, i);
     block[i] = row.block_inverse;
     if (fixed[i]) return;
     const Vec3<double> vs = vstar_of(i), vi{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])};
@@ -342,7 +398,7 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
                  ? vs - vi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
                  : vs - vi);
   });
-  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, fixed};
+  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, rows, fixed};
   apply(x, r);  // A v, then b - A v
   const double gag = apply(g, ag);
   const double gr = exec.parallel_reduce(

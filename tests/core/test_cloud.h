@@ -53,8 +53,8 @@ class TestCloud {
   }
 
   // The implicit viscosity solve's scratch (sp.viscosity_implicit), as the backends allocate it:
-  // the CG vectors, blocks, prescribed marks and one pair coefficient per neighbour-list slot; no
-  // warm start.
+  // the CG vectors, blocks, prescribed marks, one pair coefficient per neighbour-list slot and the
+  // product's records; no warm start.
   void allocate_viscosity_solver(const CgSettings& settings) {
     const std::size_t n = static_cast<std::size_t>(buffers_.particles.n);
     solver_vectors_.assign(18 * n, 0.0);
@@ -71,6 +71,11 @@ class TestCloud {
     w.block = solver_blocks_.data();
     w.fixed = solver_fixed_.data();
     w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
+    solver_rows_.assign(n * static_cast<std::size_t>(nb.capacity), WeilerRowRecord{});
+    solver_row_blocks_.assign(n, Sym3{});
+    solver_row_counts_.assign(n, 0);
+    w.rows = {solver_rows_.data(), solver_row_blocks_.data(), solver_row_counts_.data(),
+              nb.capacity};
     buffers_.viscosity_settings = settings;
   }
 
@@ -84,8 +89,10 @@ class TestCloud {
   HostParticles<Real> a_, b_;
   std::vector<int> cell_, order_, start_, list_, count_, rigid_;
   std::vector<double> solver_vectors_, solver_pairs_;
-  std::vector<Sym3> solver_blocks_;
+  std::vector<Sym3> solver_blocks_, solver_row_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
+  std::vector<WeilerRowRecord> solver_rows_;
+  std::vector<int> solver_row_counts_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };

@@ -342,6 +342,59 @@ TEST(ViscosityWeiler2018, TwoLevelSolvesTheSameSystemInHalfTheIterations) {
   EXPECT_LT(std::sqrt(diff2), 2 * tol * std::sqrt(ref2));
 }
 
+// The host product from row records (WeilerRows: B_i u_i less the free neighbours' (u_j . y_ij)
+// y_ij) is the list product's operator: equal to rounding where a row fits its records, the list
+// product's own bits where it does not (count -1).
+TEST(ViscosityWeiler2018, RowRecordsGiveTheListProductToRounding) {
+  Body body(1e2, 1e8, 7);
+  const ParticleView<double> p = body.view();
+  const int n = p.n;
+  std::vector<std::uint8_t> fixed(n, 0);
+  for (int i = 0; i < n; i += 7) fixed[i] = 1;
+  std::vector<double> u(3 * n), zero(3 * n, 0.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (double& v : u) v = unit(rng);
+  const auto field = [n](std::vector<double>& v) {
+    return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
+  };
+  for (const int capacity : {kNeighborCapacity, 9}) {
+    std::vector<WeilerRowRecord> rec(static_cast<std::size_t>(n) * capacity);
+    std::vector<Sym3> block(n);
+    std::vector<int> count(n, 0);
+    const WeilerRows rows{rec.data(), block.data(), count.data(), capacity};
+    for (int i = 0; i < n; ++i)
+      weiler_setup_row(body.pairs(), p, body.sp, {}, rows, fixed.data(), field(zero), i);
+    int fitted = 0, overflowed = 0;
+    double largest = 0, worst = 0;
+    for (int i = 0; i < n; ++i) {
+      const Vec3d list = weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i);
+      const Vec3d fast =
+          weiler_apply_rows(rows, body.pairs(), p, body.sp, {}, fixed.data(), field(u), i);
+      largest = std::max(largest, length(list));
+      if (fixed[i]) continue;
+      if (count[i] < 0) {
+        ++overflowed;
+        EXPECT_EQ(std::memcmp(&list, &fast, sizeof(Vec3d)), 0) << "row " << i;
+      } else {
+        ++fitted;
+        worst = std::max(worst, length(fast - list));
+      }
+    }
+    std::printf(
+        "  capacity %d: %d rows from records, %d from the list; largest |A u| %.3e, "
+        "largest difference %.3e\n",
+        capacity, fitted, overflowed, largest, worst);
+    EXPECT_LE(worst, 1e-13 * largest);
+    if (capacity == kNeighborCapacity) {
+      EXPECT_EQ(overflowed, 0);
+    } else {
+      EXPECT_GT(overflowed, 0);
+      EXPECT_GT(fitted, 0);  // the jittered lattice's corners have few neighbours
+    }
+  }
+}
+
 // The pair coefficients are stored once per step and read by every iteration; visits past the
 // storage recompute them. Either way the same function gives them, so the solve is the same bits
 // with full storage, storage for a third of each list (rows overflow) and none.
