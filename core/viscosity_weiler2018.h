@@ -147,7 +147,7 @@ GS_HD GS_INLINE double weiler_coeff(const WeilerPairCoeffs& c, const ParticleVie
 // record read in order and u_j, where the list product gathers x_j and fixed[j] as well and
 // recomputes x_ij. Written by weiler_setup_row each step.
 struct WeilerRowRecord {
-  double y[3];  // [sqrt(1/m^2) m] y_ij
+  double y[3];  // [-] y_ij
   int j;        // free neighbour
 };
 struct WeilerRows {
