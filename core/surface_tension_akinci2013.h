@@ -43,20 +43,24 @@ struct SurfaceTensionAkinci2013 {
   // the surface forces (P_N = 0 across a face at rest). Host only.
   static double sigma_per_gamma(double h, double s, double mass);
 
-  // [-] Akinci's share of the Laplace pressure of a settled free sphere over 2 sigma / R at
-  // gamma = sigma / sigma_per_gamma: the inner virial pressure of the drop minus that of the same
-  // drop without surface tension (the WCSPH free surface's own tension), measured
-  // (`SurfaceTensionAkinci2013.LaplaceCalibrationAtThreeSpacings`, 24 across, c = 3 m/s). At the
-  // default h = 2 spacings the flat-face calibration holds (1.00); at h = 3 the share is 2.26 with
-  // the flat-face gamma alone, and 1.98 (the secant through that and a second point; the share
-  // is not linear in gamma) makes it 0.97 at 24 across, 1.23 at 16. Linear between the measured
-  // support ratios, constant outside them (not measured there). Host only.
-  static double laplace_factor(double support_ratio) {
-    constexpr double kRatio[] = {2.0, 3.0}, kFactor[] = {1.0, 1.98};
-    if (support_ratio <= kRatio[0]) return kFactor[0];
-    if (support_ratio >= kRatio[1]) return kFactor[1];
+  // [-] The correction of the flat-face calibration on a settled free sphere 24 across at h = 3
+  // spacings (c = 3 m/s), measured; at the default h = 2 spacings the flat face holds (1.00).
+  // tensile (the thesis's WCSPH, negative below rho0): Akinci's share of the Laplace pressure,
+  // the inner virial pressure of the drop minus that of the same drop without surface tension
+  // (the WCSPH free surface's own tension; `LaplaceCalibrationAtThreeSpacings`): 2.26 with the
+  // flat-face gamma alone, and 1.98 (the secant through that and a second point; the share is not
+  // linear in gamma) makes it 0.97 at 24 across, 1.23 at 16. p >= 0 (pressure.tensile false):
+  // the whole Laplace pressure is Akinci's (the clamped WCSPH has no tension); 1.98 gave 1.06 x
+  // 2 sigma / R after 0.15 s of settling, 2.10 gives 1.00
+  // (`RelaxesNearTheLinearRateAtThreeSpacings`). Linear between the measured support ratios,
+  // constant outside them (not measured there). Host only.
+  static double laplace_factor(double support_ratio, bool tensile) {
+    constexpr double kRatio[] = {2.0, 3.0};
+    const double factor[] = {1.0, tensile ? 1.98 : 2.10};
+    if (support_ratio <= kRatio[0]) return factor[0];
+    if (support_ratio >= kRatio[1]) return factor[1];
     const double t = (support_ratio - kRatio[0]) / (kRatio[1] - kRatio[0]);
-    return kFactor[0] + t * (kFactor[1] - kFactor[0]);
+    return factor[0] + t * (factor[1] - factor[0]);
   }
 
   template <typename Real>
@@ -64,8 +68,9 @@ struct SurfaceTensionAkinci2013 {
     const bool on = s.physics.surface_tension &&
                     s.physics.surface_tension_model == SurfaceTensionModel::kAkinci2013;
     const double sp = s.body.spacing, mass = s.material.density * sp * sp * sp;
-    const double per_gamma = sigma_per_gamma(support_radius(s), sp, mass) *
-                             laplace_factor(s.physics.smoothing_length_ratio);
+    const double per_gamma =
+        sigma_per_gamma(support_radius(s), sp, mass) *
+        laplace_factor(s.physics.smoothing_length_ratio, s.physics.pressure_tensile);
     return {on ? 1 : 0, static_cast<Real>(s.material.surface_tension / per_gamma)};
   }
   // Capillary waves limit the explicit step as for any surface tension (Brackbill et al. 1992).

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -120,15 +121,23 @@ struct Drop {
 };
 
 // Runs `drop` to step `start`, samples ln of its l = 2 amplitude every `every` steps through
-// step `end` and returns the least-squares slope [1/s] (minus the decay rate).
-double l2_log_slope(Drop& drop, int start, int end, int every) {
-  drop.run(start);
+// step `end` and returns the least-squares slope [1/s] (minus the decay rate). With `twin`, the
+// same drop stretched by half as much, the amplitude sampled is the difference of the two: the
+// part of the response linear in the stretch (docs/physics.md: a drift that does not scale with
+// it, toward an oblate drop, is cancelled).
+double l2_log_slope(Drop& drop, int start, int end, int every, Drop* twin = nullptr) {
+  const auto run = [&](int steps) {
+    drop.run(steps);
+    if (twin != nullptr) twin->run(steps);
+  };
+  run(start);
   double st = 0, sy = 0, stt = 0, sty = 0;
   int k = 0;
   for (int n = start; n <= end; n += every) {
-    const double t = n * kDt, y = std::log(drop.l2_amplitude());
+    const double amplitude = drop.l2_amplitude() - (twin ? twin->l2_amplitude() : 0.0);
+    const double t = n * kDt, y = std::log(amplitude);
     st += t, sy += y, stt += t * t, sty += t * y, ++k;
-    if (n < end) drop.run(every);
+    if (n < end) run(every);
   }
   return (k * sty - st * sy) / (k * stt - st * st);
 }
@@ -389,23 +398,52 @@ TEST(SurfaceTensionAkinci2013, LaplaceCalibrationAtThreeSpacings) {
         "without surface tension %.3f x, Akinci's share %.3f x (laplace_factor(3) = %.3f); "
         "%d steps: h = 3 %.1f s, h = 2 %.1f s, cost x %.2f\n",
         d, R * 1e3, x.size(), pressure[0] / laplace, pressure[1] / laplace, share,
-        SurfaceTensionAkinci2013::laplace_factor(3), steps, seconds[0], at2, seconds[0] / at2);
+        SurfaceTensionAkinci2013::laplace_factor(3, true), steps, seconds[0], at2,
+        seconds[0] / at2);
     EXPECT_NEAR(share, 1.0, d == 16 ? 0.3 : 0.05) << d;
   }
 }
 
-// The l = 2 rate over (20/19) sigma / (mu R) of a smooth spheroid at h = 3 spacings, implicit
-// viscosity: a lattice sphere d across settles for 0.05 s under the step's own physics (its
-// surface layer settled, its Laplace pressure built), is then stretched by e = 0.1 along z and
-// 1/sqrt(1 + e) across (no staircase of a lattice cut; at h = 3 the lattice has no shear stiffness
-// to spring back with), and ln(amplitude) is fitted over [0.1, 0.4] / rate, past the viscous
-// start-up rho R^2 / mu (<= 0.08 / rate). tensile: the thesis's WCSPH pressure, negative below
-// rho0; false: p >= 0 (physics.pressure.tensile).
-double smooth_drop_decay_rate(int d, bool tensile, bool surface_tension = true,
-                              double settle_time = 0.15) {
+// The linear l = 2 decay rate of a free viscous drop at Oh^-2 = rho sigma R / mu^2 (its
+// inertia): (20/19) sigma / (mu R) (1 + 0.146 Oh^-2), the slow root of the linearised
+// Navier-Stokes problem to first order in Oh^-2 (tools/viscous-drop-rate; 1.008 x the Stokes rate
+// at 16 across, 1.012 x at 24; the next order adds < 3e-4 there).
+double linear_l2_rate(double R) {
+  return 20.0 / 19.0 * kSigma / (kMu * R) * (1 + 0.146 * kDensity * kSigma * R / (kMu * kMu));
+}
+
+// A second drop with `d`'s setup and particles (positions, velocities) as they are now.
+std::unique_ptr<Drop> twin_of(const Drop& d) {
+  const ParticleView<double> p = d.cloud.view();
+  std::vector<Vec3d> x(p.n);
+  for (int i = 0; i < p.n; ++i) x[i] = {p.x[i], p.y[i], p.z[i]};
+  auto twin = std::make_unique<Drop>(x, d.setup.physics.surface_tension_model,
+                                     d.setup.physics.smoothing_length_ratio,
+                                     d.setup.physics.viscosity_solver);
+  twin->setup = d.setup;
+  twin->sp = d.sp;
+  const ParticleView<double> q = twin->cloud.view();
+  for (int i = 0; i < q.n; ++i) {  // the twin sorted its particles: id is the index in x
+    q.vx[i] = p.vx[q.id[i]], q.vy[i] = p.vy[q.id[i]], q.vz[i] = p.vz[q.id[i]];
+  }
+  return twin;
+}
+
+struct SmoothDecay {
+  double ratio;    // the measured rate over linear_l2_rate
+  double laplace;  // the settled drop's inner pressure over 2 sigma / R
+};
+
+// The l = 2 rate of a smooth spheroid at h = 3 spacings, implicit viscosity: a lattice sphere d
+// across settles for 0.15 s under the step's own physics (its surface layer settled, its Laplace
+// pressure built), is then stretched by e = 0.1 along z and 1/sqrt(1 + e) across (no staircase of
+// a lattice cut; at h = 3 the lattice has no shear stiffness to spring back with), a twin of it by
+// e = 0.05, and ln of the difference of their amplitudes (the response linear in e) is fitted over
+// [0.1, 0.4] / rate, past the viscous start-up rho R^2 / mu (<= 0.08 / rate). tensile: the
+// thesis's WCSPH pressure, negative below rho0; false: p >= 0 (physics.pressure.tensile).
+SmoothDecay smooth_drop_decay(int d, bool tensile, bool surface_tension = true) {
   const std::vector<Vec3d> x = prolate_drop(d, 0.0);
-  const double R = equivalent_radius(x.size());
-  const double rate = 20.0 / 19.0 * kSigma / (kMu * R);
+  const double R = equivalent_radius(x.size()), rate = linear_l2_rate(R);
   Drop drop(x, SurfaceTensionModel::kAkinci2013, 3, ViscositySolver::kImplicit);
   drop.setup.physics.pressure_tensile = tensile;
   drop.setup.physics.surface_tension = surface_tension;
@@ -414,37 +452,45 @@ double smooth_drop_decay_rate(int d, bool tensile, bool surface_tension = true,
   SimulationSetup settle = drop.setup;
   settle.physics.viscosity_solver = ViscositySolver::kExplicit;
   drop.sp = make_step_params<double>(settle, rest_density(settle));
-  drop.run(static_cast<int>(settle_time / kDt));
+  drop.run(static_cast<int>(0.15 / kDt));
   drop.sp = make_step_params<double>(drop.setup, rest_density(drop.setup));
   const double settled_R = moment_radius(drop);
   const double laplace = inner_stress(drop, 0.5 * settled_R).mean() / (2 * kSigma / settled_R);
+  const std::unique_ptr<Drop> twin = twin_of(drop);
   stretch(drop, 0.1);
+  stretch(*twin, 0.05);
   const int every = 50;
   const int start = static_cast<int>(0.1 / rate / kDt) / every * every;
   const int end = static_cast<int>(0.4 / rate / kDt) / every * every;
-  const double slope = l2_log_slope(drop, start, end, every);
+  const double slope = l2_log_slope(drop, start, end, every, twin.get());
   std::printf(
       "[ smooth   ] %s, %s pressure, h = 3 spacings, implicit viscosity, %d across (R = %.2f "
-      "mm; settled: inner pressure %.3f x 2 sigma / R): l = 2 decay %.3f /s, (20/19) sigma / "
-      "(mu R) = %.3f /s, ratio %.3f\n",
+      "mm, Oh^-2 = %.3f; settled: inner pressure %.3f x 2 sigma / R): l = 2 decay (linear part) "
+      "%.3f /s, linear theory %.3f /s, ratio %.3f\n",
       surface_tension ? "akinci2013" : "surface tension off", tensile ? "tensile" : "p >= 0", d,
-      R * 1e3, laplace, -slope, rate, -slope / rate);
-  return -slope / rate;
+      R * 1e3, kDensity * kSigma * R / (kMu * kMu), laplace, -slope, rate, -slope / rate);
+  return {-slope / rate, laplace};
 }
 
-// The l = 2 rate at h = 3 spacings (docs/physics.md, session 9): a smooth spheroid, the implicit
+// The l = 2 rate at h = 3 spacings (docs/physics.md, session 10): a smooth spheroid, the implicit
 // viscosity (Weiler 2018: within 5-15 % of Newtonian dissipation at h = 3; the explicit force
-// dissipates ~0.5 of it and the drop relaxes 2.4 x too fast) and no tensile pressure: the thesis's
-// tensile WCSPH gives the free surface a tension of its own, which alone relaxes the settled drop
-// at 0.47 of the rate (16 across; 1.1 after only 0.05 s of settling). Measured with p >= 0: 1.040
-// at 16 across (settled Laplace pressure 1.20 x 2 sigma / R), 1.167 at 24 (1.06 x): not closer at
-// 24 (the criterion is not met; docs/physics.md lists what is known).
+// dissipates ~0.5 of it and the drop relaxes 2.4 x too fast), no tensile pressure (the thesis's
+// tensile WCSPH gives the free surface a tension of its own) and gamma calibrated for p >= 0
+// (laplace_factor 2.10: the settled Laplace pressure 2 sigma / R at 24 across). Measured (CPU
+// double, 1 thread): 0.963 at 16 across (settled Laplace pressure 1.13 x 2 sigma / R: R = 2.7 h,
+// curved on the kernel's scale), 0.994 at 24 (1.001 x); 0.987-1.002 at 24 over windows within
+// [0.05, 0.45] / rate. The fit of ln(amplitude) of the e = 0.1 drop alone gave 1.041 and 1.167
+// with laplace_factor 1.98: a drift not scaling with e, toward oblate, -0.002 in amplitude by
+// 0.15 s at 24 across (-0.0001 at 16), inflated it. The tensile WCSPH surface alone: 0.457.
 TEST(SurfaceTensionAkinci2013, RelaxesNearTheLinearRateAtThreeSpacings) {
   if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
-  EXPECT_NEAR(smooth_drop_decay_rate(16, false), 1.0, 0.1);
-  EXPECT_NEAR(smooth_drop_decay_rate(24, false), 1.0, 0.25);
+  const SmoothDecay at16 = smooth_drop_decay(16, false), at24 = smooth_drop_decay(24, false);
+  EXPECT_NEAR(at24.laplace, 1.0, 0.03);  // the calibration point of laplace_factor(3, false)
+  EXPECT_NEAR(at16.ratio, 1.0, 0.07);
+  EXPECT_NEAR(at24.ratio, 1.0, 0.03);
+  EXPECT_LT(std::fabs(at24.ratio - 1), std::fabs(at16.ratio - 1));  // closer at 24 across
   // The tensile WCSPH surface alone, no surface tension model: a rate of its own.
-  EXPECT_GT(smooth_drop_decay_rate(16, true, false), 0.3);
+  EXPECT_GT(smooth_drop_decay(16, true, false).ratio, 0.3);
 }
 
 // The viscous power sum_i m v_i . a_i of linear velocity fields on a lattice sphere 12 across,
