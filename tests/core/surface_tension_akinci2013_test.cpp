@@ -481,7 +481,9 @@ SmoothDecay smooth_drop_decay(int d, bool tensile, bool surface_tension = true) 
 // curved on the kernel's scale), 0.994 at 24 (1.001 x); 0.987-1.002 at 24 over windows within
 // [0.05, 0.45] / rate. The fit of ln(amplitude) of the e = 0.1 drop alone gave 1.041 and 1.167
 // with laplace_factor 1.98: a drift not scaling with e, toward oblate, -0.002 in amplitude by
-// 0.15 s at 24 across (-0.0001 at 16), inflated it. The tensile WCSPH surface alone: 0.457.
+// 0.15 s at 24 across (-0.0001 at 16), inflated it. The subtraction holds only roughly: pairs of
+// smaller stretches give 0.940 / 1.028 (0.1, 0.025) and 0.893 / 1.097 (0.05, 0.025); 24 across
+// is the closer in each. The tensile WCSPH surface alone: 0.457.
 TEST(SurfaceTensionAkinci2013, RelaxesNearTheLinearRateAtThreeSpacings) {
   if (!slow_tests()) GTEST_SKIP() << "slow: GLASSSIM_SLOW_TESTS=1 (ctest -L slow)";
   const SmoothDecay at16 = smooth_drop_decay(16, false), at24 = smooth_drop_decay(24, false);
