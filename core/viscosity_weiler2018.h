@@ -26,6 +26,9 @@
 
 #include <cmath>
 #include <cstdint>
+#if defined(__AVX2__) && defined(__FMA__) && !defined(__CUDACC__)
+#include <immintrin.h>
+#endif
 
 #include "core/conjugate_gradient.h"
 #include "core/kernels_muller2003.h"
@@ -140,21 +143,20 @@ GS_HD GS_INLINE double weiler_coeff(const WeilerPairCoeffs& c, const ParticleVie
   return weiler_pair(sp, p.viscosity[i], p.viscosity[j], p.density[i], p.density[j], r2);
 }
 
-// A's rows as a host product reads them fastest (allocated by the CPU backend; null rec: the
+// A's rows as a host product reads them fastest (allocated by the CPU backend; none: the
 // product walks the neighbour list, as on a GPU). With y_ij = sqrt(-dt s_ij) x_ij (s_ij <= 0),
 //   (A u)_i = B_i u_i - sum_{j free} (u_j . y_ij) y_ij,  B_i = I + sum_j y_ij y_ij^T,
-// the same operator as weiler_apply (to rounding; B_i is the diagonal block): per pair one
-// record read in order and u_j, where the list product gathers x_j and fixed[j] as well and
-// recomputes x_ij. Written by weiler_setup_row each step.
-struct WeilerRowRecord {
-  double y[3];  // [-] y_ij
-  int j;        // free neighbour
-};
+// the same operator as weiler_apply (to rounding; B_i is the diagonal block): per pair y_ij and j
+// read in order and u_j (four pairs per AVX2 step where the host has it), where the list product
+// gathers x_j and fixed[j] as well and recomputes x_ij. Written by weiler_setup_row each step.
 struct WeilerRows {
-  WeilerRowRecord* rec = nullptr;  // (n capacity) row i's records from rec + i capacity
-  Sym3* block = nullptr;           // (n) B_i
-  int* count = nullptr;            // (n) records of row i; -1: past capacity (the list product)
+  // (n capacity each) row i's records from i capacity: y_ij's components and j
+  double* y[3] = {nullptr, nullptr, nullptr};  // [-]
+  int* j = nullptr;                            // [-] free neighbour
+  Sym3* block = nullptr;                       // (n) B_i
+  int* count = nullptr;  // (n) records of row i; -1: past capacity (the list product)
   int capacity = 0;
+  GS_HD bool on() const { return j != nullptr; }
 };
 
 // (L v)_i over all neighbours, v given for every particle (the prescribed ones included).
@@ -194,7 +196,7 @@ GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView
   return ui - double(sp.dt) * lap;
 }
 
-// Row i of A u from the rows' records (rows.rec set), or the list where the row did not fit.
+// Row i of A u from the rows' records (rows.on()), or the list where the row did not fit.
 template <typename Real, typename Pairs>
 GS_HD GS_INLINE Vec3<double> weiler_apply_rows(const WeilerRows& rows, const Pairs& pairs,
                                                const ParticleView<Real>& p,
@@ -206,10 +208,39 @@ GS_HD GS_INLINE Vec3<double> weiler_apply_rows(const WeilerRows& rows, const Pai
   const int count = rows.count[i];
   if (count < 0) return weiler_apply(pairs, p, sp, c, fixed, u, i);
   Vec3<double> a = rows.block[i] * ui;
-  const WeilerRowRecord* const rec = rows.rec + static_cast<long long>(i) * rows.capacity;
-  for (int k = 0; k < count; ++k) {
-    const Vec3<double> y{rec[k].y[0], rec[k].y[1], rec[k].y[2]};
-    a -= dot(u.get(rec[k].j), y) * y;
+  const long long base = static_cast<long long>(i) * rows.capacity;
+  const double *const y0 = rows.y[0] + base, *const y1 = rows.y[1] + base,
+                      *const y2 = rows.y[2] + base;
+  const int* const nj = rows.j + base;
+  int k = 0;
+#if defined(__AVX2__) && defined(__FMA__) && !defined(__CUDACC__)
+  // Four records at a time (a fixed grouping: the same bits for any thread count).
+  __m256d s0 = _mm256_setzero_pd(), s1 = s0, s2 = s0;
+  // The masked form with a zero source: GCC 12 warns of the plain one's undefined source.
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  const auto gather = [&](const double* v, __m128i jj) {
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), v, jj, all, 8);
+  };
+  for (; k + 4 <= count; k += 4) {
+    const __m128i jj = _mm_loadu_si128(reinterpret_cast<const __m128i*>(nj + k));
+    const __m256d a0 = _mm256_loadu_pd(y0 + k), a1 = _mm256_loadu_pd(y1 + k),
+                  a2 = _mm256_loadu_pd(y2 + k);
+    const __m256d t =
+        _mm256_fmadd_pd(gather(u.x, jj), a0,
+                        _mm256_fmadd_pd(gather(u.y, jj), a1, _mm256_mul_pd(gather(u.z, jj), a2)));
+    s0 = _mm256_fmadd_pd(t, a0, s0);
+    s1 = _mm256_fmadd_pd(t, a1, s1);
+    s2 = _mm256_fmadd_pd(t, a2, s2);
+  }
+  const auto total = [](__m256d v) {
+    const __m128d h = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+    return _mm_cvtsd_f64(_mm_add_sd(h, _mm_unpackhi_pd(h, h)));
+  };
+  a -= Vec3<double>{total(s0), total(s1), total(s2)};
+#endif
+  for (; k < count; ++k) {
+    const Vec3<double> y{y0[k], y1[k], y2[k]};
+    a -= dot(u.get(nj[k]), y) * y;
   }
   return a;
 }
@@ -236,18 +267,21 @@ GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleVie
   const Real mui = p.viscosity[i], rhoi = p.density[i];
   const double dt = sp.dt;
   int k = 0, stored = 0;
-  WeilerRowRecord* const rec =
-      rows.rec ? rows.rec + static_cast<long long>(i) * rows.capacity : nullptr;
+  const bool records = rows.on();
+  const long long base = static_cast<long long>(i) * rows.capacity;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     const int visit = k++;
     if (j == i) return;
     const double s = weiler_pair(sp, mui, p.viscosity[j], rhoi, p.density[j], r2);
     if (visit < c.capacity) *c.at(i, visit) = s;
     const double x = dx, y = dy, z = dz, cd = -dt * s;
-    if (rec && !fixed[j] && cd > 0) {
+    if (records && !fixed[j] && cd > 0) {
       if (stored < rows.capacity) {
         const double w = std::sqrt(cd);
-        rec[stored] = {{w * x, w * y, w * z}, j};
+        rows.y[0][base + stored] = w * x;
+        rows.y[1][base + stored] = w * y;
+        rows.y[2][base + stored] = w * z;
+        rows.j[base + stored] = j;
       }
       ++stored;
     }
@@ -262,7 +296,7 @@ GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleVie
       known += (s * dot(v.get(j), xij)) * xij;
     }
   });
-  if (rec) {
+  if (records) {
     rows.block[i] = d;
     rows.count[i] = stored <= rows.capacity ? stored : -1;
   }
@@ -328,8 +362,8 @@ struct WeilerApply {
     return exec.parallel_reduce(
         "viscosity cg", pv.n, 0.0,
         [=] GS_HD(int i) {
-          const Vec3<double> ai = ro.rec ? weiler_apply_rows(ro, pr, pv, s, c, f, in, i)
-                                         : weiler_apply(pr, pv, s, c, f, in, i);
+          const Vec3<double> ai = ro.on() ? weiler_apply_rows(ro, pr, pv, s, c, f, in, i)
+                                          : weiler_apply(pr, pv, s, c, f, in, i);
           out.set(i, ai);
           return dot(in.get(i), ai);
         },

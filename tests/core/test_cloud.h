@@ -71,11 +71,16 @@ class TestCloud {
     w.block = solver_blocks_.data();
     w.fixed = solver_fixed_.data();
     w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
-    solver_rows_.assign(n * static_cast<std::size_t>(nb.capacity), WeilerRowRecord{});
+    const std::size_t records = n * static_cast<std::size_t>(nb.capacity);
+    solver_row_y_.assign(3 * records, 0.0);
+    solver_row_ints_.assign(records + n, 0);
     solver_row_blocks_.assign(n, Sym3{});
-    solver_row_counts_.assign(n, 0);
-    w.rows = {solver_rows_.data(), solver_row_blocks_.data(), solver_row_counts_.data(),
-              nb.capacity};
+    w.rows = {
+        {solver_row_y_.data(), solver_row_y_.data() + records, solver_row_y_.data() + 2 * records},
+        solver_row_ints_.data(),
+        solver_row_blocks_.data(),
+        solver_row_ints_.data() + records,
+        nb.capacity};
     buffers_.viscosity_settings = settings;
   }
 
@@ -91,8 +96,8 @@ class TestCloud {
   std::vector<double> solver_vectors_, solver_pairs_;
   std::vector<Sym3> solver_blocks_, solver_row_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
-  std::vector<WeilerRowRecord> solver_rows_;
-  std::vector<int> solver_row_counts_;
+  std::vector<double> solver_row_y_;
+  std::vector<int> solver_row_ints_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };
