@@ -65,15 +65,18 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
   const NeighborView<Real>& nb = buffers_.neighbors;
   solver_pairs_.assign(n * nb.capacity, 0.0);
   w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
+  solver_rows_.assign(n * nb.capacity, WeilerRowRecord{});
+  solver_row_blocks_.assign(n, Sym3{});
+  solver_row_counts_.assign(n, 0);
+  w.rows = {solver_rows_.data(), solver_row_blocks_.data(), solver_row_counts_.data(), nb.capacity};
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
   if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {
     coarse_.fine = fine_grid(nb.grid);
     const std::size_t cells = static_cast<std::size_t>(coarse_.fine.cells());
-    coarse_ints_.assign(cells + n, 0);
-    constexpr std::size_t m = kMaxCoarseDofs;
-    coarse_doubles_.assign(3 * kMaxAggregates + m * m + 4 * m, 0.0);
-    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, coarse_doubles_.data());
+    coarse_ints_.assign(rigid_aggregates_ints(cells, n), 0);
+    coarse_doubles_.assign(kRigidAggregatesDoubles, 0.0);
+    coarse_.buf = rigid_aggregates_buffers(coarse_ints_.data(), cells, n, coarse_doubles_.data());
     coarse_.on = true;
     w.coarse = &coarse_;
   }
