@@ -25,7 +25,9 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 #if defined(__AVX2__) && defined(__FMA__) && !defined(__CUDACC__)
 #include <immintrin.h>
 #endif
@@ -157,6 +159,24 @@ struct WeilerRows {
   int* count = nullptr;  // (n) records of row i; -1: past capacity (the list product)
   int capacity = 0;
   GS_HD bool on() const { return j != nullptr; }
+};
+
+// Host memory of WeilerRows for n particles of `capacity` records (the CPU backend, tests).
+struct WeilerRowsStorage {
+  std::vector<double> y;
+  std::vector<int> ints;  // j, then the counts
+  std::vector<Sym3> block;
+  WeilerRows allocate(std::size_t n, int capacity) {
+    const std::size_t records = n * static_cast<std::size_t>(capacity);
+    y.assign(3 * records, 0.0);
+    ints.assign(records + n, 0);
+    block.assign(n, Sym3{});
+    return {{y.data(), y.data() + records, y.data() + 2 * records},
+            ints.data(),
+            block.data(),
+            ints.data() + records,
+            capacity};
+  }
 };
 
 // (L v)_i over all neighbours, v given for every particle (the prescribed ones included).

@@ -65,16 +65,7 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
   const NeighborView<Real>& nb = buffers_.neighbors;
   solver_pairs_.assign(n * nb.capacity, 0.0);
   w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
-  const std::size_t records = n * nb.capacity;
-  solver_row_y_.assign(3 * records, 0.0);
-  solver_row_ints_.assign(records + n, 0);
-  solver_row_blocks_.assign(n, Sym3{});
-  w.rows = {
-      {solver_row_y_.data(), solver_row_y_.data() + records, solver_row_y_.data() + 2 * records},
-      solver_row_ints_.data(),
-      solver_row_blocks_.data(),
-      solver_row_ints_.data() + records,
-      nb.capacity};
+  w.rows = solver_rows_.allocate(n, nb.capacity);
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
   if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {

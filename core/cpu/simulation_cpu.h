@@ -53,10 +53,7 @@ class CpuSimulation final : public Simulation {
   std::vector<Sym3> solver_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
   std::vector<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
-  // The product's records (WeilerRows): y_ij and j, capacity per particle, and the counts.
-  std::vector<double> solver_row_y_;
-  std::vector<int> solver_row_ints_;
-  std::vector<Sym3> solver_row_blocks_;
+  WeilerRowsStorage solver_rows_;     // the product's records, capacity per particle
   std::vector<Real> warm_start_;
   // The two-level preconditioner's coarse level; restore() and mark_restart_point() ask for its
   // rebuild at the next solve, so that a resumed run repeats the run's preconditioners bit for bit.

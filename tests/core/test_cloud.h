@@ -71,16 +71,7 @@ class TestCloud {
     w.block = solver_blocks_.data();
     w.fixed = solver_fixed_.data();
     w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
-    const std::size_t records = n * static_cast<std::size_t>(nb.capacity);
-    solver_row_y_.assign(3 * records, 0.0);
-    solver_row_ints_.assign(records + n, 0);
-    solver_row_blocks_.assign(n, Sym3{});
-    w.rows = {
-        {solver_row_y_.data(), solver_row_y_.data() + records, solver_row_y_.data() + 2 * records},
-        solver_row_ints_.data(),
-        solver_row_blocks_.data(),
-        solver_row_ints_.data() + records,
-        nb.capacity};
+    w.rows = solver_rows_.allocate(n, nb.capacity);
     buffers_.viscosity_settings = settings;
   }
 
@@ -94,10 +85,9 @@ class TestCloud {
   HostParticles<Real> a_, b_;
   std::vector<int> cell_, order_, start_, list_, count_, rigid_;
   std::vector<double> solver_vectors_, solver_pairs_;
-  std::vector<Sym3> solver_blocks_, solver_row_blocks_;
+  std::vector<Sym3> solver_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
-  std::vector<double> solver_row_y_;
-  std::vector<int> solver_row_ints_;
+  WeilerRowsStorage solver_rows_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };

@@ -359,16 +359,9 @@ TEST(ViscosityWeiler2018, RowRecordsGiveTheListProductToRounding) {
     return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
   };
   for (const int capacity : {kNeighborCapacity, 9}) {
-    const std::size_t records = static_cast<std::size_t>(n) * capacity;
-    std::vector<double> y(3 * records);
-    std::vector<int> j(records);
-    std::vector<Sym3> block(n);
-    std::vector<int> count(n, 0);
-    const WeilerRows rows{{y.data(), y.data() + records, y.data() + 2 * records},
-                          j.data(),
-                          block.data(),
-                          count.data(),
-                          capacity};
+    WeilerRowsStorage storage;
+    const WeilerRows rows = storage.allocate(n, capacity);
+    const int* const count = rows.count;
     for (int i = 0; i < n; ++i)
       weiler_setup_row(body.pairs(), p, body.sp, {}, rows, fixed.data(), field(zero), i);
     int fitted = 0, overflowed = 0;
