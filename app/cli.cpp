@@ -17,7 +17,7 @@ void define_cli(CLI::App& cli, Command& chosen, const std::string& command_line)
       "Environment:\n"
       "  GLASSSIM_GL      egl | osmesa: the GL context where --gl and render.gl are auto\n"
       "  OMP_NUM_THREADS  CPU backend threads where solver.threads is 0 (default: all cores)\n"
-      "  OMP_WAIT_POLICY  OpenMP barrier wait; glasssim sets passive (GOMP_SPINCOUNT 3000) unless it is set");
+      "  OMP_WAIT_POLICY  OpenMP barrier wait (unset: passive, GOMP_SPINCOUNT 3000)");
   add_run_commands(cli, chosen, command_line);
   add_replay_command(cli, chosen, command_line);
   add_live_command(cli, chosen, command_line);

@@ -11,8 +11,8 @@ namespace gs::app {
 
 // Unless OMP_WAIT_POLICY is set, sets it to "passive" (and GOMP_SPINCOUNT to 3000 unless that is
 // set) and re-executes this program with the same arguments: libgomp reads the variables once,
-// when it loads, before main runs. Returns only when
-// the variable was already set or the re-execution failed (then the process runs as it was).
+// when it loads, before main runs. Returns only when OMP_WAIT_POLICY was already set or the
+// re-execution failed (then the process runs as it was).
 void ensure_openmp_wait_policy(char** argv);
 
 }  // namespace gs::app
