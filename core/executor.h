@@ -16,6 +16,13 @@
 //       the result on the host. CPU: the same bits for any thread count (chunks of 1024 indices
 //       combined in index order, then the chunk partials in chunk order); GPU: a block tree and a
 //       second pass (equal within rounding).
+// Optional, for loops whose values stay where the passes run (the GPU's memory), with a fallback
+// for executors without them (the free functions at the end of this file):
+//   exec.reduce_into(label, n, identity, map, combine, finish)
+//       finish(total) (GS_HD) with the total of parallel_reduce, run where the passes run; a GPU
+//       captures it in a graph. Fallback: finish(parallel_reduce(...)) on the host.
+//   exec.iterate(label, body, flag)   body() until flag->done (the executor's memory)
+//   T exec.read(const T* value)       *value on the host
 // The executor times each call by its label. Lambdas capture views and params by value
 // (`[=] GS_HD`), never host objects, so the CUDA backend runs the same bodies as device lambdas.
 #pragma once
@@ -49,6 +56,12 @@ struct Combine {
 struct Group {
   template <LaneGroup G>
   GS_HD void operator()(int, G) const {}
+};
+struct Finish {
+  GS_HD void operator()(double) const {}
+};
+struct Body {
+  void operator()() const {}
 };
 }  // namespace probe
 
@@ -119,6 +132,51 @@ void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
   } else {
     exec.parallel_for(label, n, [=](int i) { fn(i, OneLane{}); });
   }
+}
+
+// The state of a loop run by iterate(): done non-zero stops it, count is its own count of
+// iterations (a hint for the next loop of the same label: a GPU sizes its chunks by it).
+struct LoopFlag {
+  int done = 0;
+  int count = 0;
+};
+
+template <typename Exec>
+inline constexpr bool kKeepsValues = requires(Exec& e, const LoopFlag* flag) {
+  e.reduce_into("label", 1, 0.0, probe::Map{}, probe::Combine{}, probe::Finish{});
+  e.iterate("label", probe::Body{}, flag);
+  { e.read(flag) } -> std::same_as<LoopFlag>;
+};
+
+// finish(total) with total = exec.parallel_reduce(label, n, identity, map, combine), on the
+// executor where it keeps values there (the same bits either way on the host).
+template <Executor Exec, typename T, typename Map, typename Combine, typename Finish>
+void reduce_into(Exec& exec, const char* label, int n, T identity, const Map& map,
+                 const Combine& combine, const Finish& finish) {
+  if constexpr (kKeepsValues<Exec>)
+    exec.reduce_into(label, n, identity, map, combine, finish);
+  else
+    finish(exec.parallel_reduce(label, n, identity, map, combine));
+}
+
+// body() until flag->done is non-zero. Every pass of body must do nothing once done is set: an
+// executor may run a few bodies past it (a GPU runs chunks of them between reads of the flag).
+template <Executor Exec, typename Body>
+void iterate(Exec& exec, const char* label, const Body& body, const LoopFlag* flag) {
+  if constexpr (kKeepsValues<Exec>) {
+    exec.iterate(label, body, flag);
+  } else {
+    while (flag->done == 0) body();
+  }
+}
+
+// *value on the host, from the executor's memory.
+template <Executor Exec, typename T>
+T read_value(Exec& exec, const T* value) {
+  if constexpr (kKeepsValues<Exec>)
+    return exec.read(value);
+  else
+    return *value;
 }
 
 }  // namespace gs

@@ -413,12 +413,13 @@ GS_HD GS_INLINE double coarse_row_dot(const double* row, const double* y, int m)
   return ((s[0] + s[4]) + (s[1] + s[5])) + ((s[2] + s[6]) + (s[3] + s[7])) + tail;
 }
 
-// e = (Z^T A Z)^-1 Z^T r for the residual r, into agg.buf.e; returns what the z pass reads. On a
+// e = (Z^T A Z)^-1 Z^T r for the residual r, into agg.buf.e (nothing once gate->done); returns
+// what the z pass reads. On a
 // host executor, after this solve's group_rigid_aggregates.
 template <typename Real, Executor Exec>
 CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
                                   const ParticleView<Real>& p, const std::uint8_t* fixed,
-                                  Vec3Field<double> r) {
+                                  Vec3Field<double> r, const LoopFlag* gate = nullptr) {
   const RigidAggregatesBuffers b = agg.buf;
   const int m = 6 * agg.aggregates;
   double* const y = b.y;
@@ -430,10 +431,12 @@ CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
     CoarseView::moments(r.get(i), d, u);
   };
   if constexpr (kHasGroups<Exec>) {
-    exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int k) { y[k] = 0; });
+    exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int k) {
+      if (!(gate && gate->done)) y[k] = 0;
+    });
     exec.parallel_for("viscosity coarse solve", p.n, [=] GS_HD(int i) {
       const int a = agg_of[p.id[i]];
-      if (a < 0 || fixed[i]) return;
+      if (a < 0 || fixed[i] || (gate && gate->done)) return;
       double u[6];
       moments_of(i, a, u);
       for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
@@ -442,6 +445,7 @@ CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
     const int* const member = b.member;
     const int* const start = b.member_start;
     exec.parallel_for("viscosity coarse solve", agg.aggregates, [=](int a) {
+      if (gate && gate->done) return;
       double s[6] = {};
       for (int k = start[a]; k < start[a + 1]; ++k) {
         double u[6];
@@ -454,6 +458,7 @@ CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
   const double* const mat = b.matrix;
   double* const e = b.e;
   exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int row) {
+    if (gate && gate->done) return;
     e[row] = -coarse_row_dot(mat + static_cast<std::size_t>(row) * m, y, m);
   });
   return {agg.grid, agg_of, center, e};

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 #if defined(__AVX2__) && defined(__FMA__) && !defined(__CUDACC__)
 #include <immintrin.h>
@@ -323,6 +324,14 @@ GS_HD GS_INLINE WeilerRow weiler_setup_row(const Pairs& pairs, const ParticleVie
   return {inverse(d), dt * known};
 }
 
+// The solve's scalars in the executor's memory: CG's, then d . A d of the initial guess's line
+// and the step c along it.
+struct WeilerScalars {
+  CgScalars cg;
+  double gag = 0;
+  double c = 0;
+};
+
 // The solver's scratch, allocated once by the backend: the CG vectors, the inverse diagonal
 // blocks and prescribed marks (n entries each), the pair coefficients and the coarse level.
 struct WeilerBuffers {
@@ -331,6 +340,7 @@ struct WeilerBuffers {
   std::uint8_t* fixed = nullptr;  // [-] (n) 1 where the step prescribes the velocity
   WeilerPairCoeffs pairs;
   WeilerRows rows;  // the host product's records (core/cpu); none: the list product
+  WeilerScalars* scalars = nullptr;  // in the executor's memory (the device's on a GPU)
   // The two-level preconditioner's coarse level (core/rigid_aggregates_vanek1996.h), kept by the
   // backend between steps; null or off: block Jacobi alone.
   RigidAggregates* coarse = nullptr;
@@ -356,13 +366,13 @@ struct WeilerCoarseStep {
   ParticleView<Real> p;
   const std::uint8_t* fixed;
   bool active() const { return coarse != nullptr; }
-  void operator()(Vec3Field<double> r) const {
-    if (coarse) solve_rigid_aggregates(exec, *coarse, p, fixed, r);
+  void operator()(Vec3Field<double> r, const LoopFlag* gate) const {
+    if (coarse) solve_rigid_aggregates(exec, *coarse, p, fixed, r, gate);
   }
 };
 
-// out = A in on the executor, returning in . out (a named functor: nvcc allows device lambdas in
-// member functions).
+// out = A in on the executor, then finish(in . out) there; nothing once gate->done (gate null:
+// always). A named functor: nvcc allows device lambdas in member functions.
 template <typename Real, typename Exec, typename Pairs>
 struct WeilerApply {
   Exec& exec;
@@ -372,23 +382,31 @@ struct WeilerApply {
   WeilerPairCoeffs coeffs;
   WeilerRows rows;
   const std::uint8_t* fixed;
-  double operator()(Vec3Field<double> in, Vec3Field<double> out) const {
+  template <typename Finish>
+  void operator()(Vec3Field<double> in, Vec3Field<double> out, const Finish& finish,
+                  const LoopFlag* gate) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
     const WeilerPairCoeffs c = coeffs;
     const WeilerRows ro = rows;
     const std::uint8_t* const f = fixed;
-    return exec.parallel_reduce(
-        "viscosity cg", pv.n, 0.0,
+    reduce_into(
+        exec, "viscosity cg", pv.n, 0.0,
         [=] GS_HD(int i) {
+          if (gate && gate->done) return 0.0;
           const Vec3<double> ai = ro.on() ? weiler_apply_rows(ro, pr, pv, s, c, f, in, i)
                                           : weiler_apply(pr, pv, s, c, f, in, i);
           out.set(i, ai);
           return dot(in.get(i), ai);
         },
-        [] GS_HD(double u, double w) { return u + w; });
+        [] GS_HD(double u, double w) { return u + w; }, finish);
   }
+};
+
+struct WeilerLineProduct {
+  WeilerScalars* s;
+  GS_HD void operator()(double gag) const { s->gag = gag; }
 };
 
 // The implicit viscous step: with p.ax..az holding the other accelerations, v* = v + dt a, solve
@@ -427,8 +445,11 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
   // Prescribed velocities first (x and b), then the free rows, which read them; |v_ref|^2 on the
   // way.
   const auto add = [] GS_HD(double s, double t) { return s + t; };
-  const double ref2 = exec.parallel_reduce(
-      "viscosity setup", p.n, 0.0,
+  if (w.scalars == nullptr)
+    throw std::logic_error("viscosity_weiler2018: the solve has no scalars (WeilerBuffers)");
+  WeilerScalars* const sc = w.scalars;
+  reduce_into(
+      exec, "viscosity setup", p.n, 0.0,
       [=] GS_HD(int i) {
         fixed[i] =
             weiler_prescribed(p.flags[i]) || pressed_on_no_slip_wall(p, sp, i, vstar_of(i)) ? 1 : 0;
@@ -439,7 +460,11 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
         g.set(i, Vec3<double>{});
         return length_squared(v);
       },
-      add);
+      add,
+      [=] GS_HD(double ref2) {
+        const double scale = std::sqrt(ref2);
+        sc->cg.ss = scale * scale;
+      });
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
     const WeilerRow row = weiler_setup_row(pairs, p, sp, coeffs, rows, fixed, x, i);
     block[i] = row.block_inverse;
@@ -453,18 +478,18 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
                  : vs - vi);
   });
   const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, rows, fixed};
-  apply(x, r);  // A v, then b - A v
-  const double gag = apply(g, ag);
-  const double gr = exec.parallel_reduce(
-      "viscosity setup", p.n, 0.0,
+  apply(x, r, CgIgnore{}, nullptr);  // A v, then b - A v
+  apply(g, ag, WeilerLineProduct{sc}, nullptr);
+  reduce_into(
+      exec, "viscosity setup", p.n, 0.0,
       [=] GS_HD(int i) {
         const Vec3<double> ri = b.get(i) - r.get(i);
         r.set(i, ri);
         return dot(g.get(i), ri);
       },
-      add);
-  const double c = gag > 0 ? gr / gag : 0;
+      add, [=] GS_HD(double gr) { sc->c = sc->gag > 0 ? gr / sc->gag : 0; });
   exec.parallel_for("viscosity setup", p.n, [=] GS_HD(int i) {
+    const double c = sc->c;
     x.set(i, x.get(i) + c * g.get(i));
     r.set(i, r.get(i) - c * ag.get(i));
   });
@@ -485,10 +510,9 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     const Vec3<double> zi = block[i] * ri;
     return two_level && !fixed[i] ? zi + cv.prolong(p, i) : zi;
   };
-  const CgResult result =
-      conjugate_gradient(exec, p.n, w.cg, apply, precondition, settings, std::sqrt(ref2), true,
-                         WeilerCoarseStep<Real, Exec>{exec, coarse, p, fixed});
-  const bool converged = result.converged;
+  conjugate_gradient(exec, p.n, w.cg, &sc->cg, apply, precondition, settings, true,
+                     WeilerCoarseStep<Real, Exec>{exec, coarse, p, fixed});
+  const CgScalars* const cg = &sc->cg;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     // Held, frozen, gripped: the integrator sets their velocity (and their change is none).
     if (fixed[i]) {
@@ -507,12 +531,12 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     }
     // (L v)_i, or the iterate where CG stopped short.
     const Vec3<double> a =
-        converged ? weiler_laplacian(pairs, p, sp, coeffs, x, i) : (1 / dt) * change;
+        cg->converged() ? weiler_laplacian(pairs, p, sp, coeffs, x, i) : (1 / dt) * change;
     p.ax[i] += static_cast<Real>(a.x);
     p.ay[i] += static_cast<Real>(a.y);
     p.az[i] += static_cast<Real>(a.z);
   });
-  return result;
+  return cg_result(read_value(exec, cg));
 }
 
 }  // namespace gs

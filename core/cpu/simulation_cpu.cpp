@@ -66,6 +66,7 @@ void CpuSimulation<Real>::allocate_viscosity_solver() {
   solver_pairs_.assign(n * nb.capacity, 0.0);
   w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
   w.rows = solver_rows_.allocate(n, nb.capacity);
+  w.scalars = &solver_scalars_;
   const PhysicsSpec& ph = setup_.physics;
   buffers_.viscosity_settings = {ph.viscosity_tolerance, ph.viscosity_max_iterations};
   if (ph.viscosity_preconditioner == ViscosityPreconditioner::kTwoLevel) {

@@ -54,6 +54,7 @@ class CpuSimulation final : public Simulation {
   std::vector<std::uint8_t> solver_fixed_;
   std::vector<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   WeilerRowsStorage solver_rows_;     // the product's records, capacity per particle
+  WeilerScalars solver_scalars_;
   std::vector<Real> warm_start_;
   // The two-level preconditioner's coarse level; restore() and mark_restart_point() ask for its
   // rebuild at the next solve, so that a resumed run repeats the run's preconditioners bit for bit.

@@ -3,12 +3,24 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/cuda/cuda_graph.h"
 #include "core/executor.h"
 
 namespace gs::cuda {
 
 static_assert(GroupExecutor<CudaExecutor>,
               "the CUDA executor offers the contract of core/executor.h with lane groups");
+
+CudaExecutor::CudaExecutor(cudaStream_t stream, int multiprocessors, int lanes_per_particle)
+    : stream_(stream),
+      multiprocessors_(multiprocessors),
+      lanes_(lanes_per_particle),
+      into_partials_(kReduceBlocksMax * kReduceIntoBytes),
+      into_arrived_(1) {
+  GS_CUDA_CHECK(cudaMemsetAsync(into_arrived_.data(), 0, sizeof(unsigned), stream_));
+}
+
+CudaExecutor::~CudaExecutor() = default;
 
 void CudaExecutor::require_direct(const char* what) const {
   if (mode_ != LaunchMode::kDirect)

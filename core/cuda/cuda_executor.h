@@ -15,16 +15,22 @@
 
 #include <cstdint>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/cuda/cuda_check.h"
 #include "core/cuda/device_buffer.h"
 #include "core/cuda/pass_timer.h"
 #include "core/cuda/warp_lane_group.h"
+#include "core/executor.h"
 
 namespace gs::cuda {
 
 class CellSort;
+class GraphStep;
 
 template <typename Fn>
 __global__ void for_each_index(int n, Fn fn) {
@@ -59,6 +65,56 @@ struct LoadPartial {
   __device__ T operator()(int i) const { return partial[i]; }
 };
 
+// reduce_into's one kernel: each block combines a grid-stride share of map(i) as reduce_blocks
+// does; the last block to finish (a ticket after a fence) combines the block partials in block
+// order and hands the total to finish(total) on one thread, then resets the ticket for the next
+// call. The grouping depends on n only, so the bits do not change from run to run.
+template <typename T, typename Map, typename Combine, typename Finish>
+struct ReduceInto {
+  T identity;
+  Map map;
+  Combine combine;
+  Finish finish;
+  T* partial;         // (gridDim.x)
+  unsigned* arrived;  // blocks done so far: 0 between calls
+};
+template <typename Args>
+__global__ void reduce_into_kernel(int n, Args a) {
+  using T = decltype(a.identity);
+  __shared__ alignas(T) unsigned char raw[kReduceBlock * sizeof(T)];
+  __shared__ bool last;
+  T* const s = reinterpret_cast<T*>(raw);
+  T acc = a.identity;
+  for (int i = static_cast<int>(blockIdx.x * blockDim.x + threadIdx.x); i < n;
+       i += static_cast<int>(gridDim.x * blockDim.x))
+    acc = a.combine(acc, a.map(i));
+  const auto tree = [&] {
+    s[threadIdx.x] = acc;
+    __syncthreads();
+    for (unsigned w = kReduceBlock / 2; w > 0; w /= 2) {
+      if (threadIdx.x < w) s[threadIdx.x] = a.combine(s[threadIdx.x], s[threadIdx.x + w]);
+      __syncthreads();
+    }
+  };
+  tree();
+  if (threadIdx.x == 0) {
+    a.partial[blockIdx.x] = s[0];
+    __threadfence();  // the partial is visible to the last block before its ticket is
+    last = atomicAdd(a.arrived, 1u) == gridDim.x - 1;
+  }
+  __syncthreads();
+  if (!last) return;
+  __threadfence();
+  acc = a.identity;
+  for (unsigned b = threadIdx.x; b < gridDim.x; b += kReduceBlock)
+    acc = a.combine(acc, *static_cast<volatile const T*>(a.partial + b));
+  tree();
+  if (threadIdx.x == 0) {
+    a.finish(s[0]);
+    *a.arrived = 0;
+  }
+}
+
 // The group of `lanes` consecutive threads (a power of two up to 32) that global thread t belongs
 // to. Blocks are whole warps, so a group never straddles one.
 __device__ inline WarpLaneGroup lane_group_of(int t, int lanes) {
@@ -90,8 +146,10 @@ class CudaExecutor {
  public:
   // lanes_per_particle: 1, 4, 8 or 16 lanes share a particle in parallel_for_groups; 0 picks by
   // particle count (lanes_for).
-  CudaExecutor(cudaStream_t stream, int multiprocessors, int lanes_per_particle = 0)
-      : stream_(stream), multiprocessors_(multiprocessors), lanes_(lanes_per_particle) {}
+  CudaExecutor(cudaStream_t stream, int multiprocessors, int lanes_per_particle = 0);
+  ~CudaExecutor();
+  CudaExecutor(const CudaExecutor&) = delete;
+  CudaExecutor& operator=(const CudaExecutor&) = delete;
 
   cudaStream_t stream() const { return stream_; }
   LaunchMode mode() const { return mode_; }
@@ -161,20 +219,62 @@ class CudaExecutor {
     return result;
   }
 
+  // finish(total) (GS_HD, run once on the device) with total the combine over map(i) for i in
+  // [0, n) from identity: the same block tree as parallel_reduce in one kernel, so the value never
+  // goes to the host and the call can be captured in a graph (core/executor.h's reduce_into).
+  template <typename T, typename Map, typename Combine, typename Finish>
+  void reduce_into(const char* label, int n, T identity, Map map, Combine combine, Finish finish) {
+    static_assert(sizeof(T) <= kReduceIntoBytes, "reduce_into's partials hold at most 64 bytes");
+    const bool timed = begin_timing(label);
+    const int blocks_needed = (n + kReduceBlock - 1) / kReduceBlock;
+    const int blocks = blocks_needed < 1 ? 1 : (blocks_needed < kReduceBlocksMax ? blocks_needed
+                                                                                 : kReduceBlocksMax);
+    using Args = ReduceInto<T, Map, Combine, Finish>;
+    const Args args{identity, map, combine, finish, reinterpret_cast<T*>(into_partials_.data()),
+                    into_arrived_.data()};
+    issue(&reduce_into_kernel<Args>, n, dim3(blocks), dim3(kReduceBlock), args);
+    if (timed) end_timing();
+  }
+
+  // body() until flag->done is non-zero (device memory; the body's passes must be no-ops once it
+  // is set), the flag read after each chunk of bodies: core/executor.h's iterate. A chunk is a
+  // CUDA graph kept per (label, length), so k bodies cost one launch and one wait, not a wait per
+  // value as host reductions do; the lengths are powers of two that add up to the last call's
+  // flag->count (the next call likely needs about as many), then chunks of four. Defined in
+  // cuda_graph.h. Launches directly where passes are timed.
+  template <typename Body>
+  void iterate(const char* label, const Body& body, const LoopFlag* flag);
+
+  // *value copied to the host (waits for the stream).
+  template <typename T>
+  T read(const T* value) {
+    require_direct("read");
+    T host;
+    GS_CUDA_CHECK(cudaMemcpyAsync(&host, value, sizeof(T), cudaMemcpyDeviceToHost, stream_));
+    GS_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    return host;
+  }
+
   // fn(i) for i in [0, n) as one kernel, untimed (parts of a timed pass use this).
   template <typename Fn>
   void launch(int n, Fn fn) {
     if (n <= 0) return;
     const dim3 block(block_size(n));
     const dim3 grid((static_cast<unsigned>(n) + block.x - 1) / block.x);
-    const void* function = reinterpret_cast<const void*>(&for_each_index<Fn>);
+    issue(&for_each_index<Fn>, n, grid, block, fn);
+  }
+
+  // kernel<<<grid, block>>>(n, args) now, captured or as an update of the captured node.
+  template <typename Args>
+  void issue(void (*kernel)(int, Args), int n, dim3 grid, dim3 block, const Args& args) {
+    const void* function = reinterpret_cast<const void*>(kernel);
     if (mode_ == LaunchMode::kUpdate) {
-      update(function, n, grid, block, &fn, sizeof fn);
+      update(function, n, grid, block, &args, sizeof args);
       return;
     }
-    for_each_index<Fn><<<grid, block, 0, stream_>>>(n, fn);
+    kernel<<<grid, block, 0, stream_>>>(n, args);
     GS_CUDA_CHECK_LAUNCH("kernel launch");
-    if (mode_ == LaunchMode::kCapture) remember(function, n, grid, block, &fn, sizeof fn);
+    if (mode_ == LaunchMode::kCapture) remember(function, n, grid, block, &args, sizeof args);
   }
 
   // Stream work whose arguments never change between steps (memsets and CUB calls on buffers
@@ -207,6 +307,7 @@ class CudaExecutor {
   void* reduce_scratch(std::size_t bytes);
   // At most this many first-pass blocks: the final pass's single block then reads few partials.
   static constexpr int kReduceBlocksMax = 1024;
+  static constexpr std::size_t kReduceIntoBytes = 64;  // largest T of reduce_into
   unsigned block_size(int n) const {
     // Small steps: narrower blocks spread the few threads over more SMs.
     return n < multiprocessors_ * 256 ? 64u : 256u;
@@ -227,6 +328,12 @@ class CudaExecutor {
   std::size_t next_ = 0;                        // kUpdate: index of the next expected kernel
   bool mismatch_ = false;                       // kUpdate: the recipe left the captured sequence
   DeviceBuffer<unsigned char> reduce_scratch_;  // parallel_reduce's partials, grown on demand
+  // reduce_into's partials and ticket, allocated once (a graph capture cannot allocate).
+  DeviceBuffer<unsigned char> into_partials_;
+  DeviceBuffer<unsigned> into_arrived_;
+  // iterate's chunk graphs by label and length.
+  std::map<std::pair<std::string, int>, std::unique_ptr<GraphStep>> chunks_;
+  std::map<std::string, int> chunk_total_;  // iterate: the last call's flag->count, by label
 };
 
 }  // namespace gs::cuda

@@ -6,6 +6,8 @@
 
 #include <cuda_runtime.h>
 
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/cuda/cuda_check.h"
@@ -72,5 +74,35 @@ class GraphStep {
   std::vector<CapturedKernel> kernels_;
   int captures_ = 0;
 };
+
+template <typename Body>
+void CudaExecutor::iterate(const char* label, const Body& body, const LoopFlag* flag) {
+  require_direct("iterate");
+  int& expected = chunk_total_[label];
+  int ran = 0;
+  while (true) {
+    int length = 4;
+    for (int k = 32; k >= 1; k /= 2)
+      if (expected - ran >= k) {
+        length = k;
+        break;
+      }
+    if (timer_ != nullptr) {
+      for (int k = 0; k < length; ++k) body();
+    } else {
+      std::unique_ptr<GraphStep>& chunk = chunks_[{label, length}];
+      if (!chunk) chunk = std::make_unique<GraphStep>();
+      chunk->run(*this, [&] {
+        for (int k = 0; k < length; ++k) body();
+      });
+    }
+    ran += length;
+    const LoopFlag now = read(flag);
+    if (now.done != 0) {
+      expected = now.count;
+      return;
+    }
+  }
+}
 
 }  // namespace gs::cuda

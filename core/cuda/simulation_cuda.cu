@@ -116,6 +116,7 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
   const std::size_t n = static_cast<std::size_t>(n_);
   solver_vectors_ = DeviceBuffer<double>(18 * n);
   solver_blocks_ = DeviceBuffer<Sym3>(n);
+  solver_scalars_ = DeviceBuffer<WeilerScalars>(1);
   WeilerBuffers& w = buffers_.viscosity_solver;
   double* next = solver_vectors_.data();
   for (Vec3Field<double>* f : {&w.cg.x, &w.cg.b, &w.cg.r, &w.cg.z, &w.cg.d, &w.cg.q}) {
@@ -123,6 +124,7 @@ void CudaSimulation<Real>::allocate_viscosity_solver() {
     next += 3 * n;
   }
   w.block = solver_blocks_.data();
+  w.scalars = solver_scalars_.data();
   solver_fixed_ = DeviceBuffer<std::uint8_t>(n);
   w.fixed = solver_fixed_.data();
   const NeighborView<Real>& nb = buffers_.neighbors;

@@ -88,6 +88,7 @@ class CudaSimulation final : public Simulation {
   // cannot.
   DeviceBuffer<double> solver_vectors_;
   DeviceBuffer<Sym3> solver_blocks_;
+  DeviceBuffer<WeilerScalars> solver_scalars_;
   DeviceBuffer<std::uint8_t> solver_fixed_;
   DeviceBuffer<double> solver_pairs_;  // s_ij per neighbour list entry, the list's layout
   DeviceBuffer<Real> warm_start_;

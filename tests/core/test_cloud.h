@@ -72,6 +72,7 @@ class TestCloud {
     w.fixed = solver_fixed_.data();
     w.pairs = {solver_pairs_.data(), nb.capacity, nb.row_stride, nb.col_stride};
     w.rows = solver_rows_.allocate(n, nb.capacity);
+    w.scalars = &solver_scalars_;
     buffers_.viscosity_settings = settings;
   }
 
@@ -88,6 +89,7 @@ class TestCloud {
   std::vector<Sym3> solver_blocks_;
   std::vector<std::uint8_t> solver_fixed_;
   WeilerRowsStorage solver_rows_;
+  WeilerScalars solver_scalars_;
   StepBuffers<Real> buffers_;
   cpu::OpenMpExecutor exec_;
 };

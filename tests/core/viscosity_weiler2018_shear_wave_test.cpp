@@ -99,6 +99,8 @@ WaveResult shear_wave(int ny, bool lattice_scale) {
     next += 3 * n;
   }
   w.block = block.data();
+  WeilerScalars scalars;
+  w.scalars = &scalars;
   std::vector<std::uint8_t> fixed(n);
   w.fixed = fixed.data();
   std::vector<double> coeffs(static_cast<std::size_t>(n) * kNeighborCapacity);

@@ -52,11 +52,15 @@ struct HostSolver {
     w.block = block.data();
     w.fixed = fixed.data();
     w.pairs = {pairs.data(), capacity, capacity, 1};
+    w.scalars = &scalars;
   }
+  HostSolver(const HostSolver&) = delete;
+  HostSolver& operator=(const HostSolver&) = delete;
   std::vector<double> store;
   std::vector<Sym3> block;
   std::vector<std::uint8_t> fixed;
   std::vector<double> pairs;
+  WeilerScalars scalars;
   WeilerBuffers w;
 };
 

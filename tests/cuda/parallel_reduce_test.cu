@@ -1,6 +1,7 @@
 // CudaExecutor::parallel_reduce against the CPU's deterministic reduction: sums agree within the
 // round-off bound of the two summation orders, a max agrees exactly, n = 0 gives the identity, and
-// a reduction inside a graph capture is refused.
+// a reduction inside a graph capture is refused. reduce_into gives parallel_reduce's bits on the
+// device, also replayed in a graph; iterate runs its body exactly until the flag says done.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "core/cuda/cuda_executor.h"
+#include "core/cuda/cuda_graph.h"
 #include "core/cuda/cuda_handles.h"
 #include "core/cuda/device.h"
 #include "core/cuda/device_buffer.h"
@@ -106,6 +108,84 @@ TEST(CudaParallelReduce, IsRefusedInsideAGraphCapture) {
   cudaGraph_t graph = nullptr;
   GS_CUDA_CHECK(cudaStreamEndCapture(stream.get(), &graph));
   if (graph != nullptr) GS_CUDA_CHECK(cudaGraphDestroy(graph));
+}
+
+// *total = the sum of v[0, n) by reduce_into, on the device.
+void sum_into(CudaExecutor& exec, const double* v, int n, double* total) {
+  exec.reduce_into(
+      "sum", n, 0.0, [=] __device__(int i) { return v[i]; },
+      [] __device__(double a, double b) { return a + b; },
+      [=] __device__(double t) { *total = t; });
+}
+double device_sum_into(CudaExecutor& exec, const double* v, int n, double* total) {
+  sum_into(exec, v, n, total);
+  return exec.read(total);
+}
+
+TEST(CudaReduceInto, GivesTheBitsOfParallelReduceDirectlyAndInAGraph) {
+  GS_REQUIRE_CUDA_DEVICE();
+  const DeviceInfo device = require_device();
+  Stream stream;
+  CudaExecutor exec(stream.get(), device.multiprocessors);
+  DeviceBuffer<double> total(1);
+  // One block, many blocks, past the 1024-block cap; twice each (the ticket resets).
+  for (const int n : {1, 255, 4097, 300001, 2000003}) {
+    const std::vector<double> x = mixed_values<double>(n);
+    DeviceBuffer<double> d(x.size());
+    d.upload(x.data(), x.size(), exec.stream());
+    const double expected = device_sum(exec, x);
+    for (int repeat = 0; repeat < 2; ++repeat)
+      EXPECT_EQ(device_sum_into(exec, d.data(), n, total.data()), expected) << "n = " << n;
+  }
+  // Captured once, replayed over new values of the same buffer: each replay sums what is there.
+  const int n = 100000;
+  DeviceBuffer<double> d(n);
+  GraphStep graph;
+  const double* const v = d.data();
+  double* const out = total.data();
+  for (int round = 0; round < 3; ++round) {
+    const std::vector<double> x = mixed_values<double>(n + round);
+    d.upload(x.data() + round, n, exec.stream());
+    const std::vector<double> shown(x.begin() + round, x.end());
+    graph.run(exec, [&] { sum_into(exec, v, n, out); });
+    EXPECT_EQ(exec.read(out), device_sum(exec, shown)) << "replay " << round;
+  }
+  EXPECT_EQ(graph.recaptures(), 0);
+}
+
+// iterate's body: one more count unless done, done at `stop`.
+struct CountTo {
+  CudaExecutor& exec;
+  LoopFlag* flag;
+  int* stop;
+  void operator()() const {
+    LoopFlag* const f = flag;
+    const int* const s = stop;
+    exec.launch(1, [=] __device__(int) {
+      if (f->done) return;
+      ++f->count;
+      if (f->count >= *s) f->done = 1;
+    });
+  }
+};
+
+TEST(CudaIterate, RunsTheBodyUntilDoneAndNoFurtherWhateverTheLastCallsCount) {
+  GS_REQUIRE_CUDA_DEVICE();
+  const DeviceInfo device = require_device();
+  Stream stream;
+  CudaExecutor exec(stream.get(), device.multiprocessors);
+  DeviceBuffer<LoopFlag> flag(1);
+  DeviceBuffer<int> stop(1);
+  // Growing, shrinking and repeated counts: the chunks are sized by the previous call's count.
+  for (const int n : {1, 37, 37, 5, 100, 64, 3, 0, 33}) {
+    const LoopFlag start{n == 0 ? 1 : 0, 0};
+    flag.upload(&start, 1, exec.stream());
+    stop.upload(&n, 1, exec.stream());
+    iterate(exec, "count", CountTo{exec, flag.data(), stop.data()}, flag.data());
+    const LoopFlag end = exec.read(flag.data());
+    EXPECT_EQ(end.count, n);
+    EXPECT_EQ(end.done, 1);
+  }
 }
 
 }  // namespace
