@@ -119,9 +119,21 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
             }
       });
     if (found.first >= 0) return found;
+    // Only a particle within a spacing of a later body's box can be near one of its particles:
+    // one big body hashes nothing.
+    std::vector<BodyExtent> later;
+    for (int j = k + 1; j < body_count(setup); ++j) later.push_back(body_extent(body_at(setup, j)));
+    const auto near_later = [&](const Vec3d& r) {
+      for (const BodyExtent& e : later)
+        if (r.x > e.lo.x - s && r.x < e.hi.x + s && r.y > e.lo.y - s && r.y < e.hi.y + s &&
+            r.z > e.lo.z - s && r.z < e.hi.z + s)
+          return true;
+      return false;
+    };
+    if (later.empty()) continue;
     for_each_body_point(b, [&](const Vec3d& d, const std::array<int, 3>&) {
       const Vec3d r = b.center + d;
-      seen[cell_of(r)].push_back({r, k});
+      if (near_later(r)) seen[cell_of(r)].push_back({r, k});
     });
   }
   return {};

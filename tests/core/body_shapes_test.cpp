@@ -250,5 +250,18 @@ TEST(SeveralBodies, CheckSetupRejectsOverlapsMismatchesAndBadDimensions) {
   expect_rejected(one, "body.spacing: the sphere holds 7 particles");
 }
 
+// The overlap check hashes only particles within a spacing of a later body: a scene of one body of
+// the largest size (714,516,984 particles, whose hash alone would take ~100 GB and minutes) is
+// checked without enumerating it; overlaps are still found.
+TEST(SeveralBodies, TheOverlapCheckHashesOnlyParticlesNearALaterBody) {
+  SimulationSetup big;
+  big.body.particles_per_side = kMaxParticlesPerSide;
+  EXPECT_LT(first_body_overlap(big).first, 0);
+  SimulationSetup s = two_rods();
+  EXPECT_LT(first_body_overlap(s).first, 0);
+  s.more_bodies[0].body.center.z = 0.0195;
+  EXPECT_EQ(first_body_overlap(s).second, 1);
+}
+
 }  // namespace
 }  // namespace gs
