@@ -10,6 +10,8 @@ namespace gs::cuda {
 
 static_assert(GroupExecutor<CudaExecutor>,
               "the CUDA executor offers the contract of core/executor.h with lane groups");
+static_assert(kKeepsValues<CudaExecutor>,
+              "the CUDA executor keeps reductions and loops on the device (core/executor.h)");
 
 CudaExecutor::CudaExecutor(cudaStream_t stream, int multiprocessors, int lanes_per_particle)
     : stream_(stream),

@@ -104,10 +104,10 @@ __global__ void reduce_into_kernel(int n, Args a) {
   }
   __syncthreads();
   if (!last) return;
-  __threadfence();
+  // This block read no partial before: plain loads see the other blocks' fenced writes.
   acc = a.identity;
   for (unsigned b = threadIdx.x; b < gridDim.x; b += kReduceBlock)
-    acc = a.combine(acc, *static_cast<volatile const T*>(a.partial + b));
+    acc = a.combine(acc, a.partial[b]);
   tree();
   if (threadIdx.x == 0) {
     a.finish(s[0]);
