@@ -55,11 +55,18 @@ inline CgResult cg_result(const CgScalars& s) {
 }
 
 // The coarse step before every preconditioner pass of a two-level preconditioner (a coarse
-// level's restriction and solve of the residual r; no-ops once gate->done); NoCoarse: none, and
-// each iteration's residual update and preconditioner share one pass.
+// level's restriction and solve of the residual r; no-ops once gate->done), and fused() the part
+// of it that runs inside CG's own passes (add_residual(i, r_i) where the residual is updated,
+// clear(i) in the preconditioner pass; GS_HD); NoCoarse: none, and each iteration's residual
+// update and preconditioner share one pass.
+struct NoFusedCoarse {
+  GS_HD void add_residual(int, const Vec3<double>&) const {}
+  GS_HD void clear(int) const {}
+};
 struct NoCoarse {
   bool active() const { return false; }
   void operator()(Vec3Field<double>, const LoopFlag*) const {}
+  NoFusedCoarse fused() const { return {}; }
 };
 
 // (r . r, r . z) in one reduction.
@@ -123,9 +130,11 @@ void cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const CgScalars
                           const Finish& finish) {
   coarse(v.r, &s->loop);
   const Vec3Field<double> r = v.r, z = v.z;
+  const auto fused = coarse.fused();
   reduce_into(
       exec, "cg precondition", n, CgDots{},
       [=] GS_HD(int i) {
+        fused.clear(i);
         if (s->loop.done) return CgDots{};
         const Vec3<double> ri = r.get(i), zi = precondition(i, ri);
         z.set(i, zi);
@@ -152,11 +161,14 @@ struct CgIteration {
     const CgAdvance advance{CgTake{sc, cap}};
     apply(d, q, CgAlpha{sc}, &sc->loop);
     if (coarse.active()) {
+      const auto fused = coarse.fused();
       exec.parallel_for("cg update", n, [=] GS_HD(int i) {
         if (sc->loop.done) return;
         const double alpha = sc->alpha;
         x.set(i, x.get(i) + alpha * d.get(i));
-        r.set(i, r.get(i) - alpha * q.get(i));
+        const Vec3<double> ri = r.get(i) - alpha * q.get(i);
+        r.set(i, ri);
+        fused.add_residual(i, ri);
       });
       // r . r with r . z after the coarse step (the last iteration's coarse step is spent for
       // nothing).
@@ -212,6 +224,7 @@ void conjugate_gradient(Exec& exec, int n, const CgVectors& v, CgScalars* s, con
       });
   if (!residual_given) apply(x, q, CgIgnore{}, &s->loop);
   const CgTakeUnlessDone take{CgTake{s, cap}};
+  const auto fused = coarse.fused();
   reduce_into(
       exec, "cg update", n, CgDots{},
       [=] GS_HD(int i) {
@@ -221,7 +234,10 @@ void conjugate_gradient(Exec& exec, int n, const CgVectors& v, CgScalars* s, con
         }
         const Vec3<double> ri = residual_given ? r.get(i) : b.get(i) - q.get(i);
         r.set(i, ri);
-        if (two_level) return CgDots{dot(ri, ri), 0};
+        if (two_level) {
+          fused.add_residual(i, ri);
+          return CgDots{dot(ri, ri), 0};
+        }
         const Vec3<double> zi = precondition(i, ri);
         z.set(i, zi);
         d.set(i, zi);

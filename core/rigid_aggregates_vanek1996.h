@@ -26,7 +26,7 @@
 // Sums into aggregates run in slot order on executors without lane groups (the CPU: the same bits
 // for any thread count): the restriction Z^T r of every CG iteration over each aggregate's own
 // particles (grouped once per solve), the assembly as one serial loop. On a GPU they are atomics
-// (rounding-level differences, as its reductions).
+// (rounding-level differences, as its reductions), the restriction fused into CG's residual pass.
 #pragma once
 
 #include <cmath>
@@ -376,6 +376,9 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
       }
     });
   }
+  // The fused restriction adds into y (CoarseFusedRestriction): zero after its use as scratch.
+  if constexpr (kHasGroups<Exec>)
+    exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) { scaled[k] = 0; });
 }
 
 // Groups this solve's free particles by aggregate into b.member (host executors: the restriction
@@ -413,33 +416,75 @@ GS_HD GS_INLINE double coarse_row_dot(const double* row, const double* y, int m)
   return ((s[0] + s[4]) + (s[1] + s[5])) + ((s[2] + s[6]) + (s[3] + s[7])) + tail;
 }
 
+// A GPU's restriction, fused into CG's passes so that an iteration spends no pass of its own on
+// it: add_residual(i, r_i) adds particle i's share of Z^T r to y (atomics) inside the pass that
+// updates the residual, and clear(i) zeroes y again inside the z pass, which reads only the
+// solve's e. A rebuild leaves y zero. On host executors y is null and both do nothing: their
+// restriction sums each aggregate's own particles in solve_rigid_aggregates (no shared sums).
+template <typename Real>
+struct CoarseFusedRestriction {
+  ParticleView<Real> p;
+  const std::uint8_t* fixed = nullptr;
+  const int* aggregate_of_id = nullptr;
+  const double* center = nullptr;
+  double* y = nullptr;  // null: nothing to do
+  int m = 0;            // [-] coarse unknowns
+  GS_HD void add_residual(int i, const Vec3<double>& ri) const {
+    if (y == nullptr) return;
+    const int a = aggregate_of_id[p.id[i]];
+    if (a < 0 || fixed[i]) return;
+    const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
+                         p.z[i] - center[3 * a + 2]};
+    double u[6];
+    CoarseView::moments(ri, d, u);
+    for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
+  }
+  GS_HD void clear(int i) const {
+    if (y == nullptr) return;
+    for (int k = i; k < m; k += p.n) y[k] = 0;
+  }
+};
+
+// The fused restriction of this coarse level on executor Exec (a no-op one on host executors).
+template <typename Real, Executor Exec>
+CoarseFusedRestriction<Real> fused_restriction(const RigidAggregates& agg,
+                                               const ParticleView<Real>& p,
+                                               const std::uint8_t* fixed) {
+  CoarseFusedRestriction<Real> f;
+  f.p = p;
+  if constexpr (kHasGroups<Exec>) {
+    f.fixed = fixed;
+    f.aggregate_of_id = agg.buf.aggregate_of_id;
+    f.center = agg.buf.center;
+    f.y = agg.buf.y;
+    f.m = 6 * agg.aggregates;
+  }
+  return f;
+}
+
 // e = (Z^T A Z)^-1 Z^T r for the residual r, into agg.buf.e (nothing once gate->done); returns
-// what the z pass reads. On a
-// host executor, after this solve's group_rigid_aggregates.
+// what the z pass reads. On a host executor, after this solve's group_rigid_aggregates, the
+// restriction sums each aggregate's particles here; on a GPU y already holds Z^T r (the fused
+// restriction) and the dense product takes a lane group per row.
 template <typename Real, Executor Exec>
 CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
-                                  const ParticleView<Real>& p, const std::uint8_t* fixed,
-                                  Vec3Field<double> r, const LoopFlag* gate = nullptr) {
+                                  const ParticleView<Real>& p, Vec3Field<double> r,
+                                  const LoopFlag* gate = nullptr) {
   const RigidAggregatesBuffers b = agg.buf;
   const int m = 6 * agg.aggregates;
   double* const y = b.y;
   const int* const agg_of = b.aggregate_of_id;
   const double* const center = b.center;
-  const auto moments_of = [=] GS_HD(int i, int a, double* u) {
-    const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
-                         p.z[i] - center[3 * a + 2]};
-    CoarseView::moments(r.get(i), d, u);
-  };
+  const double* const mat = b.matrix;
+  double* const e = b.e;
   if constexpr (kHasGroups<Exec>) {
-    exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int k) {
-      if (!(gate && gate->done)) y[k] = 0;
-    });
-    exec.parallel_for("viscosity coarse solve", p.n, [=] GS_HD(int i) {
-      const int a = agg_of[p.id[i]];
-      if (a < 0 || fixed[i] || (gate && gate->done)) return;
-      double u[6];
-      moments_of(i, a, u);
-      for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
+    exec.parallel_for_groups("viscosity coarse solve", m, [=] GS_HD(int row, GroupOf<Exec> g) {
+      if (gate && gate->done) return;  // the same for every lane of the group
+      const double* const line = mat + static_cast<std::size_t>(row) * m;
+      double sum = 0;
+      for (int c = g.rank; c < m; c += g.size) sum += line[c] * y[c];
+      sum = g.sum(sum);
+      if (g.rank == 0) e[row] = -sum;
     });
   } else {
     const int* const member = b.member;
@@ -448,19 +493,20 @@ CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
       if (gate && gate->done) return;
       double s[6] = {};
       for (int k = start[a]; k < start[a + 1]; ++k) {
+        const int i = member[k];
+        const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
+                             p.z[i] - center[3 * a + 2]};
         double u[6];
-        moments_of(member[k], a, u);
+        CoarseView::moments(r.get(i), d, u);
         for (int c = 0; c < 6; ++c) s[c] += u[c];
       }
       for (int c = 0; c < 6; ++c) y[6 * a + c] = s[c];
     });
+    exec.parallel_for("viscosity coarse solve", m, [=](int row) {
+      if (gate && gate->done) return;
+      e[row] = -coarse_row_dot(mat + static_cast<std::size_t>(row) * m, y, m);
+    });
   }
-  const double* const mat = b.matrix;
-  double* const e = b.e;
-  exec.parallel_for("viscosity coarse solve", m, [=] GS_HD(int row) {
-    if (gate && gate->done) return;
-    e[row] = -coarse_row_dot(mat + static_cast<std::size_t>(row) * m, y, m);
-  });
   return {agg.grid, agg_of, center, e};
 }
 

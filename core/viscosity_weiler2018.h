@@ -367,7 +367,11 @@ struct WeilerCoarseStep {
   const std::uint8_t* fixed;
   bool active() const { return coarse != nullptr; }
   void operator()(Vec3Field<double> r, const LoopFlag* gate) const {
-    if (coarse) solve_rigid_aggregates(exec, *coarse, p, fixed, r, gate);
+    if (coarse) solve_rigid_aggregates(exec, *coarse, p, r, gate);
+  }
+  CoarseFusedRestriction<Real> fused() const {
+    if (!coarse) return {};
+    return fused_restriction<Real, Exec>(*coarse, p, fixed);
   }
 };
 

@@ -283,7 +283,7 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   // e' = the stored inverse applied to Z^T A Z e: the solve of (Z^T A Z + delta D) e' = Z^T A Z e,
   // D the diagonal and delta kCoarseRegularization, so Z^T A Z (e' - e) + delta D e' = 0.
   group_rigid_aggregates(exec, coarse.agg, p, fixed.data());
-  solve_rigid_aggregates(exec, coarse.agg, p, fixed.data(), field(au));
+  solve_rigid_aggregates(exec, coarse.agg, p, field(au));
   const std::vector<double> solved(coarse.agg.buf.e, coarse.agg.buf.e + m);
   std::vector<double> diff(m);
   double moved = 0, size = 0;
