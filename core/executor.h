@@ -50,6 +50,9 @@ struct Group {
   template <LaneGroup G>
   GS_HD void operator()(int, G) const {}
 };
+struct Select {
+  GS_HD bool operator()(int) const { return false; }
+};
 }  // namespace probe
 
 template <typename E>
@@ -85,6 +88,20 @@ concept GroupExecutor = Executor<E> && LaneGroup<typename E::Group> && requires(
   e.parallel_for_groups("label", 1, probe::Group{});
 };
 
+// Block groups and a pair sort (the GPU's, core/cuda/), for work on items too large for a warp (a
+// rigid piece): `BlockGroup`, a LaneGroup of a whole thread block, and
+//   exec.parallel_for_selected(label, n, select, fn)  fn(int i, BlockGroup g) for every i in
+//       [0, n) with select(i) (both GS_HD), one group per selected i
+//   exec.sort_pairs(label, n, bits, keys, keys_sorted, values, values_sorted)  the pairs
+//       (keys[i] >= 0, values[i]) ordered by the keys' low `bits` bits, stable
+// An executor with a Group alone (a host one in tests) keeps the loops of one thread per item.
+template <typename E>
+concept BlockExecutor = Executor<E> && LaneGroup<typename E::BlockGroup> &&
+    requires(E& e, const int* in, int* out) {
+  e.parallel_for_selected("label", 1, probe::Select{}, probe::Group{});
+  e.sort_pairs("label", 1, 1, in, out, in, out);
+};
+
 // Whether an executor says it offers lanes or groups; one that says so must satisfy the concept
 // (the passes static_assert it, so a half-made one fails there, not by falling back silently).
 template <typename Real, typename Exec>
@@ -94,6 +111,10 @@ inline constexpr bool kHasLanes = requires {
 template <typename Exec>
 inline constexpr bool kHasGroups = requires {
   typename Exec::Group;
+};
+template <typename Exec>
+inline constexpr bool kHasBlocks = requires {
+  typename Exec::BlockGroup;
 };
 
 // The group type parallel_for_groups hands its body: the executor's Group, or OneLane.
@@ -118,6 +139,35 @@ void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
     exec.parallel_for_groups(label, n, fn);
   } else {
     exec.parallel_for(label, n, [=](int i) { fn(i, OneLane{}); });
+  }
+}
+
+// The group type parallel_for_selected hands its body: the executor's BlockGroup, or OneLane.
+template <typename Exec>
+struct BlockGroupTypeOf {
+  using type = OneLane;
+};
+template <typename Exec>
+requires kHasBlocks<Exec>
+struct BlockGroupTypeOf<Exec> {
+  using type = typename Exec::BlockGroup;
+};
+template <typename Exec>
+using BlockGroupOf = typename BlockGroupTypeOf<Exec>::type;
+
+// fn(i, group) for every i in [0, n) with select(i), group a BlockGroupOf<Exec>: one block group
+// per selected i, or one lane per i.
+template <Executor Exec, typename Select, typename Fn>
+void parallel_for_selected(Exec& exec, const char* label, int n, const Select& select,
+                           const Fn& fn) {
+  if constexpr (kHasBlocks<Exec>) {
+    static_assert(BlockExecutor<Exec>,
+                  "an executor with a BlockGroup must offer parallel_for_selected and sort_pairs");
+    exec.parallel_for_selected(label, n, select, fn);
+  } else {
+    exec.parallel_for(label, n, [=](int i) {
+      if (select(i)) fn(i, OneLane{});
+    });
   }
 }
 

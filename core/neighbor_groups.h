@@ -15,19 +15,26 @@
 
 namespace gs {
 
-// A group of lanes sharing one particle: `size` lanes (a power of two), this one `rank`;
-// sum(v): the group's total of v, the same bits on every lane; kept_below(keep, &total): how many
-// lanes below this one keep, and in total how many of the group keep; sync(): makes the group's
-// global writes visible to the whole group.
+// A group of lanes sharing one particle (or one rigid piece): `size` lanes (a power of two), this
+// one `rank`; sum(v): the group's total of v, the same bits on every lane; sum_each(v, k) and
+// max_each(v, k): the same for each of v[0 .. k - 1] (k <= kGroupValuesMax), in one exchange;
+// min(v): the group's smallest int; kept_below(keep, &total): how many lanes below this one keep,
+// and in total how many of the group keep; sync(): makes the group's global writes visible to the
+// whole group. Every lane must reach every one of these calls.
 template <typename G>
-concept LaneGroup = requires(const G g, bool keep, int* total) {
+concept LaneGroup = requires(const G g, bool keep, int* total, double* values) {
   { g.size } -> std::convertible_to<int>;
   { g.rank } -> std::convertible_to<int>;
   { g.sum(1.0f) } -> std::same_as<float>;
   { g.sum(1.0) } -> std::same_as<double>;
+  g.sum_each(values, 1);
+  g.max_each(values, 1);
+  { g.min(1) } -> std::same_as<int>;
   { g.kept_below(keep, total) } -> std::same_as<int>;
   g.sync();
 };
+// The most values one sum_each or max_each takes.
+inline constexpr int kGroupValuesMax = 12;
 
 // The group of one lane: the scalar loops.
 struct OneLane {
@@ -38,6 +45,9 @@ struct OneLane {
   GS_HD T sum(T v) const {
     return v;
   }
+  GS_HD void sum_each(double*, int) const {}
+  GS_HD void max_each(double*, int) const {}
+  GS_HD int min(int v) const { return v; }
   GS_HD int kept_below(bool keep, int* total) const {
     *total = keep ? 1 : 0;
     return 0;

@@ -14,6 +14,8 @@
 // particle moves with its tweezers; a piece that would cross a wall is moved back as a whole,
 // keeps `restitution` of its normal velocity and takes the wall's condition on its tangential
 // velocity as a whole (walls(); core/wall_contact_coulomb.h per particle would squash it).
+// On a GPU (an executor with block groups) the labels come from a concurrent union-find and a
+// stable sort (label_concurrent), and each piece moves by one thread block (move_piece's group).
 #pragma once
 
 #include <cmath>
@@ -42,8 +44,20 @@ struct RigidBuffers {
   // on the device with the labels, so that the step needs no value on the host (a CUDA graph
   // replays it).
   int* count = nullptr;
+  // GPU only (label_concurrent; null elsewhere), each (n): the sort keys (label + 1 of a rigid
+  // slot, 0 for a fluid one), the keys sorted, and the slots 0 .. n - 1 (set once: the values).
+  int* key = nullptr;
+  int* key_sorted = nullptr;
+  int* slot = nullptr;
   long long particle_steps() const { return count[3] + (static_cast<long long>(count[4]) << 30); }
 };
+
+// [-] bits of label_concurrent's sort keys for n particles: keys 0 .. n.
+inline int rigid_key_bits(int n) {
+  int bits = 1;
+  while ((1ll << bits) <= n) ++bits;
+  return bits;
+}
 
 // [-] ints of scratch RigidBuffers need for n particles, and the buffers in `scratch` (host or
 // device memory of that many ints).
@@ -125,6 +139,102 @@ struct RigidPiecesCarlson2004 {
       if (lab[i] >= 0) r.member[cursor[lab[i]]++] = i;
   }
 
+  // label_concurrent's find: the root of slot i's piece while other threads hook roots. On the
+  // device the loads are volatile (another thread's hook must be seen, not a cached label); with
+  // `halve` it points each slot on the way at its grandparent, an ancestor, so the pieces stay
+  // the same (a hook changes roots only, and a slot that is no root never becomes one again).
+  GS_HD static int root_of(int* lab, int i, bool halve) {
+    volatile int* const v = lab;
+    for (;;) {
+      const int up = v[i];
+      if (up == i) return i;
+      const int grand = v[up];
+      if (halve && grand != up) v[i] = grand;
+      i = grand;
+    }
+  }
+  // Hooks root hi onto lo unless another thread hooked hi first; whether it did. Atomic on the
+  // device; the host version only lets the GS_HD bodies compile (a host runs label_serial).
+  GS_HD static bool hook(int* lab, int hi, int lo) {
+#if defined(__CUDA_ARCH__)
+    return atomicCAS(&lab[hi], hi, lo) == hi;
+#else
+    if (lab[hi] != hi) return false;
+    lab[hi] = lo;
+    return true;
+#endif
+  }
+  GS_HD static void count_one(int* c) {
+#if defined(__CUDA_ARCH__)
+    atomicAdd(c, 1);
+#else
+    ++*c;
+#endif
+  }
+
+  // label_serial's labels, members and counts on a GPU, in passes that need no value on the host
+  // (a CUDA graph replays them): each rigid particle joins its piece with those of its smaller
+  // rigid neighbours, hooking the larger root onto the smaller (whatever the order of the hooks,
+  // each piece's root ends as its smallest slot: label_serial's label); then every label becomes
+  // its root, a stable sort of the slots by label + 1 (0 for fluid) puts each piece's members
+  // together in slot order after the fluid slots, and piece_start marks where each piece's
+  // members begin and end in that order. Nothing rigid: every pass finds only fluid.
+  template <typename Real, Executor Exec>
+  static void label_concurrent(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
+                               const NeighborView<Real>& nb) {
+    const int n = p.n;
+    int* const lab = r.label;
+    int* const c = r.count;
+    int* const border = r.border;
+    exec.parallel_for("rigid labels", n, [=] GS_HD(int i) {
+      if (i == 0) c[0] = c[1] = 0;  // the next pass counts
+      if (lab[i] < 0) return;
+      int fluid = 0;
+      for_each_neighbor(nb, p, i, [&](int j, Real, Real, Real, Real) {
+        if (lab[j] < 0) {
+          fluid = 1;
+          return;
+        }
+        if (j >= i) return;
+        for (;;) {
+          const int a = root_of(lab, i, true), b = root_of(lab, j, true);
+          if (a == b || hook(lab, a > b ? a : b, a < b ? a : b)) break;
+        }
+      });
+      border[i] = fluid;
+    });
+    int* const key = r.key;
+    exec.parallel_for("rigid labels", n, [=] GS_HD(int i) {
+      if (lab[i] < 0) {
+        key[i] = 0;
+        return;
+      }
+      // No halving here: it could write a slot's old grandparent over the root stored below.
+      const int root = root_of(lab, i, false);
+      lab[i] = root;
+      key[i] = root + 1;
+      count_one(&c[0]);
+      if (root == i) count_one(&c[1]);
+    });
+    const int* const sorted = r.key_sorted;
+    exec.sort_pairs("rigid labels", n, rigid_key_bits(n), key, r.key_sorted, r.slot, r.member);
+    int* const start = r.piece_start;
+    exec.parallel_for("rigid labels", n, [=] GS_HD(int k) {
+      if (k == 0) {  // label_serial's counters (c[0] is complete: the pass before counted it)
+        c[2] = 0;
+        c[3] += c[0];
+        c[4] += c[3] >> 30;
+        c[3] &= (1 << 30) - 1;
+      }
+      // Piece root kk - 1 runs from its first sorted position to its last; where piece kk
+      // follows it both write start[kk], the same value.
+      const int kk = sorted[k];
+      if (kk == 0) return;
+      if (k == 0 || sorted[k - 1] != kk) start[kk - 1] = k;
+      if (k == n - 1 || sorted[k + 1] != kk) start[kk] = k + 1;
+    });
+  }
+
   // Where the force pass marks the rigid particles for label(): none without the VFT viscosity
   // (nothing freezes).
   template <typename Real>
@@ -134,12 +244,17 @@ struct RigidPiecesCarlson2004 {
   }
 
   // The labels and members of this step's pieces, and their counts in r.count, from the force
-  // pass's marks; one task, which returns at once where nothing is rigid (count[2] 0, which it
-  // leaves 0 for the next step's marks).
+  // pass's marks: on a GPU label_concurrent; elsewhere one task, which returns at once where
+  // nothing is rigid (count[2] 0, which it leaves 0 for the next step's marks).
   template <typename Real, Executor Exec>
   static void label(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                     const NeighborView<Real>& nb) {
-    exec.parallel_for("rigid labels", 1, [=] GS_HD(int) { label_serial(r, p, nb); });
+    if constexpr (kHasBlocks<Exec>) {
+      static_assert(BlockExecutor<Exec>, "an executor with a BlockGroup must sort pairs");
+      label_concurrent(exec, r, p, nb);
+    } else {
+      exec.parallel_for("rigid labels", 1, [=] GS_HD(int) { label_serial(r, p, nb); });
+    }
   }
 
   // The acceleration of rigid particle i by the glass outside its piece and gravity: fluid
@@ -191,15 +306,18 @@ struct RigidPiecesCarlson2004 {
   // slip keeps its tangential velocity V_t, friction shrinks |V_t| by mu dv_n, and no slip (also
   // within `reach` of the wall) takes it all, the position following as x += dt dv. Adds to
   // `shift` [m] and changes V; returns whether a no-slip wall holds the piece (its spin stops).
-  template <typename Real, typename Rotated>
+  template <typename Real, typename Rotated, LaneGroup G>
   GS_HD static bool walls(const StepParams<Real>& sp, const int* member, int begin, int end,
                           const Vec3<double>& origin, const Rotated& rotated, Vec3<double>& V,
-                          double* shift) {
+                          double* shift, G g) {
     const double lo[3] = {double(sp.lo_x), double(sp.lo_y), double(sp.lo_z)};
     const double hi[3] = {double(sp.hi_x), double(sp.hi_y), double(sp.hi_z)};
-    // [m] per axis the largest lo - x and x - hi over the members (> 0: past the wall)
-    double under[3] = {-1e300, -1e300, -1e300}, over[3] = {-1e300, -1e300, -1e300};
-    for (int k = begin; k < end; ++k) {
+    // [m] per axis the largest lo - x (under) and x - hi (over) over the members (> 0: past
+    // the wall): this lane's members, then the group's
+    double gap_of[6] = {-1e300, -1e300, -1e300, -1e300, -1e300, -1e300};
+    double* const under = gap_of;
+    double* const over = gap_of + 3;
+    for (int k = begin + g.rank; k < end; k += g.size) {
       const Vec3<double> x = origin + rotated(member[k]);
       const double xa[3] = {x.x, x.y, x.z};
       for (int a = 0; a < 3; ++a) {
@@ -207,6 +325,7 @@ struct RigidPiecesCarlson2004 {
         over[a] = std::fmax(over[a], xa[a] - hi[a]);
       }
     }
+    g.max_each(gap_of, 6);
     double v[3] = {V.x, V.y, V.z};
     const double e = double(sp.restitution), dt = sp.dt;
     bool held = false;
@@ -238,25 +357,36 @@ struct RigidPiecesCarlson2004 {
   }
 
   // Moves the piece with members member[begin, end) rigidly by dt (see the top of the file),
-  // from their velocities after this step's forces.
-  template <typename Real>
+  // from their velocities after this step's forces. The group's lanes share the members (lane r
+  // takes begin + r, + size, ...) and add up their sums; one lane runs the serial loops exactly.
+  template <typename Real, LaneGroup G>
   GS_HD static void move_piece(const ParticleView<Real>& p, const StepParams<Real>& sp,
-                               const int* member, int begin, int end) {
+                               const int* member, int begin, int end, G g) {
     const double dt = sp.dt, count = end - begin;
     Vec3<double> X, V;
     bool held = false;
-    int grip = -1;
-    for (int k = begin; k < end; ++k) {
+    int gripped = end;  // this lane's first gripped member
+    for (int k = begin + g.rank; k < end; k += g.size) {
       const int i = member[k];
       X += Vec3<double>{double(p.x[i]), double(p.y[i]), double(p.z[i])};
       V += Vec3<double>{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])};
       held = held || (p.flags[i] & flag::kFixed);
-      if (grip < 0 && (p.flags[i] & flag::kGripped)) grip = tool_of(p.flags[i]);
+      if (gripped == end && (p.flags[i] & flag::kGripped)) gripped = k;
     }
-    if (held) {  // stays exactly where it is
-      for (int k = begin; k < end; ++k) p.vx[member[k]] = p.vy[member[k]] = p.vz[member[k]] = 0;
+    {
+      double t[6] = {X.x, X.y, X.z, V.x, V.y, V.z};
+      g.sum_each(t, 6);
+      X = Vec3<double>{t[0], t[1], t[2]};
+      V = Vec3<double>{t[3], t[4], t[5]};
+    }
+    // -1: a member is held (whatever grips another); else the first gripped member, or end.
+    const int first = g.min(held ? -1 : gripped);
+    if (first < 0) {  // stays exactly where it is
+      for (int k = begin + g.rank; k < end; k += g.size)
+        p.vx[member[k]] = p.vy[member[k]] = p.vz[member[k]] = 0;
       return;
     }
+    const int grip = first < end ? tool_of(p.flags[member[first]]) : -1;
     X = X * (1 / count);
     V = V * (1 / count);
     // Per unit particle mass: L and I of the piece about X.
@@ -264,8 +394,8 @@ struct RigidPiecesCarlson2004 {
     // for a row of particles; each step keeps all but ~1e-9 / (|r|^2 / s^2) of the spin.
     const double side = std::cbrt(double(sp.mass) / double(sp.rho0)), self = 1e-9 * side * side;
     Vec3<double> L;
-    double ixx = count * self, iyy = ixx, izz = ixx, ixy = 0, ixz = 0, iyz = 0;
-    for (int k = begin; k < end; ++k) {
+    double ixx = g.rank == 0 ? count * self : 0, iyy = ixx, izz = ixx, ixy = 0, ixz = 0, iyz = 0;
+    for (int k = begin + g.rank; k < end; k += g.size) {
       const int i = member[k];
       const Vec3<double> d{p.x[i] - X.x, p.y[i] - X.y, p.z[i] - X.z};
       L += cross(d, Vec3<double>{double(p.vx[i]), double(p.vy[i]), double(p.vz[i])});
@@ -275,6 +405,17 @@ struct RigidPiecesCarlson2004 {
       ixy -= d.x * d.y;
       ixz -= d.x * d.z;
       iyz -= d.y * d.z;
+    }
+    {
+      double t[9] = {L.x, L.y, L.z, ixx, iyy, izz, ixy, ixz, iyz};
+      g.sum_each(t, 9);
+      L = Vec3<double>{t[0], t[1], t[2]};
+      ixx = t[3];
+      iyy = t[4];
+      izz = t[5];
+      ixy = t[6];
+      ixz = t[7];
+      iyz = t[8];
     }
     Vec3<double> w;  // [1/s] omega = I^-1 L by the adjugate (I is symmetric positive definite)
     {
@@ -307,16 +448,16 @@ struct RigidPiecesCarlson2004 {
     };
     double shift[3] = {0, 0, 0};
     const Vec3<double> free = V;
-    if (walls(sp, member, begin, end, X + V * dt, rotated, V, shift)) {
+    if (walls(sp, member, begin, end, X + V * dt, rotated, V, shift, g)) {
       w = Vec3<double>{};  // held by a no-slip wall: no spin either, and no turn this step
       turn();
       V = free;
       for (double& s : shift) s = 0;
-      walls(sp, member, begin, end, X + V * dt, rotated, V, shift);
+      walls(sp, member, begin, end, X + V * dt, rotated, V, shift, g);
     }
     // The free motion plus the walls' shift (V is the velocity after the walls).
     const Vec3<double> origin = X + free * dt + Vec3<double>{shift[0], shift[1], shift[2]};
-    for (int k = begin; k < end; ++k) {
+    for (int k = begin + g.rank; k < end; k += g.size) {
       const int i = member[k];
       const Vec3<double> d = rotated(i);
       const Vec3<double> x = origin + d, v = V + cross(w, d);
@@ -330,7 +471,7 @@ struct RigidPiecesCarlson2004 {
   }
 
   // After the integrator (which gave the rigid particles v + dt a and left them in place): every
-  // piece moves rigidly, each by one loop over its members.
+  // piece moves rigidly, each by one loop over its members (on a GPU one thread block's).
   template <typename Real, Executor Exec>
   static void move(Exec& exec, const RigidBuffers& r, const ParticleView<Real>& p,
                    const StepParams<Real>& sp) {
@@ -338,9 +479,11 @@ struct RigidPiecesCarlson2004 {
     const int* lab = r.label;
     const int* start = r.piece_start;
     const int* member = r.member;
-    exec.parallel_for("rigid pieces", n, [=] GS_HD(int root) {
-      if (lab[root] == root) move_piece(p, sp, member, start[root], start[root + 1]);
-    });
+    parallel_for_selected(
+        exec, "rigid pieces", n, [=] GS_HD(int root) { return lab[root] == root; },
+        [=] GS_HD(int root, BlockGroupOf<Exec> g) {
+          move_piece(p, sp, member, start[root], start[root + 1], g);
+        });
   }
 };
 

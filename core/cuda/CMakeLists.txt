@@ -25,6 +25,7 @@ add_library(glasssim_core_cuda STATIC
   device.cpp
   pass_timer.cpp
   cell_sort.cu
+  pair_sort.cu
   cuda_executor.cu
   simulation_cuda.cu
 )

@@ -17,6 +17,7 @@
 #include <cstring>
 #include <vector>
 
+#include "core/cuda/block_lane_group.h"
 #include "core/cuda/cuda_check.h"
 #include "core/cuda/device_buffer.h"
 #include "core/cuda/pass_timer.h"
@@ -25,6 +26,7 @@
 namespace gs::cuda {
 
 class CellSort;
+class PairSort;
 
 template <typename Fn>
 __global__ void for_each_index(int n, Fn fn) {
@@ -193,6 +195,17 @@ class CudaExecutor {
   bool finish_update();
   void finish_direct() { mode_ = LaunchMode::kDirect; }
 
+  // fn(i, group) for every i in [0, n) with select(i) (both GS_HD), one BlockLaneGroup per
+  // selected i (block_lane_group.h): for items too large for one thread, such as a rigid piece.
+  using BlockGroup = BlockLaneGroup;
+  template <typename Select, typename Fn>
+  void parallel_for_selected(const char* label, int n, Select select, Fn fn);
+  // Stable sort of the pairs (keys[i], values[i]), i < n, by the low `bits` bits of the keys
+  // (>= 0), with the PairSort attached (pair_sort.h, which defines it).
+  void sort_pairs(const char* label, int n, int bits, const int* keys, int* keys_sorted,
+                  const int* values, int* values_sorted);
+  void set_pair_sort(PairSort* sort) { pair_sort_ = sort; }
+
  private:
   // Per-pass events only when launching directly: a graph replays passes without host involvement.
   bool begin_timing(const char* label) {
@@ -227,6 +240,27 @@ class CudaExecutor {
   std::size_t next_ = 0;                        // kUpdate: index of the next expected kernel
   bool mismatch_ = false;                       // kUpdate: the recipe left the captured sequence
   DeviceBuffer<unsigned char> reduce_scratch_;  // parallel_reduce's partials, grown on demand
+  PairSort* pair_sort_ = nullptr;
 };
+
+template <typename Select, typename Fn>
+void CudaExecutor::parallel_for_selected(const char* label, int n, Select select, Fn fn) {
+  if (n <= 0) return;
+  const bool timed = begin_timing(label);
+  const SelectedBody<Select, Fn> body{select, fn};
+  // Enough blocks to fill the GPU, few enough that each scans a few chunks.
+  const unsigned chunks = (static_cast<unsigned>(n) + kBlockGroupThreads - 1) / kBlockGroupThreads;
+  const unsigned most = 4u * static_cast<unsigned>(multiprocessors_);
+  const dim3 block(kBlockGroupThreads), grid(chunks < most ? chunks : most);
+  const void* function = reinterpret_cast<const void*>(&for_each_selected<decltype(body)>);
+  if (mode_ == LaunchMode::kUpdate) {
+    update(function, n, grid, block, &body, sizeof body);
+    return;
+  }
+  for_each_selected<<<grid, block, 0, stream_>>>(n, body);
+  GS_CUDA_CHECK_LAUNCH("parallel_for_selected");
+  if (mode_ == LaunchMode::kCapture) remember(function, n, grid, block, &body, sizeof body);
+  if (timed) end_timing();
+}
 
 }  // namespace gs::cuda

@@ -42,6 +42,11 @@ void find_first_non_finite(CudaExecutor& exec, const ParticleView<Real>& p, int*
   });
 }
 
+// slot[i] = i: the rigid pieces' sort values (RigidBuffers::slot), set once.
+void set_slots(CudaExecutor& exec, int* slot, int n) {
+  exec.launch(n, [=] __device__(int i) { slot[i] = i; });
+}
+
 int checked_lanes(int lanes) {
   if (lanes != 0 && lanes != 1 && lanes != 4 && lanes != 8 && lanes != 16)
     throw InputError("CUDA lanes per particle must be 0 (automatic), 1, 4, 8 or 16, not " +
@@ -58,8 +63,10 @@ std::size_t CudaSimulation<Real>::device_bytes(const SimulationSetup& setup) {
   const ParticleFields fields = particle_fields(setup.physics);
   const std::size_t state = 2 * DeviceParticles<Real>::bytes(n, fields, setup.physics.heat);
   const std::size_t grid =
-      ((8 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 4) * sizeof(int);
-  return state + grid + CellSort::device_bytes(n, cells);
+      ((3 + kNeighborCapacity) * static_cast<std::size_t>(n) + cells + 2) * sizeof(int);
+  const std::size_t rigid = (rigid_scratch_size(n) + 3 * static_cast<std::size_t>(n)) * sizeof(int);
+  return state + grid + rigid + CellSort::device_bytes(n, cells) +
+         PairSort::device_bytes(n, rigid_key_bits(n));
 }
 
 template <typename Real>
@@ -80,7 +87,9 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
       neighbor_count_(static_cast<std::size_t>(n_)),
       first_bad_(1),
       rigid_scratch_(rigid_scratch_size(n_)),
+      rigid_sort_(3 * static_cast<std::size_t>(n_)),
       sort_(n_, grid_.cells()),
+      rigid_pair_sort_(n_, rigid_key_bits(n_)),
       exec_(stream_.get(), device.multiprocessors, checked_lanes(options.lanes_per_particle)),
       params_(make_step_params<Real>(setup, rho0_)),
       host_(n_, particle_fields(setup.physics), setup.physics.heat) {
@@ -101,7 +110,13 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
   // The counts start at 0: the labelling runs only once the force pass has marked a rigid one.
   GS_CUDA_CHECK(cudaMemsetAsync(rigid_scratch_.data(), 0, rigid_scratch_.bytes(), stream_.get()));
+  RigidBuffers& rigid = buffers_.rigid;
+  rigid.key = rigid_sort_.data();
+  rigid.key_sorted = rigid.key + n_;
+  rigid.slot = rigid.key_sorted + n_;
+  set_slots(exec_, rigid.slot, n_);
   exec_.set_cell_sort(&sort_);
+  exec_.set_pair_sort(&rigid_pair_sort_);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());

@@ -16,6 +16,7 @@
 #include "core/cuda/device.h"
 #include "core/cuda/device_buffer.h"
 #include "core/cuda/device_particles.h"
+#include "core/cuda/pair_sort.h"
 #include "core/cuda/pass_timer.h"
 #include "core/particle_state.h"
 #include "core/simulation.h"
@@ -70,11 +71,13 @@ class CudaSimulation final : public Simulation {
   DeviceBuffer<int> neighbor_list_;   // [-] (kNeighborCapacity * n) column k of slot i at k n + i
   DeviceBuffer<int> neighbor_count_;  // [-] (n)
   DeviceBuffer<int> first_bad_;       // [-] (1) smallest slot holding a non-finite value, or n
-  DeviceBuffer<int> rigid_scratch_;   // [-] (5 n + 2) RigidBuffers
+  DeviceBuffer<int> rigid_scratch_;   // [-] (rigid_scratch_size(n)) RigidBuffers
+  DeviceBuffer<int> rigid_sort_;      // [-] (3 n) RigidBuffers key, key_sorted, slot
   PinnedValue<int> first_bad_host_;   // its copy, valid once check_done_ has passed
   Event check_done_;
   bool check_pending_ = false;
   CellSort sort_;
+  PairSort rigid_pair_sort_;  // the rigid pieces' grouping (RigidPiecesCarlson2004::label)
   mutable PassTimer timer_;
   mutable CudaExecutor exec_;  // const outputs run reductions too
   GraphStep graph_;

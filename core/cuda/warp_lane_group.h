@@ -25,6 +25,27 @@ struct WarpLaneGroup {
 #endif
     return v;
   }
+  GS_HD void sum_each(double* v, int count) const {
+    for (int k = 0; k < count; ++k) v[k] = sum(v[k]);
+  }
+  // fmax is exact: every lane and every order give the same largest value.
+  GS_HD void max_each(double* v, int count) const {
+#if defined(__CUDA_ARCH__)
+    for (int k = 0; k < count; ++k)
+      for (int offset = size / 2; offset > 0; offset /= 2)
+        v[k] = fmax(v[k], __shfl_xor_sync(mask, v[k], offset, size));
+#else
+    (void)v;
+    (void)count;
+#endif
+  }
+  GS_HD int min(int v) const {
+#if defined(__CUDA_ARCH__)
+    for (int offset = size / 2; offset > 0; offset /= 2)
+      v = ::min(v, __shfl_xor_sync(mask, v, offset, size));
+#endif
+    return v;
+  }
   GS_HD int kept_below(bool keep, int* total) const {
 #if defined(__CUDA_ARCH__)
     if (size > 1) {

@@ -11,6 +11,8 @@ add_executable(glasssim_cuda_tests
   parallel_reduce_test.cu
   cuda_device_test.cpp
   grip_reaction_parity_test.cpp
+  rigid_pieces_carlson2004_parity_test.cpp
+  rigid_pieces_gpu.cu
   simulation_cuda_parity_test.cpp
   viscosity_weiler2018_parity_test.cpp
   cuda_test_support.cpp
