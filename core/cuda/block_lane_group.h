@@ -101,10 +101,11 @@ struct SelectedBody {
   Fn fn;
 };
 
-// fn(i, group) for every i in [0, n) with select(i), one block group per selected i: each block
-// takes chunks of kBlockGroupThreads candidates (blockIdx.x, + gridDim.x, ...), tests them one per
-// thread, and runs its chosen ones in index order. The grid depends on n only (a CUDA graph
-// replays it whatever is selected).
+// fn(i, group) for every i in [0, n) with select(i), one block group per selected i. Block b of
+// the grid's B takes the candidates i = b, b + B, b + 2 B, ..., kBlockGroupThreads at a time, one
+// per thread, and runs its chosen ones in index order: neighbouring candidates (a cluster of
+// small rigid pieces) go to different blocks. The grid depends on n only (a CUDA graph replays
+// it whatever is selected).
 template <typename Body>
 __global__ void __launch_bounds__(kBlockGroupThreads) for_each_selected(int n, Body body) {
   __shared__ double scratch[kGroupValuesMax * kBlockGroupWarps];
@@ -113,16 +114,16 @@ __global__ void __launch_bounds__(kBlockGroupThreads) for_each_selected(int n, B
   g.size = kBlockGroupThreads;
   g.rank = static_cast<int>(threadIdx.x);
   g.shared = scratch;
-  for (int base = static_cast<int>(blockIdx.x) * kBlockGroupThreads; base < n;
-       base += static_cast<int>(gridDim.x) * kBlockGroupThreads) {
-    const int i = base + g.rank;
-    const bool keep = i < n && body.select(i);
+  const long long blocks = gridDim.x;
+  for (long long round = 0; round * blocks < n; round += kBlockGroupThreads) {
+    const long long i = (round + g.rank) * blocks + blockIdx.x;
+    const bool keep = i < n && body.select(static_cast<int>(i));
     int total = 0;
     const int k = g.kept_below(keep, &total);
-    if (keep) chosen[k] = i;
+    if (keep) chosen[k] = static_cast<int>(i);
     __syncthreads();
     for (int c = 0; c < total; ++c) body.fn(chosen[c], g);
-    __syncthreads();  // every lane has read `chosen` before the next chunk's writes
+    __syncthreads();  // every lane has read `chosen` before the next round's writes
   }
 }
 

@@ -247,17 +247,18 @@ template <typename Select, typename Fn>
 void CudaExecutor::parallel_for_selected(const char* label, int n, Select select, Fn fn) {
   if (n <= 0) return;
   const bool timed = begin_timing(label);
-  const SelectedBody<Select, Fn> body{select, fn};
-  // Enough blocks to fill the GPU, few enough that each scans a few chunks.
-  const unsigned chunks = (static_cast<unsigned>(n) + kBlockGroupThreads - 1) / kBlockGroupThreads;
+  using Body = SelectedBody<Select, Fn>;
+  const Body body{select, fn};
+  // Enough blocks to fill the GPU (a few per multiprocessor), at most one per candidate.
   const unsigned most = 4u * static_cast<unsigned>(multiprocessors_);
-  const dim3 block(kBlockGroupThreads), grid(chunks < most ? chunks : most);
-  const void* function = reinterpret_cast<const void*>(&for_each_selected<decltype(body)>);
+  const unsigned candidates = static_cast<unsigned>(n);
+  const dim3 block(kBlockGroupThreads), grid(candidates < most ? candidates : most);
+  const void* function = reinterpret_cast<const void*>(&for_each_selected<Body>);
   if (mode_ == LaunchMode::kUpdate) {
     update(function, n, grid, block, &body, sizeof body);
     return;
   }
-  for_each_selected<<<grid, block, 0, stream_>>>(n, body);
+  for_each_selected<Body><<<grid, block, 0, stream_>>>(n, body);
   GS_CUDA_CHECK_LAUNCH("parallel_for_selected");
   if (mode_ == LaunchMode::kCapture) remember(function, n, grid, block, &body, sizeof body);
   if (timed) end_timing();
