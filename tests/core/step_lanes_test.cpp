@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <random>
+#include <vector>
 
 #include "core/cpu/openmp_executor.h"
 #include "core/initial_state.h"
@@ -77,6 +79,48 @@ struct NoSumGroups : ScalarExecutor {
   void parallel_for_groups(const char*, int, const Fn&) {}
 };
 static_assert(!LaneGroup<NoSum> && !GroupExecutor<NoSumGroups>);
+
+// An executor with block groups (of one lane) and a stable pair sort, as the GPU's: the rigid
+// pieces take its labelling (label_concurrent) and parallel_for_selected. Every loop is serial:
+// the host's hooks are no atomics.
+struct OneLaneBlocks {
+  cpu::OpenMpExecutor inner{1};
+  using BlockGroup = OneLane;
+  int selected_loops = 0, sorts = 0;
+
+  template <typename Fn>
+  void parallel_for(const char*, int n, const Fn& fn) {
+    for (int i = 0; i < n; ++i) fn(i);
+  }
+  template <typename... Args>
+  void sort_by_cell(const Args&... args) {
+    inner.sort_by_cell(args...);
+  }
+  template <typename T, typename Map, typename Combine>
+  T parallel_reduce(const char* label, int n, T identity, const Map& map, const Combine& combine) {
+    return inner.parallel_reduce(label, n, identity, map, combine);
+  }
+  template <typename Select, typename Fn>
+  void parallel_for_selected(const char*, int n, const Select& select, const Fn& fn) {
+    ++selected_loops;
+    for (int i = 0; i < n; ++i)
+      if (select(i)) fn(i, BlockGroup{});
+  }
+  void sort_pairs(const char*, int n, int bits, const int* keys, int* keys_sorted,
+                  const int* values, int* values_sorted) {
+    ++sorts;
+    std::vector<int> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    const int mask = (1 << bits) - 1;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return (keys[a] & mask) < (keys[b] & mask); });
+    for (int k = 0; k < n; ++k) {
+      keys_sorted[k] = keys[order[k]];
+      values_sorted[k] = values[order[k]];
+    }
+  }
+};
+static_assert(BlockExecutor<OneLaneBlocks> && !GroupExecutor<OneLaneBlocks>);
 
 constexpr int kCount = 1001;   // not a multiple of any lane width
 constexpr int kCapacity = 32;  // a random cloud of this density overflows some lists
@@ -184,6 +228,50 @@ TEST(StepLanes, AGroupExecutorRunsTheNeighbourPassesInItsGroups) {
   }
   EXPECT_EQ(groups.group_loops, 3 * 4);
   expect_same_state(grouped.view(), scalar.view());
+}
+
+// The GPU's labelling (a union-find whose hooks keep the smaller root, a stable sort by label,
+// piece starts from the sorted keys) gives the serial labelling's labels, borders, members (in
+// slot order) and counts, and with one lane the moves are the serial ones: the same bits.
+TEST(StepLanes, ABlockExecutorLabelsAndMovesTheRigidPiecesAsTheSerialLoops) {
+  Scene sc = bench_scene(10);
+  const SimulationSetup& s = sc.setup;
+  StepParams<float> sp = make_step_params<float>(s, rest_density(s));
+  ToolState tools;
+  test::TestCloud<float> blocked = hot_cloud<float>(s, false), scalar = hot_cloud<float>(s, false);
+  std::vector<int> sort_scratch(3 * kCount);
+  RigidBuffers& q = blocked.buffers().rigid;
+  q.key = sort_scratch.data();
+  q.key_sorted = q.key + kCount;
+  q.slot = q.key_sorted + kCount;
+  std::iota(q.slot, q.slot + kCount, 0);
+  // Besides the cold third (one piece), one particle in 20 cold anywhere: many small pieces.
+  std::mt19937 rng(11);
+  for (int i = 0; i < kCount; ++i)
+    if (rng() % 20 == 0) blocked.view().temperature[i] = scalar.view().temperature[i] = 700;
+  const RigidBuffers& r = scalar.buffers().rigid;
+  OneLaneBlocks blocks;
+  ScalarExecutor plain;
+  for (int k = 0; k < 4; ++k) {
+    set_tool_params(sp, tools, sc.commands_at((k + 1) * s.solver.dt));
+    step(blocks, blocked.buffers(), sp);
+    step(plain, scalar.buffers(), sp);
+    for (int c = 0; c < 5; ++c) EXPECT_EQ(q.count[c], r.count[c]) << "count " << c;
+    EXPECT_GT(r.count[1], 10);
+    for (int i = 0; i < kCount; ++i) {
+      ASSERT_EQ(q.label[i], r.label[i]) << "slot " << i;
+      if (r.label[i] < 0) continue;
+      EXPECT_EQ(q.border[i], r.border[i]) << "slot " << i;
+      if (r.label[i] != i) continue;
+      const int size = r.piece_start[i + 1] - r.piece_start[i];
+      ASSERT_EQ(q.piece_start[i + 1] - q.piece_start[i], size) << "piece " << i;
+      for (int m = 0; m < size; ++m)
+        ASSERT_EQ(q.member[q.piece_start[i] + m], r.member[r.piece_start[i] + m]) << "piece " << i;
+    }
+  }
+  EXPECT_EQ(blocks.sorts, 4);
+  EXPECT_EQ(blocks.selected_loops, 4);
+  expect_same_state(blocked.view(), scalar.view());
 }
 
 TEST(StepLanes, FloatLanesEqualScalarLoops) {
