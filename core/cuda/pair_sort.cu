@@ -6,8 +6,12 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/executor.h"
 
 namespace gs::cuda {
+
+static_assert(BlockExecutor<CudaExecutor>,
+              "the CUDA executor offers block groups and a pair sort (core/executor.h)");
 
 std::size_t PairSort::device_bytes(int n, int bits) {
   std::size_t bytes = 0;
