@@ -108,7 +108,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   buffers_.order = order_.data();
   buffers_.cell_start = cell_start_.data();
   buffers_.rigid = rigid_buffers(rigid_scratch_.data(), n_);
-  // The counts start at 0: the labelling runs only once the force pass has marked a rigid one.
+  // The counts start at 0 (the rigid particle-steps add up from there).
   GS_CUDA_CHECK(cudaMemsetAsync(rigid_scratch_.data(), 0, rigid_scratch_.bytes(), stream_.get()));
   RigidBuffers& rigid = buffers_.rigid;
   rigid.key = rigid_sort_.data();
