@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/cuda/block_lane_group.h"
 #include "core/cuda/cuda_check.h"
 #include "core/cuda/device_buffer.h"
 #include "core/cuda/pass_timer.h"
@@ -31,6 +32,7 @@ namespace gs::cuda {
 
 class CellSort;
 class GraphStep;
+class PairSort;
 
 template <typename Fn>
 __global__ void for_each_index(int n, Fn fn) {
@@ -227,10 +229,15 @@ class CudaExecutor {
     static_assert(sizeof(T) <= kReduceIntoBytes, "reduce_into's partials hold at most 64 bytes");
     const bool timed = begin_timing(label);
     const int blocks_needed = (n + kReduceBlock - 1) / kReduceBlock;
-    const int blocks = blocks_needed < 1 ? 1 : (blocks_needed < kReduceBlocksMax ? blocks_needed
-                                                                                 : kReduceBlocksMax);
+    const int blocks = blocks_needed < 1
+                           ? 1
+                           : (blocks_needed < kReduceBlocksMax ? blocks_needed : kReduceBlocksMax);
     using Args = ReduceInto<T, Map, Combine, Finish>;
-    const Args args{identity, map, combine, finish, reinterpret_cast<T*>(into_partials_.data()),
+    const Args args{identity,
+                    map,
+                    combine,
+                    finish,
+                    reinterpret_cast<T*>(into_partials_.data()),
                     into_arrived_.data()};
     issue(&reduce_into_kernel<Args>, n, dim3(blocks), dim3(kReduceBlock), args);
     if (timed) end_timing();
@@ -293,6 +300,17 @@ class CudaExecutor {
   bool finish_update();
   void finish_direct() { mode_ = LaunchMode::kDirect; }
 
+  // fn(i, group) for every i in [0, n) with select(i) (both GS_HD), one BlockLaneGroup per
+  // selected i (block_lane_group.h): for items too large for one thread, such as a rigid piece.
+  using BlockGroup = BlockLaneGroup;
+  template <typename Select, typename Fn>
+  void parallel_for_selected(const char* label, int n, Select select, Fn fn);
+  // Stable sort of the pairs (keys[i], values[i]), i < n, by the low `bits` bits of the keys
+  // (>= 0), with the PairSort attached (pair_sort.h, which defines it).
+  void sort_pairs(const char* label, int n, int bits, const int* keys, int* keys_sorted,
+                  const int* values, int* values_sorted);
+  void set_pair_sort(PairSort* sort) { pair_sort_ = sort; }
+
  private:
   // Per-pass events only when launching directly: a graph replays passes without host involvement.
   bool begin_timing(const char* label) {
@@ -334,6 +352,21 @@ class CudaExecutor {
   // iterate's chunk graphs by label and length.
   std::map<std::pair<std::string, int>, std::unique_ptr<GraphStep>> chunks_;
   std::map<std::string, int> chunk_total_;  // iterate: the last call's flag->count, by label
+  PairSort* pair_sort_ = nullptr;
 };
+
+template <typename Select, typename Fn>
+void CudaExecutor::parallel_for_selected(const char* label, int n, Select select, Fn fn) {
+  if (n <= 0) return;
+  const bool timed = begin_timing(label);
+  using Body = SelectedBody<Select, Fn>;
+  const Body body{select, fn};
+  // Enough blocks to fill the GPU (a few per multiprocessor), at most one per candidate.
+  const unsigned most = 4u * static_cast<unsigned>(multiprocessors_);
+  const unsigned candidates = static_cast<unsigned>(n);
+  const dim3 block(kBlockGroupThreads), grid(candidates < most ? candidates : most);
+  issue(&for_each_selected<Body>, n, grid, block, body);
+  if (timed) end_timing();
+}
 
 }  // namespace gs::cuda
