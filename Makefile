@@ -28,8 +28,9 @@ demo: configure
 	cmake --build $(BUILD) -j $(JOBS) --target glasssim
 	tools/demo $(BUILD)
 
-# docs/physics.md's before/after frames of issue 14 (docs/images/surface-tension.png, walls.png,
-# cold-glass.png) from scenarios/docs/: about a minute of one core; prints what each shows.
+# docs/physics.md's frames (docs/images/surface-tension.png, walls.png, cold-glass.png from
+# scenarios/docs/; pull-spike.png, cooling-cube.png, light-move.png from the shipped scenes): about
+# two minutes of one core; prints what each shows.
 docs-frames: configure
 	cmake --build $(BUILD) -j $(JOBS) --target glasssim
 	tools/docs-frames --build $(BUILD)
