@@ -134,8 +134,9 @@ TEST(FalconSampleSession, CommandsAreThoseOfTheScriptedPullSpikeButForTheDip) {
 // The replay's first 0.05 s (250 steps, the heating) step as the scripted scene's: the Falcon
 // scenario (its base chain), the driver's commands and the bench torch reach the simulation as the
 // scripted tools do, particle for particle. Together with the commands above, the replay is the
-// scripted pull-spike but for the dip; a replay of the whole second (5000 implicit steps, 6 CPU
-// minutes) is left to `glasssim replay` (README, "Novint Falcon").
+// scripted pull-spike but for the dip; a replay of the whole second (5000 implicit steps, 1.5 CPU
+// minutes) is left to `glasssim replay` (README, "Novint Falcon"; docs/physics.md, "Pull
+// spike": it separates as the scene does).
 TEST(FalconSampleSession, ReplayStepsAsTheScriptedScene) {
   if (!slow_tests_enabled())
     GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (2 x 250 implicit steps)";
