@@ -83,14 +83,14 @@ Layers layers(const Snapshot& s, double spacing) {
 //   1 thread; the docs' figures from before them, 28 -> 24 -> 16 gripped, a split at ~0.66 s and
 //   a ~2.8 mm spike, hold): frozen 1116 at step 2000 and 3328 at the end, gripped 28 from step
 //   12000, 24 at 30000, 16 from 32000, split between steps 32000 and 34000 (0.64-0.68 s) into a
-//   16-particle clump and the body (4080), spike 2.81 mm above the shoulder. CoolingCube's
-//   printed figures in docs/physics.md (1500 -> 796 degC, 2608 frozen) were measured before
-//   rigid pieces; its assertions pass with them.
+//   16-particle clump and the body (4080), spike 2.81 mm above the shoulder. CoolingCube with
+//   rigid pieces (2026-12-24): 1500 -> 807 degC (796 before them), top cooler than bottom by
+//   8-29 degC over steps 2,000-9,000.
 
 // Measured: the top layer is cooler than the bottom layer while the skin is still fluid (steps
-// 2,000-9,000, by 7-28 degC): gravity compresses the lower layers, so fewer of them count as
+// 2,000-9,000, by 8-29 degC): gravity compresses the lower layers, so fewer of them count as
 // surface (rho <= 0.98 rho0) and lose heat to air, the thesis's explanation. Once the skin has
-// frozen (~10,000 steps) the difference vanishes and reverses by a few degC (docs/physics.md).
+// frozen (~11,000 steps) the difference reverses, by up to 25 degC (docs/physics.md).
 TEST(ThesisScenes, CoolingCubeCoolsMonotonicallySurfaceFirstTopBeforeBottom) {
   SKIP_UNLESS_SLOW();
   const Scene sc = thesis_cooling_cube_scene();
