@@ -75,8 +75,9 @@ sanitize: deps
 # are left in $(FUZZ_BUILD)/findings/.
 FUZZ_BUILD ?= build-fuzz
 FUZZ_SECONDS ?= 60
+FUZZ_SEED ?= 0
 fuzz: deps
-	tools/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
+	FUZZ_SEED=$(FUZZ_SEED) tools/fuzz $(FUZZ_BUILD) $(FUZZ_SECONDS)
 
 bench: build
 	$(BUILD)/app/glasssim bench
