@@ -1,5 +1,7 @@
 #include "core/cuda/simulation_cuda.h"
 
+#include "core/cuda/compiled_once.h"
+
 #include <string>
 #include <type_traits>
 
@@ -330,6 +332,19 @@ std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup, const 
 
 std::unique_ptr<Simulation> make_simulation(const SimulationSetup& setup) {
   return make_simulation(setup, Options{});
+}
+
+// The compiled_once.h functions: the simulation's own instantiations.
+void sort_into_cells_compiled(CudaExecutor& exec, StepBuffers<float>& b) {
+  sort_into_cells(exec, b);
+}
+void label_rigid_pieces_compiled(CudaExecutor& exec, const RigidBuffers& r,
+                                 const ParticleView<float>& p, const NeighborView<float>& nb) {
+  RigidPiecesCarlson2004::label(exec, r, p, nb);
+}
+void move_rigid_pieces_compiled(CudaExecutor& exec, const RigidBuffers& r,
+                                const ParticleView<float>& p, const StepParams<float>& sp) {
+  RigidPiecesCarlson2004::move(exec, r, p, sp);
 }
 
 }  // namespace gs::cuda

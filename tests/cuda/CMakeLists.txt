@@ -6,6 +6,7 @@ if(NOT GLASSSIM_HAVE_CUDA)
 endif()
 
 add_executable(glasssim_cuda_tests
+  crash_backtrace.cpp
   cell_sort_test.cu
   cuda_graph_test.cu
   parallel_reduce_test.cu
@@ -28,6 +29,12 @@ target_link_libraries(glasssim_cuda_tests PRIVATE glasssim_backends glasssim_cor
 target_compile_definitions(glasssim_cuda_tests PRIVATE
   GLASSSIM_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden")
 gtest_discover_tests(glasssim_cuda_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+# No GPU needed: a __host__ __device__ lambda defined in two objects of one binary crashes it
+# (core/cuda/compiled_once.h).
+add_test(NAME CudaLambdas.NoneIsDefinedInTwoObjectsOfTheTestBinary
+  COMMAND ${PROJECT_SOURCE_DIR}/tools/check-cuda-lambdas $<TARGET_OBJECTS:glasssim_cuda_tests>
+    $<TARGET_OBJECTS:glasssim_core_cuda>)
+set_tests_properties(CudaLambdas.NoneIsDefinedInTwoObjectsOfTheTestBinary PROPERTIES LABELS unit)
 
 add_executable(glasssim_cuda_bench cuda_bench_main.cpp cuda_test_support.cpp)
 target_link_libraries(glasssim_cuda_bench PRIVATE glasssim_backends glasssim_core_cuda

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/cuda/cell_sort.h"
+#include "core/cuda/compiled_once.h"
 #include "core/cuda/cuda_executor.h"
 #include "core/cuda/cuda_handles.h"
 #include "core/cuda/device.h"
@@ -102,7 +103,7 @@ long long brute_force_pairs(const std::vector<Vec3f>& p, float h2) {
   return pairs;
 }
 
-// Builds the grid and neighbour lists with the shared recipe's sort_into_cells on the device;
+// Builds the grid and neighbour lists with the shared recipe's sort_into_cells on the device
 // counts, per particle, the neighbours for_each_neighbor visits other than itself. A small list
 // capacity sends crowded particles through the grid fallback, so both paths are counted.
 long long device_pairs(const std::vector<Vec3f>& points, float h, int capacity) {
@@ -139,7 +140,7 @@ long long device_pairs(const std::vector<Vec3f>& points, float h, int capacity) 
   b.order = order.data();
   b.cell_start = start.data();
   copy_fields(b.particles, hv, cudaMemcpyHostToDevice, stream.get());
-  sort_into_cells(exec, b);
+  cuda::sort_into_cells_compiled(exec, b);
   const ParticleView<float> p = b.particles;
   const NeighborView<float> lists = b.neighbors;
   int* const count = neighbours.data();

@@ -1,5 +1,6 @@
 #include "tests/cuda/rigid_pieces_gpu.h"
 
+#include "core/cuda/compiled_once.h"
 #include "core/cuda/cuda_executor.h"
 #include "core/cuda/cuda_handles.h"
 #include "core/cuda/device.h"
@@ -52,8 +53,8 @@ RigidGpuResult gpu_rigid_pieces(const ParticleView<float>& p, const NeighborView
   r.key_sorted = r.key + n;
   r.slot = r.key_sorted + n;
   set_slots(exec, r.slot, n);
-  RigidPiecesCarlson2004::label(exec, r, dp, dnb);
-  if (move) RigidPiecesCarlson2004::move(exec, r, dp, sp);
+  label_rigid_pieces_compiled(exec, r, dp, dnb);
+  if (move) move_rigid_pieces_compiled(exec, r, dp, sp);
   RigidGpuResult out;
   out.scratch.resize(rigid.size());
   scratch.download(out.scratch.data(), out.scratch.size(), stream.get());
