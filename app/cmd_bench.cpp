@@ -154,14 +154,11 @@ int bench(const BenchArgs& args) {
   rows.push_back({std::to_string(sides.front()) + "^3, heat + surface tension off",
                   timed(lean, args.seconds)});
   const std::size_t lean_row = rows.size() - 1;
-  // The implicit viscosity over the VFT range up to 1e8 Pa s (the explicit step clamps at 25), at
-  // every size: each step carries a CG solve, whose iterations grow with the body.
+  // The implicit viscosity solve at every size (implicit_bench_scene).
   const std::size_t implicit_rows = rows.size();
   for (int side : sides) {
-    SimulationSetup implicit = bench_setup(side, backend);
-    implicit.physics.viscosity_solver = ViscositySolver::kImplicit;
-    implicit.physics.viscosity_max = 1e8;
-    implicit.physics.freeze_viscosity = 1e9;
+    SimulationSetup implicit = implicit_bench_scene(side).setup;
+    implicit.solver.backend = backend;
     rows.push_back(
         {std::to_string(side) + "^3, implicit viscosity to 1e8", timed(implicit, args.seconds)});
   }

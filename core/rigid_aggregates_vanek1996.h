@@ -183,6 +183,38 @@ GS_HD GS_INLINE void scatter_add(double* to, double v) {
 #endif
 }
 
+// y[6 a + k] += u[k] for k < 6 where a >= 0 (each thread its own a; a < 0 adds nothing): on a GPU
+// each run of a full warp's lanes with one aggregate first sums itself (a segmented scan) and its
+// last lane adds the total, because thousands of particles share each aggregate and atomics on one
+// address serialise (the fused restriction was two thirds of a 1e6-particle implicit step with an
+// atomic per particle). Particles are in cell order, so a warp holds a few long runs. Elsewhere
+// scatter_add's.
+GS_HD GS_INLINE void scatter_add_moments(double* y, int a, const double* u) {
+#ifdef __CUDA_ARCH__
+  const unsigned warp = __activemask();
+  if (warp == 0xffffffffu) {
+    unsigned lane;
+    asm("mov.u32 %0, %%laneid;" : "=r"(lane));
+    const int before = __shfl_up_sync(warp, a, 1);
+    const int after = __shfl_down_sync(warp, a, 1);
+    const unsigned heads = __ballot_sync(warp, lane == 0 || before != a);
+    const unsigned head = 31 - __clz(heads & (0xffffffffu >> (31 - lane)));  // my run's first lane
+    double v[6];
+    for (int k = 0; k < 6; ++k) v[k] = u[k];
+    for (unsigned offset = 1; offset < 32; offset *= 2)
+      for (int k = 0; k < 6; ++k) {
+        const double o = __shfl_up_sync(warp, v[k], offset);
+        if (lane >= head + offset) v[k] += o;
+      }
+    if (a >= 0 && (lane == 31 || after != a))
+      for (int k = 0; k < 6; ++k) atomicAdd(&y[6 * a + k], v[k]);
+    return;
+  }
+#endif
+  if (a < 0) return;
+  for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
+}
+
 // m[row + r][col + c] += w u_r v_c for r, c < 6 (m: the dense matrix of `dofs` columns).
 GS_HD GS_INLINE void scatter_add_outer(double* m, int dofs, int row, int col, const double* u,
                                        const double* v, double w) {
@@ -431,13 +463,15 @@ struct CoarseFusedRestriction {
   int m = 0;            // [-] coarse unknowns
   GS_HD void add_residual(int i, const Vec3<double>& ri) const {
     if (y == nullptr) return;
-    const int a = aggregate_of_id[p.id[i]];
-    if (a < 0 || fixed[i]) return;
-    const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
-                         p.z[i] - center[3 * a + 2]};
-    double u[6];
-    CoarseView::moments(ri, d, u);
-    for (int k = 0; k < 6; ++k) scatter_add(&y[6 * a + k], u[k]);
+    // Every lane reaches scatter_add_moments (a = -1: nothing to add), which sums a warp's lanes.
+    const int a = fixed[i] ? -1 : aggregate_of_id[p.id[i]];
+    double u[6] = {};
+    if (a >= 0) {
+      const Vec3<double> d{p.x[i] - center[3 * a], p.y[i] - center[3 * a + 1],
+                           p.z[i] - center[3 * a + 2]};
+      CoarseView::moments(ri, d, u);
+    }
+    scatter_add_moments(y, a, u);
   }
   GS_HD void clear(int i) const {
     if (y == nullptr) return;

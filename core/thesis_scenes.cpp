@@ -149,4 +149,12 @@ Scene bench_scene(int particles_per_side) {
   return sc;
 }
 
+Scene implicit_bench_scene(int particles_per_side) {
+  Scene sc = bench_scene(particles_per_side);
+  sc.setup.physics.viscosity_solver = ViscositySolver::kImplicit;
+  sc.setup.physics.viscosity_max = 1e8;
+  sc.setup.physics.freeze_viscosity = 1e9;
+  return sc;
+}
+
 }  // namespace gs

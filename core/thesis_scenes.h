@@ -39,5 +39,8 @@ Scene light_move_scene();
 // 1300 degC, the burner on the top and the tweezers pulling from it (thesis_pull_spike_scene
 // scaled).
 Scene bench_scene(int particles_per_side);
+// The benchmark scene with the implicit viscosity solve over the VFT range up to 1e8 Pa s (the
+// explicit step clamps at 25): each step carries a CG solve, whose iterations grow with the body.
+Scene implicit_bench_scene(int particles_per_side);
 
 }  // namespace gs

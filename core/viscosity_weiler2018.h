@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 #if defined(__AVX2__) && defined(__FMA__) && !defined(__CUDACC__)
 #include <immintrin.h>
@@ -36,6 +37,7 @@
 #include "core/conjugate_gradient.h"
 #include "core/kernels_muller2003.h"
 #include "core/neighbor_grid.h"
+#include "core/neighbor_groups.h"
 #include "core/particle_state.h"
 #include "core/rigid_aggregates_vanek1996.h"
 #include "core/step_params.h"
@@ -77,6 +79,27 @@ struct ListPairs {
   template <typename Fn>
   GS_HD GS_INLINE void operator()(int i, Fn&& fn) const {
     for_each_neighbor(nb, p, i, fn);
+  }
+  // Lane g.rank's share of the same pairs, fn(visit, j, dx, dy, dz, r2): list entries rank, rank +
+  // size, ..., each with its place in operator()'s order; past the list's capacity a share of the
+  // grid's candidates, visit kUnknownVisit (its coefficient is computed, not read).
+  static constexpr int kUnknownVisit = 1 << 30;
+  template <LaneGroup G, typename Fn>
+  GS_HD GS_INLINE void group(int i, const G& g, Fn&& fn) const {
+    const int count = nb.count[i];
+    if (count >= nb.capacity) {
+      for_each_neighbor_group(nb, p, i, g, [&](int j, Real dx, Real dy, Real dz, Real r2) {
+        fn(kUnknownVisit, j, dx, dy, dz, r2);
+      });
+      return;
+    }
+    const int* const row = nb.list + static_cast<long long>(i) * nb.row_stride;
+    const Real xi = p.x[i], yi = p.y[i], zi = p.z[i];
+    for (int k = g.rank; k < count; k += g.size) {
+      const int j = row[static_cast<long long>(k) * nb.col_stride];
+      const Real dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      fn(k, j, dx, dy, dz, dx * dx + dy * dy + dz * dz);
+    }
   }
 };
 
@@ -215,6 +238,32 @@ GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView
     lap += (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
   });
   return ui - double(sp.dt) * lap;
+}
+
+// weiler_apply over a lane group (every lane gets the row): each lane sums its share of the pairs,
+// then the group adds the shares. A small body on a GPU has too few particles to fill it with one
+// thread per row, and a row's ~30 pairs in one thread made the product latency-bound.
+template <typename Real, LaneGroup G>
+GS_HD GS_INLINE Vec3<double> weiler_apply_group(const ListPairs<Real>& pairs,
+                                                const ParticleView<Real>& p,
+                                                const StepParams<Real>& sp,
+                                                const WeilerPairCoeffs& c,
+                                                const std::uint8_t* fixed, Vec3Field<double> u,
+                                                int i, const G& g) {
+  const Vec3<double> ui = u.get(i);
+  if (fixed[i]) return ui;
+  double lap[3] = {0, 0, 0};
+  pairs.group(i, g, [&](int visit, int j, Real dx, Real dy, Real dz, Real r2) {
+    if (j == i) return;
+    const Vec3<double> xij{double(dx), double(dy), double(dz)};
+    const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
+    const Vec3<double> t = (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
+    lap[0] += t.x;
+    lap[1] += t.y;
+    lap[2] += t.z;
+  });
+  g.sum_each(lap, 3);
+  return ui - double(sp.dt) * Vec3<double>{lap[0], lap[1], lap[2]};
 }
 
 // Row i of A u from the rows' records (rows.on()), or the list where the row did not fit.
@@ -395,6 +444,23 @@ struct WeilerApply {
     const WeilerPairCoeffs c = coeffs;
     const WeilerRows ro = rows;
     const std::uint8_t* const f = fixed;
+    // Where the executor spreads a particle over several lanes (a small body on a GPU): the product
+    // by lane groups, then the dot in a pass of its own.
+    if constexpr (kHasGroups<Exec> && std::is_same_v<Pairs, ListPairs<Real>> &&
+                  requires { exec.lanes_for(0); }) {
+      if (exec.lanes_for(pv.n) > 1) {
+        parallel_for_groups(exec, "viscosity cg", pv.n, [=] GS_HD(int i, GroupOf<Exec> g) {
+          if (gate && gate->done) return;
+          const Vec3<double> ai = weiler_apply_group(pr, pv, s, c, f, in, i, g);
+          if (g.rank == 0) out.set(i, ai);
+        });
+        reduce_into(
+            exec, "viscosity cg", pv.n, 0.0,
+            [=] GS_HD(int i) { return gate && gate->done ? 0.0 : dot(in.get(i), out.get(i)); },
+            [] GS_HD(double u, double w) { return u + w; }, finish);
+        return;
+      }
+    }
     reduce_into(
         exec, "viscosity cg", pv.n, 0.0,
         [=] GS_HD(int i) {

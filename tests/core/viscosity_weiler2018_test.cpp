@@ -82,8 +82,9 @@ struct HostCoarse {
 // A jittered side^3 lattice with SPH densities, per-particle viscosities spread log-uniformly
 // over [mu_lo, mu_hi] and random velocities.
 struct Body {
-  Body(double mu_lo, double mu_hi, unsigned seed, int side = 8)
-      : cloud(positions(seed, side), {-0.002, -0.002, -0.002}, {0.02, 0.02, 0.02}, 2 * kSpacing),
+  Body(double mu_lo, double mu_hi, unsigned seed, int side = 8, int list_capacity = 64)
+      : cloud(positions(seed, side), {-0.002, -0.002, -0.002}, {0.02, 0.02, 0.02}, 2 * kSpacing,
+              list_capacity),
         sp(params(1e-4)) {
     const ParticleView<double> p = cloud.view();
     std::mt19937 rng(seed);
@@ -394,6 +395,44 @@ TEST(ViscosityWeiler2018, RowRecordsGiveTheListProductToRounding) {
     } else {
       EXPECT_GT(overflowed, 0);
       EXPECT_GT(fitted, 0);  // the jittered lattice's corners have few neighbours
+    }
+  }
+}
+
+// The GPU's product by lane groups (weiler_apply_group) visits each lane's share of the pairs with
+// their places in the list, so that it reads the stored coefficients of the same pairs; past a
+// list's capacity it computes them. With one lane it must give weiler_apply's bits, for lists that
+// hold every neighbour and for lists that overflow into the grid.
+TEST(ViscosityWeiler2018, LaneGroupProductGivesTheListProductsBitsWithOneLane) {
+  for (const int list_capacity : {64, 12}) {
+    Body body(1e2, 1e8, 7, 8, list_capacity);
+    const ParticleView<double> p = body.view();
+    const int n = p.n;
+    std::vector<std::uint8_t> fixed(n, 0);
+    for (int i = 0; i < n; i += 7) fixed[i] = 1;
+    std::vector<double> u(3 * n), zero(3 * n, 0.0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    for (double& v : u) v = unit(rng);
+    const auto field = [n](std::vector<double>& v) {
+      return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
+    };
+    const int stored = 20;  // coefficients kept per particle: some lists hold more pairs
+    std::vector<double> coefficients(static_cast<std::size_t>(n) * stored);
+    const WeilerPairCoeffs c{coefficients.data(), stored, stored, 1};
+    for (int i = 0; i < n; ++i)
+      weiler_setup_row(body.pairs(), p, body.sp, c, WeilerRows{}, fixed.data(), field(zero), i);
+    int overflowed = 0;
+    for (int i = 0; i < n; ++i) {
+      overflowed += body.cloud.neighbors().count[i] >= list_capacity ? 1 : 0;
+      const Vec3d list = weiler_apply(body.pairs(), p, body.sp, c, fixed.data(), field(u), i);
+      const Vec3d group =
+          weiler_apply_group(body.pairs(), p, body.sp, c, fixed.data(), field(u), i, OneLane{});
+      ASSERT_EQ(std::memcmp(&list, &group, sizeof(Vec3d)), 0)
+          << "row " << i << " of lists of " << list_capacity;
+    }
+    if (list_capacity == 12) {
+      EXPECT_GT(overflowed, 0);
     }
   }
 }

@@ -47,7 +47,7 @@ Timing time_mode(const Scene& scene, const gs::cuda::Options& options, int warmu
   return t;
 }
 
-void print_passes(const Scene& scene, int warmup, int steps) {
+void print_passes(const Scene& scene, const char* name, int warmup, int steps) {
   gs::SimulationSetup setup = scene.setup;
   setup.solver.backend = gs::BackendKind::kCuda;
   gs::cuda::Options options;
@@ -60,8 +60,8 @@ void print_passes(const Scene& scene, int warmup, int steps) {
   double total = 0;
   for (std::size_t k = 0; k < after.size(); ++k)
     total += after[k].second - (k < before.size() ? before[k].second : 0.0);
-  std::printf("\n%d particles, per pass (timed mode, CUDA events, %d steps):\n\n", sim->count(),
-              steps);
+  std::printf("\n%d particles, %s, per pass (timed mode, CUDA events, %d steps):\n\n",
+              sim->count(), name, steps);
   std::printf("| pass | us/step | share |\n| --- | --- | --- |\n");
   for (std::size_t k = 0; k < after.size(); ++k) {
     const double s = after[k].second - (k < before.size() ? before[k].second : 0.0);
@@ -118,7 +118,9 @@ int main(int argc, char** argv) {
     }
     for (const int side : sides) {
       const long long n = 1ll * side * side * side;
-      print_passes(gs::bench_scene(side), 20, n <= 100000 ? 500 : 20);
+      print_passes(gs::bench_scene(side), "all thesis physics", 20, n <= 100000 ? 500 : 20);
+      print_passes(gs::implicit_bench_scene(side), "implicit viscosity to 1e8", 20,
+                   n <= 100000 ? 200 : 10);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glasssim_cuda_bench: %s\n", e.what());
