@@ -119,13 +119,6 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   set_slots(exec_, rigid.slot, n_);
   exec_.set_cell_sort(&sort_);
   exec_.set_pair_sort(&rigid_pair_sort_);
-  // One sort now, so that CUB's radix sort is not first launched inside a graph capture (the
-  // first step is captured): the two CUDA tests in which that happened died of SIGSEGV on an
-  // H100 (session 11), those where a direct sort came first passed. Keys 0: every slot fluid.
-  GS_CUDA_CHECK(cudaMemsetAsync(rigid.key, 0, static_cast<std::size_t>(n_) * sizeof(int),
-                                stream_.get()));
-  exec_.sort_pairs("rigid labels", n_, rigid_key_bits(n_), rigid.key, rigid.key_sorted, rigid.slot,
-                   rigid.member);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
