@@ -347,6 +347,23 @@ TEST(ViscosityWeiler2018, TwoLevelSolvesTheSameSystemInHalfTheIterations) {
   EXPECT_LT(std::sqrt(diff2), 2 * tol * std::sqrt(ref2));
 }
 
+// The input of the product tests: every seventh particle prescribed, random velocities in
+// [-1, 1]^3 (fixed seed), and zero velocities.
+struct ProductInput {
+  explicit ProductInput(int count) : n(count), fixed(count, 0), u(3 * count), zero(3 * count, 0.0) {
+    for (int i = 0; i < n; i += 7) fixed[i] = 1;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1, 1);
+    for (double& v : u) v = unit(rng);
+  }
+  Vec3Field<double> field(std::vector<double>& v) const {
+    return {v.data(), v.data() + n, v.data() + 2 * n};
+  }
+  int n;
+  std::vector<std::uint8_t> fixed;
+  std::vector<double> u, zero;
+};
+
 // The host product from row records (WeilerRows: B_i u_i less the free neighbours' (u_j . y_ij)
 // y_ij) is the list product's operator: equal to rounding where a row fits its records, the list
 // product's own bits where it does not (count -1).
@@ -354,29 +371,22 @@ TEST(ViscosityWeiler2018, RowRecordsGiveTheListProductToRounding) {
   Body body(1e2, 1e8, 7);
   const ParticleView<double> p = body.view();
   const int n = p.n;
-  std::vector<std::uint8_t> fixed(n, 0);
-  for (int i = 0; i < n; i += 7) fixed[i] = 1;
-  std::vector<double> u(3 * n), zero(3 * n, 0.0);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> unit(-1, 1);
-  for (double& v : u) v = unit(rng);
-  const auto field = [n](std::vector<double>& v) {
-    return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
-  };
+  ProductInput in(n);
   for (const int capacity : {kNeighborCapacity, 9}) {
     WeilerRowsStorage storage;
     const WeilerRows rows = storage.allocate(n, capacity);
     const int* const count = rows.count;
     for (int i = 0; i < n; ++i)
-      weiler_setup_row(body.pairs(), p, body.sp, {}, rows, fixed.data(), field(zero), i);
+      weiler_setup_row(body.pairs(), p, body.sp, {}, rows, in.fixed.data(), in.field(in.zero), i);
     int fitted = 0, overflowed = 0;
     double largest = 0, worst = 0;
     for (int i = 0; i < n; ++i) {
-      const Vec3d list = weiler_apply(body.pairs(), p, body.sp, {}, fixed.data(), field(u), i);
+      const Vec3d list =
+          weiler_apply(body.pairs(), p, body.sp, {}, in.fixed.data(), in.field(in.u), i);
       const Vec3d fast =
-          weiler_apply_rows(rows, body.pairs(), p, body.sp, {}, fixed.data(), field(u), i);
+          weiler_apply_rows(rows, body.pairs(), p, body.sp, {}, in.fixed.data(), in.field(in.u), i);
       largest = std::max(largest, length(list));
-      if (fixed[i]) continue;
+      if (in.fixed[i]) continue;
       if (count[i] < 0) {
         ++overflowed;
         EXPECT_EQ(std::memcmp(&list, &fast, sizeof(Vec3d)), 0) << "row " << i;
@@ -408,26 +418,20 @@ TEST(ViscosityWeiler2018, LaneGroupProductGivesTheListProductsBitsWithOneLane) {
     Body body(1e2, 1e8, 7, 8, list_capacity);
     const ParticleView<double> p = body.view();
     const int n = p.n;
-    std::vector<std::uint8_t> fixed(n, 0);
-    for (int i = 0; i < n; i += 7) fixed[i] = 1;
-    std::vector<double> u(3 * n), zero(3 * n, 0.0);
-    std::mt19937 rng(5);
-    std::uniform_real_distribution<double> unit(-1, 1);
-    for (double& v : u) v = unit(rng);
-    const auto field = [n](std::vector<double>& v) {
-      return Vec3Field<double>{v.data(), v.data() + n, v.data() + 2 * n};
-    };
+    ProductInput in(n);
     const int stored = 20;  // coefficients kept per particle: some lists hold more pairs
     std::vector<double> coefficients(static_cast<std::size_t>(n) * stored);
     const WeilerPairCoeffs c{coefficients.data(), stored, stored, 1};
     for (int i = 0; i < n; ++i)
-      weiler_setup_row(body.pairs(), p, body.sp, c, WeilerRows{}, fixed.data(), field(zero), i);
+      weiler_setup_row(body.pairs(), p, body.sp, c, WeilerRows{}, in.fixed.data(),
+                       in.field(in.zero), i);
     int overflowed = 0;
     for (int i = 0; i < n; ++i) {
       overflowed += body.cloud.neighbors().count[i] >= list_capacity ? 1 : 0;
-      const Vec3d list = weiler_apply(body.pairs(), p, body.sp, c, fixed.data(), field(u), i);
-      const Vec3d group =
-          weiler_apply_group(body.pairs(), p, body.sp, c, fixed.data(), field(u), i, OneLane{});
+      const Vec3d list =
+          weiler_apply(body.pairs(), p, body.sp, c, in.fixed.data(), in.field(in.u), i);
+      const Vec3d group = weiler_apply_group(body.pairs(), p, body.sp, c, in.fixed.data(),
+                                             in.field(in.u), i, OneLane{});
       ASSERT_EQ(std::memcmp(&list, &group, sizeof(Vec3d)), 0)
           << "row " << i << " of lists of " << list_capacity;
     }
