@@ -16,6 +16,7 @@
 #include "core/step.h"
 #include "core/thesis_scenes.h"
 #include "test_cloud.h"
+#include "tests/core/rigid_pieces_compare.h"
 
 namespace gs {
 namespace {
@@ -256,18 +257,8 @@ TEST(StepLanes, ABlockExecutorLabelsAndMovesTheRigidPiecesAsTheSerialLoops) {
     set_tool_params(sp, tools, sc.commands_at((k + 1) * s.solver.dt));
     step(blocks, blocked.buffers(), sp);
     step(plain, scalar.buffers(), sp);
-    for (int c = 0; c < 5; ++c) EXPECT_EQ(q.count[c], r.count[c]) << "count " << c;
     EXPECT_GT(r.count[1], 10);
-    for (int i = 0; i < kCount; ++i) {
-      ASSERT_EQ(q.label[i], r.label[i]) << "slot " << i;
-      if (r.label[i] < 0) continue;
-      EXPECT_EQ(q.border[i], r.border[i]) << "slot " << i;
-      if (r.label[i] != i) continue;
-      const int size = r.piece_start[i + 1] - r.piece_start[i];
-      ASSERT_EQ(q.piece_start[i + 1] - q.piece_start[i], size) << "piece " << i;
-      for (int m = 0; m < size; ++m)
-        ASSERT_EQ(q.member[q.piece_start[i] + m], r.member[r.piece_start[i] + m]) << "piece " << i;
-    }
+    ASSERT_NO_FATAL_FAILURE(test::expect_same_rigid_pieces(q, r, kCount));
   }
   EXPECT_EQ(blocks.sorts, 4);
   EXPECT_EQ(blocks.selected_loops, 4);

@@ -17,6 +17,7 @@
 #include "core/initial_state.h"
 #include "core/rigid_pieces_carlson2004.h"
 #include "core/step_params.h"
+#include "tests/core/rigid_pieces_compare.h"
 #include "tests/core/test_cloud.h"
 #include "tests/cuda/cuda_test_support.h"
 #include "tests/cuda/rigid_pieces_gpu.h"
@@ -92,23 +93,11 @@ TEST(CudaRigidPieces, LabelsMembersAndCountsEqualTheCpusAndMovesAgreeToOneFloatU
     RigidPiecesCarlson2004::move(cloud.exec(), r, p, sp);
     std::vector<int> g = gpu.scratch;
     const RigidBuffers q = rigid_buffers(g.data(), n);
-    for (int k = 0; k < 5; ++k) EXPECT_EQ(q.count[k], r.count[k]) << "count " << k;
     if (t < 3) {
       EXPECT_GE(r.count[1], 10);  // several pieces, large and small
     }
     int compared = 0;
-    for (int i = 0; i < n; ++i) {
-      ASSERT_EQ(q.label[i], r.label[i]) << "slot " << i;
-      if (r.label[i] < 0) continue;
-      EXPECT_EQ(q.border[i], r.border[i]) << "slot " << i;
-      if (r.label[i] != i) continue;
-      // The piece's members, in slot order on both.
-      const int size = r.piece_start[i + 1] - r.piece_start[i];
-      ASSERT_EQ(q.piece_start[i + 1] - q.piece_start[i], size) << "piece " << i;
-      for (int k = 0; k < size; ++k)
-        ASSERT_EQ(q.member[q.piece_start[i] + k], r.member[r.piece_start[i] + k]) << "piece " << i;
-      compared += size;
-    }
+    ASSERT_NO_FATAL_FAILURE(expect_same_rigid_pieces(q, r, n, &compared));
     EXPECT_EQ(compared, r.count[0]);
     // The moves sum the same doubles in another order (the block's tree): X, V, L and I agree to
     // ~1e-13 relative, which moves a member by ~1e-14 m, far below a float ulp (~2e-9 m here):
