@@ -1,10 +1,9 @@
 #include "core/cuda/simulation_cuda.h"
 
-#include "core/cuda/compiled_once.h"
-
 #include <string>
 #include <type_traits>
 
+#include "core/cuda/compiled_once.h"
 #include "core/derived_fields.h"
 #include "core/error.h"
 #include "core/grip_reaction.h"
