@@ -21,7 +21,9 @@
 // its aggregate (by id) and the matrix is stale: a preconditioner need only be symmetric positive
 // definite, so staleness costs iterations, not accuracy (28 -> 29 iterations after 24 steps on
 // pull-spike). Particles prescribed in the current step take no coarse correction (their rows are
-// the identity and their residual is zero).
+// the identity and their residual is zero), and a coarse unknown whose motion block Jacobi already
+// damps right (one held by prescribed neighbours: a hot layer on a rigid base) is dropped
+// (kCoarseKeep): in the additive form it would be corrected twice.
 //
 // Sums into aggregates run in slot order on executors without lane groups (the CPU: the same bits
 // for any thread count): the restriction Z^T r of every CG iteration over each aggregate's own
@@ -51,6 +53,16 @@ inline constexpr int kRebuildSteps = 32;                   // solves between reb
 // step mean / max on that body over 1 s and on pull-spike mid-pull: 1e-11: 49.9 / 97 and 32.1 /
 // 133; 1e-9: 45.6 / 55 and 31.1 / 93; 1e-7: 44.7 / 48 and 29.9 / 60.
 inline constexpr double kCoarseRegularization = 1e-7;
+// [-] A coarse unknown is kept only where its energy in Z^T A Z is below this fraction of what
+// block Jacobi sees of the same motion (sum_i u_i^T B_i u_i, B_i A's diagonal blocks), i.e. where
+// the rigid motion leaves most of the couplings its particles' rows hold unstretched and block
+// Jacobi overestimates it. A motion held by prescribed neighbours (a free layer on a rigid base at
+// the freeze viscosity) has nearly all its energy in Z^T A Z too; block Jacobi already damps it
+// right and an additive correction counts it twice (CG 40.6 iterations per step against block
+// Jacobi's 27.6 on tools/rigid-cost's 32^3 cold body). 0.3, 0.5 and 0.7 all drop every unknown of
+// that body (27.6) and none of its all-hot twin's (28.4, as keeping all); with 0.5 pull-spike's
+// first 2300 steps take 31.5 iterations per step, as before.
+inline constexpr double kCoarseKeep = 0.5;
 
 // The coarse cells: `factor` neighbour-grid cells per axis.
 struct CoarseGrid {
@@ -335,7 +347,9 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   // the a_I a_I^T term only). Each ordered pair adds its own row's blocks (I,I) and (I,J).
   const int m = 6 * count;
   double* const mat = b.matrix;
+  double* const jacobi = b.pivot;  // free until the sweep
   exec.parallel_for("viscosity coarse", m * m, [=] GS_HD(int k) { mat[k] = 0; });
+  exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) { jacobi[k] = 0; });
   const int* const agg_of = b.aggregate_of_id;
   const double* const center = b.center;
   serial_scatter(exec, "viscosity coarse", p.n, [=] GS_HD(int i) {
@@ -348,16 +362,18 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
       const Vec3<double> unit{k == 0 ? 1.0 : 0.0, k == 1 ? 1.0 : 0.0, k == 2 ? 1.0 : 0.0};
       CoarseView::moments(unit, di, a);
       scatter_add_outer(mat, m, 6 * I, 6 * I, a, a, 1);
+      for (int c = 0; c < 6; ++c) scatter_add(&jacobi[6 * I + c], a[c] * a[c]);
     }
     int visit = 0;
     pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
       const int v = visit++;
       if (j == i) return;
       const int J = fixed[j] ? -1 : agg_of[p.id[j]];
-      if (J == I) return;  // a rigid motion of one aggregate does not stretch its own pairs
       const double w = -dt * coeff(i, v, j, r2);
       const Vec3<double> x{double(dx), double(dy), double(dz)};
       CoarseView::moments(x, di, a);
+      for (int c = 0; c < 6; ++c) scatter_add(&jacobi[6 * I + c], w * a[c] * a[c]);
+      if (J == I) return;  // a rigid motion of one aggregate does not stretch its own pairs
       scatter_add_outer(mat, m, 6 * I, 6 * I, a, a, w);
       if (J < 0) return;
       const Vec3<double> dj{p.x[j] - center[3 * J], p.y[j] - center[3 * J + 1],
@@ -370,9 +386,17 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   // pass each, as m kernels on a GPU and as one serial loop on other executors (m barriers of a
   // parallel loop cost more than the arithmetic on a busy CPU), whose rows other than k are the
   // same arithmetic as sweep_entry's in a loop the compiler vectorises.
-  double* const pivot = b.pivot;
+  double* const pivot = jacobi;
   double* const scaled = b.y;  // free until the solve
   double* const diagonal = b.diagonal;
+  // Keep the unknowns block Jacobi underdamps (kCoarseKeep); a dropped one's row and column are
+  // zero, which the sweep's pivot test drops.
+  exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) {
+    jacobi[k] = mat[k * m + k] < kCoarseKeep * jacobi[k] ? 1 : 0;
+  });
+  exec.parallel_for("viscosity coarse", m * m, [=] GS_HD(int rc) {
+    if (jacobi[rc / m] == 0 || jacobi[rc % m] == 0) mat[rc] = 0;
+  });
   exec.parallel_for("viscosity coarse", m, [=] GS_HD(int k) {
     diagonal[k] = mat[k * m + k];
     mat[k * m + k] *= 1 + kCoarseRegularization;
@@ -390,14 +414,17 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
     exec.parallel_for("viscosity coarse", 1, [=](int) {
       for (int k = 0; k < m; ++k) {
         const double d = mat[k * m + k];
+        if (!(d > 1e-12 * diagonal[k])) {  // dropped: sweep_entry zeroes row and column k only
+          for (int c = 0; c < m; ++c) mat[k * m + c] = mat[c * m + k] = 0;
+          continue;
+        }
         for (int c = 0; c < m; ++c) {
           pivot[c] = mat[k * m + c];
           scaled[c] = mat[k * m + c] / d;
         }
-        const bool dropped = !(d > 1e-12 * diagonal[k]);
         for (int r = 0; r < m; ++r) {
           double* const row = mat + static_cast<long long>(r) * m;
-          if (r == k || dropped) {
+          if (r == k) {
             for (int c = 0; c < m; ++c) sweep_entry(mat, pivot, scaled, diagonal, m, k, r * m + c);
             continue;
           }

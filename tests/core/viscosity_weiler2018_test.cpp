@@ -274,15 +274,25 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
     }
     return y;
   };
+  // The stored inverse is that of the kept unknowns (kCoarseKeep); a dropped one's row is zero.
+  std::vector<bool> kept(m);
+  int kept_count = 0;
+  for (int k = 0; k < m; ++k) {
+    kept[k] = coarse.agg.buf.matrix[k * m + k] != 0;
+    kept_count += kept[k] ? 1 : 0;
+  }
+  std::printf("  %d of %d coarse unknowns kept\n", kept_count, m);
+  EXPECT_GT(kept_count, m / 2);
   std::vector<double> e(m);
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> unit(-1, 1);
-  for (double& v : e) v = unit(rng);
+  for (int k = 0; k < m; ++k) e[k] = kept[k] ? unit(rng) : 0.0;
   const std::vector<double> y = fine_product(e);
   double stiff = 0;
   for (int k = 0; k < 3 * n; ++k) stiff = std::max(stiff, std::fabs(au[k]));
-  // e' = the stored inverse applied to Z^T A Z e: the solve of (Z^T A Z + delta D) e' = Z^T A Z e,
-  // D the diagonal and delta kCoarseRegularization, so Z^T A Z (e' - e) + delta D e' = 0.
+  // e' = the stored inverse applied to Z^T A Z e: the solve of (Z^T A Z + delta D) e' = Z^T A Z e
+  // over the kept unknowns, D the diagonal and delta kCoarseRegularization, so Z^T A Z (e' - e) +
+  // delta D e' = 0 there.
   group_rigid_aggregates(exec, coarse.agg, p, fixed.data());
   solve_rigid_aggregates(exec, coarse.agg, p, field(au));
   const std::vector<double> solved(coarse.agg.buf.e, coarse.agg.buf.e + m);
@@ -295,6 +305,10 @@ TEST(ViscosityWeiler2018, CoarseLevelInvertsZTransposeAZ) {
   const std::vector<double> a_diff = fine_product(diff);
   double err = 0;
   for (int k = 0; k < m; ++k) {
+    if (!kept[k]) {
+      EXPECT_EQ(solved[k], 0) << "dropped unknown " << k;
+      continue;
+    }
     err = std::max(
         err, std::fabs(a_diff[k] + kCoarseRegularization * coarse.agg.buf.diagonal[k] * solved[k]));
     size = std::max(size, std::fabs(y[k]));
@@ -345,6 +359,36 @@ TEST(ViscosityWeiler2018, TwoLevelSolvesTheSameSystemInHalfTheIterations) {
   }
   EXPECT_GT(ref2, 0);
   EXPECT_LT(std::sqrt(diff2), 2 * tol * std::sqrt(ref2));
+}
+
+// A free layer on a rigid base, as a hot gather on a cold rod: the base's particles are prescribed
+// and at the freeze viscosity (1e8 Pa s), so the layer's pairs with the base hold its aggregates'
+// rigid motions as stiffly as its particles, and block Jacobi already sees their energy; an
+// additive coarse correction of them counts it twice (here 74 iterations against block Jacobi's
+// 67; 40.6 against 27.6 per step on tools/rigid-cost's 32^3 body). Such coarse unknowns are
+// dropped (kCoarseKeep): the two-level solve is then no worse than block Jacobi.
+TEST(ViscosityWeiler2018, TwoLevelIsNoWorseThanBlockJacobiOnAFreeLayerOverARigidBase) {
+  const auto setup = [](Body& b) {
+    ParticleView<double> p = b.view();
+    b.sp.dt = 2e-4;
+    for (int i = 0; i < p.n; ++i) {
+      p.viscosity[i] = 1e3;
+      p.vz[i] = 0;
+      if (p.z[i] < 8.5 * kSpacing) {  // 9 of 12 layers
+        p.flags[i] = flag::kFixed;
+        p.viscosity[i] = 1e8;
+      }
+    }
+  };
+  Body jacobi(1, 1, 9, 12), two(1, 1, 9, 12);
+  setup(jacobi);
+  setup(two);
+  const CgResult rj = jacobi.solve({1e-6, 2000}, 1, kNeighborCapacity, false);
+  const CgResult r2 = two.solve({1e-6, 2000}, 1, kNeighborCapacity, true);
+  std::printf("  iterations: block Jacobi %d, two-level %d\n", rj.iterations, r2.iterations);
+  ASSERT_TRUE(rj.converged);
+  ASSERT_TRUE(r2.converged);
+  EXPECT_LE(r2.iterations, rj.iterations);
 }
 
 // The input of the product tests: every seventh particle prescribed, random velocities in
