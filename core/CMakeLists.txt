@@ -3,6 +3,7 @@
 add_library(glasssim_core STATIC
   cpu/openmp_executor.cpp
   cpu/simulation_cpu.cpp
+  body_rows.cpp
   body_shapes.cpp
   initial_state.cpp
   particle_state.cpp

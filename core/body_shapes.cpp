@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -10,9 +9,6 @@
 
 namespace gs {
 namespace {
-
-// Relative slack of the inside tests, so that a point exactly on the surface counts as inside.
-constexpr double kSlack = 1e-9;
 
 double component(const Vec3d& v, int a) {
   return a == 0 ? v.x : a == 1 ? v.y : v.z;
@@ -90,7 +86,7 @@ BodyLattice body_lattice(const BodySpec& b) {
     } else if (cylinder(b.shape) && std::abs(component(unit_axis(b), a)) == 1.0) {
       symmetric(l, a, static_cast<int>(std::lround(b.length / b.spacing)));
     } else {
-      const int m = static_cast<int>(std::floor(half_extent(b, a) / b.spacing * (1 + kSlack)));
+      const int m = static_cast<int>(std::floor(half_extent(b, a) / b.spacing * (1 + kBodySlack)));
       symmetric(l, a, 2 * m + 1);
     }
   }
@@ -98,7 +94,7 @@ BodyLattice body_lattice(const BodySpec& b) {
 }
 
 bool inside_shape(const BodySpec& b, const Vec3d& d) {
-  const double slack = 1 + kSlack;
+  const double slack = 1 + kBodySlack;
   switch (b.shape) {
     case BodyShape::kCube:
     case BodyShape::kBox:
@@ -124,23 +120,6 @@ bool inside_shape(const BodySpec& b, const Vec3d& d) {
   return false;
 }
 
-int lowest_layer(const BodySpec& b) {
-  int lowest = body_lattice(b).count[2];
-  for_each_body_point(
-      b, [&](const Vec3d&, const std::array<int, 3>& k) { lowest = std::min(lowest, k[2]); });
-  return lowest;
-}
-
-long long body_particle_count(const BodySpec& b) {
-  if (b.shape == BodyShape::kCube) {
-    const long long n = b.particles_per_side;
-    return n * n * n;
-  }
-  long long n = 0;
-  for_each_body_point(b, [&](const Vec3d&, const std::array<int, 3>&) { ++n; });
-  return n;
-}
-
 double body_volume(const BodySpec& b) {
   const double pi = std::numbers::pi;
   switch (b.shape) {
@@ -160,21 +139,6 @@ double body_volume(const BodySpec& b) {
     }
   }
   return 0;
-}
-
-BodyExtent body_extent(const BodySpec& b) {
-  const double inf = std::numeric_limits<double>::infinity();
-  Vec3d lo{inf, inf, inf}, hi{-inf, -inf, -inf};
-  if (b.shape == BodyShape::kCube || b.shape == BodyShape::kBox) {
-    const BodyLattice l = body_lattice(b);
-    const Vec3d h{l.first[0] * b.spacing, l.first[1] * b.spacing, l.first[2] * b.spacing};
-    return {b.center - h, b.center + h};
-  }
-  for_each_body_point(b, [&](const Vec3d& d, const std::array<int, 3>&) {
-    lo = {std::min(lo.x, d.x), std::min(lo.y, d.y), std::min(lo.z, d.z)};
-    hi = {std::max(hi.x, d.x), std::max(hi.y, d.y), std::max(hi.z, d.z)};
-  });
-  return {b.center + lo, b.center + hi};
 }
 
 BodyProblem body_dimension_problem(const BodySpec& b) {

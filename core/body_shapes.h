@@ -23,37 +23,81 @@ struct BodyLattice {
 
 BodyLattice body_lattice(const BodySpec& body);
 
+// [m] the offset of lattice point (ix, iy, iz) from the body's centre.
+inline Vec3d lattice_offset(const BodySpec& body, const BodyLattice& l, int ix, int iy, int iz) {
+  return {(ix - l.first[0]) * body.spacing, (iy - l.first[1]) * body.spacing,
+          (iz - l.first[2]) * body.spacing};
+}
+
 // Whether the point `offset` [m] from the body's centre is inside its shape.
 bool inside_shape(const BodySpec& body, const Vec3d& offset);
 
 // The unit vector of a rod's or tube's axis (the axis must have a non-zero finite length).
 Vec3d unit_axis(const BodySpec& body);
 
+// [-] relative slack of the inside tests, so that a point exactly on the surface counts as inside.
+inline constexpr double kBodySlack = 1e-9;
+
+// One row of a body's lattice (indices iy, iz fixed) as runs of ix, in increasing order: every
+// point of a run with test false is inside the shape; a point of a run with test true is inside
+// where inside_shape says so (the few points within ~1e-11 of the surface, where rounding decides);
+// the points of no run are outside. A tube's row may have a hole, so up to 7 runs.
+struct BodyRowRun {
+  int begin = 0, end = 0;  // ix in [begin, end)
+  bool test = false;
+};
+struct BodyRow {
+  std::array<BodyRowRun, 7> runs{};
+  int count = 0;  // runs in use
+};
+
+// The rows of a body, each from where the shape's quadratic along the row (sphere, ellipsoid, the
+// distance from a rod's axis) and the axial bound cross the surface: O(1) a row, with no test of
+// any point away from the surface (core/body_rows.cpp).
+class BodyRows {
+ public:
+  explicit BodyRows(const BodySpec& body);
+  const BodyLattice& lattice() const { return lattice_; }
+  BodyRow row(int iy, int iz) const;
+
+ private:
+  const BodySpec& body_;
+  BodyLattice lattice_;
+  Vec3d axis_;           // rod, tube: unit_axis
+  double outer_ = 0;     // sphere, rod, tube: radius^2 (1 + slack); ellipsoid: 1 + slack
+  double inner_ = 0;     // tube: the inner radius^2 (1 + slack)
+  double half_ = 0;      // rod, tube: (half the length (1 + slack))^2
+  double band_ = 0;      // the quadratics' rounding band: a point nearer its limit is tested
+  bool bounded_ = true;  // false where a limit is not finite: every point is tested
+};
+
 // fn(offset, k) for every particle of the body in lattice order (x fastest, z slowest):
-// offset [m] from the centre, k its lattice indices.
+// offset [m] from the centre, k its lattice indices. O(particles + rows).
 template <typename Fn>
 void for_each_body_point(const BodySpec& body, Fn&& fn) {
-  const BodyLattice l = body_lattice(body);
-  const bool all = body.shape == BodyShape::kCube || body.shape == BodyShape::kBox;
+  const BodyRows rows(body);
+  const BodyLattice& l = rows.lattice();
   for (int iz = 0; iz < l.count[2]; ++iz)
-    for (int iy = 0; iy < l.count[1]; ++iy)
-      for (int ix = 0; ix < l.count[0]; ++ix) {
-        const Vec3d d{(ix - l.first[0]) * body.spacing, (iy - l.first[1]) * body.spacing,
-                      (iz - l.first[2]) * body.spacing};
-        if (all || inside_shape(body, d)) fn(d, std::array<int, 3>{ix, iy, iz});
-      }
+    for (int iy = 0; iy < l.count[1]; ++iy) {
+      const BodyRow row = rows.row(iy, iz);
+      for (int r = 0; r < row.count; ++r)
+        for (int ix = row.runs[r].begin; ix < row.runs[r].end; ++ix) {
+          const Vec3d d = lattice_offset(body, l, ix, iy, iz);
+          if (!row.runs[r].test || inside_shape(body, d)) fn(d, std::array<int, 3>{ix, iy, iz});
+        }
+    }
 }
 
 // The lowest lattice z index that holds a particle of the body (0 for a cube or box).
 int lowest_layer(const BodySpec& body);
 
-// [-] particles of the body, counted (a cube: particles_per_side^3).
+// [-] particles of the body, counted row by row (a cube: particles_per_side^3).
 long long body_particle_count(const BodySpec& body);
 
 // [m^3] the shape's volume, from its dimensions (a cube: (particles_per_side spacing)^3).
 double body_volume(const BodySpec& body);
 
-// [m] lowest and highest particle position of the body, per axis.
+// [m] lowest and highest particle position of the body, per axis (row by row).
 struct BodyExtent {
   Vec3d lo, hi;
 };

@@ -1,6 +1,7 @@
 # glasssim_core_tests: one binary for core/. Scene tests (GlassScenes.*, ThesisScenes.*) take minutes each: they
 # are labelled slow and skip, visibly, under the unit label unless GLASSSIM_SLOW_TESTS=1.
 add_executable(glasssim_core_tests
+  body_rows_test.cpp
   body_shapes_test.cpp
   glass_viscosity_vft_test.cpp
   grip_reaction_test.cpp
