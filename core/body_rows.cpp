@@ -161,6 +161,26 @@ BodyRow BodyRows::row(int iy, int iz) const {
   return runs_of(maybe, sure, hole_sure, hole_maybe);
 }
 
+BodyIndexBox body_indices_near(const BodySpec& b, const BodyLattice& l, const Vec3d& lo,
+                               const Vec3d& hi) {
+  const std::array<double, 3> c{b.center.x, b.center.y, b.center.z}, from{lo.x, lo.y, lo.z},
+      to{hi.x, hi.y, hi.z};
+  BodyIndexBox box;
+  for (int a = 0; a < 3; ++a) {
+    const double n = l.count[a];
+    const double i0 = std::floor(l.first[a] + (from[a] - c[a]) / b.spacing) - 2;
+    const double i1 = std::ceil(l.first[a] + (to[a] - c[a]) / b.spacing) + 2;
+    if (!(i0 <= i1)) {  // an empty box (lo > hi, or the infinities of a body without particles)
+      box.lo[a] = 0;
+      box.hi[a] = -1;
+      continue;
+    }
+    box.lo[a] = static_cast<int>(std::clamp(i0, 0.0, n));  // clamped before the conversion
+    box.hi[a] = static_cast<int>(std::clamp(i1, -1.0, n - 1));
+  }
+  return box;
+}
+
 namespace {
 
 // The first (from_end false) or last inside ix of a row; -1 where there is none.

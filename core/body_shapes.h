@@ -7,6 +7,7 @@
 // particles. Host only.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -71,21 +72,40 @@ class BodyRows {
   bool bounded_ = true;  // false where a limit is not finite: every point is tested
 };
 
-// fn(offset, k) for every particle of the body in lattice order (x fastest, z slowest):
-// offset [m] from the centre, k its lattice indices. O(particles + rows).
+// Lattice indices per axis, lo..hi inclusive (empty where lo > hi on an axis).
+struct BodyIndexBox {
+  std::array<int, 3> lo{}, hi{};
+};
+
+// The indices of the body's lattice points that may lie within one spacing of the box [lo, hi]
+// of positions [m] (a superset whatever the rounding: one index more each side).
+BodyIndexBox body_indices_near(const BodySpec& body, const BodyLattice& l, const Vec3d& lo,
+                               const Vec3d& hi);
+
+// fn(offset, k) for every particle of the body with indices in `box`, in lattice order (x fastest,
+// z slowest): offset [m] from the centre, k its lattice indices. O(particles + rows) of the box.
 template <typename Fn>
-void for_each_body_point(const BodySpec& body, Fn&& fn) {
+void for_each_body_point(const BodySpec& body, const BodyIndexBox& box, Fn&& fn) {
   const BodyRows rows(body);
   const BodyLattice& l = rows.lattice();
-  for (int iz = 0; iz < l.count[2]; ++iz)
-    for (int iy = 0; iy < l.count[1]; ++iy) {
+  for (int iz = std::max(box.lo[2], 0); iz <= std::min(box.hi[2], l.count[2] - 1); ++iz)
+    for (int iy = std::max(box.lo[1], 0); iy <= std::min(box.hi[1], l.count[1] - 1); ++iy) {
       const BodyRow row = rows.row(iy, iz);
       for (int r = 0; r < row.count; ++r)
-        for (int ix = row.runs[r].begin; ix < row.runs[r].end; ++ix) {
+        for (int ix = std::max(row.runs[r].begin, box.lo[0]);
+             ix < std::min(row.runs[r].end, box.hi[0] + 1); ++ix) {
           const Vec3d d = lattice_offset(body, l, ix, iy, iz);
           if (!row.runs[r].test || inside_shape(body, d)) fn(d, std::array<int, 3>{ix, iy, iz});
         }
     }
+}
+
+// fn(offset, k) for every particle of the body, in lattice order.
+template <typename Fn>
+void for_each_body_point(const BodySpec& body, Fn&& fn) {
+  const BodyLattice l = body_lattice(body);
+  for_each_body_point(
+      body, BodyIndexBox{{0, 0, 0}, {l.count[0] - 1, l.count[1] - 1, l.count[2] - 1}}, fn);
 }
 
 // The lowest lattice z index that holds a particle of the body (0 for a cube or box).

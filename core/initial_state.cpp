@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -91,38 +92,51 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
                 static_cast<long long>(std::floor(r.z / s))};
   };
   const double limit2 = s * s * (1 - 1e-6);
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec3d seen_lo{inf, inf, inf}, seen_hi{-inf, -inf, -inf};  // [m] the hashed particles' box
   for (int k = 0; k < body_count(setup); ++k) {
     const BodySpec& b = body_at(setup, k);
+    const BodyLattice lattice = body_lattice(b);
     BodyOverlap found;
-    if (k > 0)
-      for_each_body_point(b, [&](const Vec3d& d, const std::array<int, 3>&) {
-        if (found.first >= 0) return;
-        const Vec3d r = b.center + d;
-        const Cell c = cell_of(r);
-        for (long long dz = -1; dz <= 1; ++dz)
-          for (long long dy = -1; dy <= 1; ++dy)
-            for (long long dx = -1; dx <= 1; ++dx) {
-              auto it = seen.find(Cell{c.x + dx, c.y + dy, c.z + dz});
-              if (it == seen.end() || found.first >= 0) continue;
-              for (const auto& [q, other] : it->second) {
-                const double d2 = length_squared(r - q);
-                if (d2 >= limit2) continue;
-                std::ostringstream m;
-                m.precision(3);
-                m << "bodies " << other << " and " << k << " overlap: a particle of body " << k
-                  << " at (" << r.x << ", " << r.y << ", " << r.z << ") m is " << std::sqrt(d2)
-                  << " m from one of body " << other << ", closer than the spacing " << s
-                  << " m (allowed: bodies at least one spacing apart)";
-                found = {other, k, m.str()};
-                return;
-              }
+    const auto check = [&](const Vec3d& d, const std::array<int, 3>&) {
+      if (found.first >= 0) return;
+      const Vec3d r = b.center + d;
+      const Cell c = cell_of(r);
+      for (long long dz = -1; dz <= 1; ++dz)
+        for (long long dy = -1; dy <= 1; ++dy)
+          for (long long dx = -1; dx <= 1; ++dx) {
+            auto it = seen.find(Cell{c.x + dx, c.y + dy, c.z + dz});
+            if (it == seen.end() || found.first >= 0) continue;
+            for (const auto& [q, other] : it->second) {
+              const double d2 = length_squared(r - q);
+              if (d2 >= limit2) continue;
+              std::ostringstream m;
+              m.precision(3);
+              m << "bodies " << other << " and " << k << " overlap: a particle of body " << k
+                << " at (" << r.x << ", " << r.y << ", " << r.z << ") m is " << std::sqrt(d2)
+                << " m from one of body " << other << ", closer than the spacing " << s
+                << " m (allowed: bodies at least one spacing apart)";
+              found = {other, k, m.str()};
+              return;
             }
-      });
+          }
+    };
+    // Only a particle within a spacing of the hashed ones can be near one: the rest of a big body
+    // is not visited.
+    if (k > 0) for_each_body_point(b, body_indices_near(b, lattice, seen_lo, seen_hi), check);
     if (found.first >= 0) return found;
     // Only a particle within a spacing of a later body's box can be near one of its particles:
     // one big body hashes nothing.
     std::vector<BodyExtent> later;
-    for (int j = k + 1; j < body_count(setup); ++j) later.push_back(body_extent(body_at(setup, j)));
+    Vec3d near_lo{inf, inf, inf}, near_hi{-inf, -inf, -inf};
+    for (int j = k + 1; j < body_count(setup); ++j) {
+      const BodyExtent e = body_extent(body_at(setup, j));
+      later.push_back(e);
+      near_lo = {std::min(near_lo.x, e.lo.x), std::min(near_lo.y, e.lo.y),
+                 std::min(near_lo.z, e.lo.z)};
+      near_hi = {std::max(near_hi.x, e.hi.x), std::max(near_hi.y, e.hi.y),
+                 std::max(near_hi.z, e.hi.z)};
+    }
     const auto near_later = [&](const Vec3d& r) {
       for (const BodyExtent& e : later)
         if (r.x > e.lo.x - s && r.x < e.hi.x + s && r.y > e.lo.y - s && r.y < e.hi.y + s &&
@@ -131,10 +145,14 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
       return false;
     };
     if (later.empty()) continue;
-    for_each_body_point(b, [&](const Vec3d& d, const std::array<int, 3>&) {
+    const auto hash = [&](const Vec3d& d, const std::array<int, 3>&) {
       const Vec3d r = b.center + d;
-      if (near_later(r)) seen[cell_of(r)].push_back({r, k});
-    });
+      if (!near_later(r)) return;
+      seen[cell_of(r)].push_back({r, k});
+      seen_lo = {std::min(seen_lo.x, r.x), std::min(seen_lo.y, r.y), std::min(seen_lo.z, r.z)};
+      seen_hi = {std::max(seen_hi.x, r.x), std::max(seen_hi.y, r.y), std::max(seen_hi.z, r.z)};
+    };
+    for_each_body_point(b, body_indices_near(b, lattice, near_lo, near_hi), hash);
   }
   return {};
 }

@@ -95,6 +95,7 @@ BodySpec random_body(std::mt19937_64& rng) {
 
 TEST(BodyRows, TheSameParticlesCountAndExtentAsPointByPoint) {
   std::mt19937_64 rng(20261224);
+  std::uniform_real_distribution<double> u(-1, 1);
   long long tested_inside = 0, tested_outside = 0;
   for (int k = 0; k < 600; ++k) {
     const BodySpec b = random_body(rng);
@@ -123,6 +124,29 @@ TEST(BodyRows, TheSameParticlesCountAndExtentAsPointByPoint) {
     int lowest = l.count[2];
     for (const auto& i : expected) lowest = std::min(lowest, i[2]);
     ASSERT_EQ(lowest_layer(b), lowest) << what;
+    // A box of indices, and the points near a box of positions, in the same order as well.
+    std::uniform_int_distribution<int> ix(-2, l.count[0] + 1), iy(-2, l.count[1] + 1),
+        iz(-2, l.count[2] + 1);
+    const BodyIndexBox box{{ix(rng), iy(rng), iz(rng)}, {ix(rng), iy(rng), iz(rng)}};
+    std::vector<std::array<int, 3>> in_box, got_in_box;
+    for (const auto& i : expected)
+      if (i[0] >= box.lo[0] && i[0] <= box.hi[0] && i[1] >= box.lo[1] && i[1] <= box.hi[1] &&
+          i[2] >= box.lo[2] && i[2] <= box.hi[2])
+        in_box.push_back(i);
+    for_each_body_point(
+        b, box, [&](const Vec3d&, const std::array<int, 3>& i) { got_in_box.push_back(i); });
+    ASSERT_EQ(got_in_box, in_box) << what;
+    const Vec3d corner = b.center + Vec3d{u(rng), u(rng), u(rng)} * (5 * b.spacing);
+    const Vec3d far = corner + Vec3d{u(rng) + 1, u(rng) + 1, u(rng) + 1} * (2 * b.spacing);
+    const BodyIndexBox near = body_indices_near(b, l, corner, far);
+    for (const auto& i : expected) {
+      const Vec3d r = b.center + lattice_offset(b, l, i[0], i[1], i[2]);
+      if (r.x < corner.x - b.spacing || r.x > far.x + b.spacing || r.y < corner.y - b.spacing ||
+          r.y > far.y + b.spacing || r.z < corner.z - b.spacing || r.z > far.z + b.spacing)
+        continue;
+      for (int a = 0; a < 3; ++a)
+        ASSERT_TRUE(i[a] >= near.lo[a] && i[a] <= near.hi[a]) << what << " axis " << a;
+    }
     // Where the rows leave the decision to inside_shape.
     const BodyRows rows(b);
     for (int iz = 0; iz < l.count[2]; ++iz)

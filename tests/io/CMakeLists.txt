@@ -5,4 +5,9 @@ target_link_libraries(glasssim_io_tests PRIVATE glasssim_io glasssim_test_header
   glasssim_warnings)
 target_compile_definitions(glasssim_io_tests PRIVATE
   GS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(glasssim_io_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(glasssim_io_tests TEST_FILTER -HugeBodies.*
+                     PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+# A scene near the particle cap validates in well under a second by counting rows
+# (core/body_rows.cpp); 20 s fails it where validation visits every lattice candidate again.
+gtest_discover_tests(glasssim_io_tests TEST_FILTER HugeBodies.*
+                     PROPERTIES LABELS unit TIMEOUT 20 DISCOVERY_TIMEOUT 60)
