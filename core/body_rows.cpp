@@ -86,15 +86,23 @@ double squared(double v) {
   return v * v;
 }
 
+double& at(Vec3d& v, int a) {
+  return a == 0 ? v.x : a == 1 ? v.y : v.z;
+}
+
+double at(const Vec3d& v, int a) {
+  return a == 0 ? v.x : a == 1 ? v.y : v.z;
+}
+
 }  // namespace
 
-BodyRows::BodyRows(const BodySpec& body) : body_(body), lattice_(body_lattice(body)) {
+BodyRows::BodyRows(const BodySpec& body, int along)
+    : body_(body), lattice_(body_lattice(body)), along_(along) {
   const double slack = 1 + kBodySlack;
   const bool ellipsoid = body.shape == BodyShape::kEllipsoid;
-  const std::array<double, 3> radii{body.radii.x, body.radii.y, body.radii.z};
   double reach2 = 0;  // the largest q of the box's points ([m^2]; ellipsoid: [-])
   for (int a = 0; a < 3; ++a)
-    reach2 += squared(lattice_.first[a] * body.spacing / (ellipsoid ? radii[a] : 1.0));
+    reach2 += squared(lattice_.first[a] * body.spacing / (ellipsoid ? at(body.radii, a) : 1.0));
   switch (body.shape) {
     case BodyShape::kCube:
     case BodyShape::kBox:
@@ -117,14 +125,18 @@ BodyRows::BodyRows(const BodySpec& body) : body_(body), lattice_(body_lattice(bo
   bounded_ = std::isfinite(band_) && std::isfinite(length_squared(axis_));
 }
 
-BodyRow BodyRows::row(int iy, int iz) const {
-  const RowPoints points{lattice_.count[0], lattice_.first[0], body_.spacing};
+BodyRow BodyRows::row(int j, int k) const {
+  const int r = along_, u = (r + 1) % 3, w = (r + 2) % 3;
+  const RowPoints points{lattice_.count[r], lattice_.first[r], body_.spacing};
   const Span all{0, points.n - 1}, none{};
   if (body_.shape == BodyShape::kCube || body_.shape == BodyShape::kBox)
     return runs_of(all, all, none, none);
   if (!bounded_) return runs_of(all, none, none, none);
-  const Vec3d d0 = lattice_offset(body_, lattice_, 0, iy, iz);
-  const double dy = d0.y, dz = d0.z;
+  // d0: the row's point at offset 0 along it; du, dw its other coordinates.
+  Vec3d d0{0, 0, 0};
+  at(d0, u) = (j - lattice_.first[u]) * body_.spacing;
+  at(d0, w) = (k - lattice_.first[w]) * body_.spacing;
+  const double du = at(d0, u), dw = at(d0, w);
   Span sure = all, maybe = all, hole_sure, hole_maybe;
   auto below = [&](const Quadratic& q, double limit) {
     sure = meet(sure, where_below(q, limit - band_ / 2, band_, points));
@@ -135,20 +147,24 @@ BodyRow BodyRows::row(int iy, int iz) const {
     case BodyShape::kBox:
       break;
     case BodyShape::kSphere:
-      below({dy * dy + dz * dz, 0, 1}, outer_);
+      below({du * du + dw * dw, 0, 1}, outer_);
       break;
     case BodyShape::kEllipsoid: {
-      const double qy = dy / body_.radii.y, qz = dz / body_.radii.z;
-      below({qy * qy + qz * qz, 0, 1 / (body_.radii.x * body_.radii.x)}, outer_);
+      const double qu = du / at(body_.radii, u), qw = dw / at(body_.radii, w);
+      below({qu * qu + qw * qw, 0, 1 / squared(at(body_.radii, r))}, outer_);
       break;
     }
     case BodyShape::kRod:
     case BodyShape::kTube: {
       const Vec3d& a = axis_;
-      // t(x) = t0 + a.x x along the axis; the offset from the axis p0 + v x.
-      const double t0 = dy * a.y + dz * a.z;
-      below({t0 * t0, t0 * a.x, a.x * a.x}, half_);
-      const Vec3d p0 = Vec3d{0, dy, dz} - a * t0, v = Vec3d{1, 0, 0} - a * a.x;
+      const double ar = at(a, r);
+      // Along the row (offset x): the axial coordinate t0 + ar x, the offset from the axis p0 + v
+      // x.
+      const double t0 = dot(d0, a);
+      below({t0 * t0, t0 * ar, ar * ar}, half_);
+      Vec3d e{0, 0, 0};
+      at(e, r) = 1;
+      const Vec3d p0 = d0 - a * t0, v = e - a * ar;
       const Quadratic r2{length_squared(p0), dot(p0, v), length_squared(v)};
       below(r2, outer_);
       if (body_.shape == BodyShape::kTube) {
@@ -183,28 +199,46 @@ BodyIndexBox body_indices_near(const BodySpec& b, const BodyLattice& l, const Ve
 
 namespace {
 
-// The first (from_end false) or last inside ix of a row; -1 where there is none.
-int end_point(const BodySpec& b, const BodyLattice& l, const BodyRow& row, int iy, int iz,
+// The lattice indices of point i of row (j, k) along axis r.
+std::array<int, 3> point_of(int r, int i, int j, int k) {
+  std::array<int, 3> p{};
+  p[r] = i;
+  p[(r + 1) % 3] = j;
+  p[(r + 2) % 3] = k;
+  return p;
+}
+
+bool inside_at(const BodySpec& b, const BodyLattice& l, const std::array<int, 3>& p) {
+  return inside_shape(b, lattice_offset(b, l, p[0], p[1], p[2]));
+}
+
+// The first (from_end false) or last inside index of row (j, k) along r; -1 where there is none.
+int end_point(const BodySpec& b, const BodyLattice& l, const BodyRow& row, int r, int j, int k,
               bool from_end) {
-  for (int k = 0; k < row.count; ++k) {
-    const BodyRowRun& run = row.runs[from_end ? row.count - 1 - k : k];
+  for (int n = 0; n < row.count; ++n) {
+    const BodyRowRun& run = row.runs[from_end ? row.count - 1 - n : n];
     if (!run.test) return from_end ? run.end - 1 : run.begin;
-    for (int j = 0; j < run.end - run.begin; ++j) {
-      const int ix = from_end ? run.end - 1 - j : run.begin + j;
-      if (inside_shape(b, lattice_offset(b, l, ix, iy, iz))) return ix;
+    for (int m = 0; m < run.end - run.begin; ++m) {
+      const int i = from_end ? run.end - 1 - m : run.begin + m;
+      if (inside_at(b, l, point_of(r, i, j, k))) return i;
     }
   }
   return -1;
 }
 
+// Rows along the lattice's longest axis: the fewest rows, the count and extent in O(rows).
+int longest_axis(const BodyLattice& l) {
+  return static_cast<int>(std::max_element(l.count.begin(), l.count.end()) - l.count.begin());
+}
+
 }  // namespace
 
 int lowest_layer(const BodySpec& b) {
-  const BodyRows rows(b);
+  const BodyRows rows(b);  // rows along x, layer by layer from the bottom
   const BodyLattice& l = rows.lattice();
   for (int iz = 0; iz < l.count[2]; ++iz)
     for (int iy = 0; iy < l.count[1]; ++iy)
-      if (end_point(b, l, rows.row(iy, iz), iy, iz, false) >= 0) return iz;
+      if (end_point(b, l, rows.row(iy, iz), 0, iy, iz, false) >= 0) return iz;
   return l.count[2];
 }
 
@@ -213,39 +247,45 @@ long long body_particle_count(const BodySpec& b) {
     const long long n = b.particles_per_side;
     return n * n * n;
   }
-  const BodyRows rows(b);
-  const BodyLattice& l = rows.lattice();
+  const BodyLattice l = body_lattice(b);
+  const int r = longest_axis(l), u = (r + 1) % 3, w = (r + 2) % 3;
+  const BodyRows rows(b, r);
   long long n = 0;
-  for (int iz = 0; iz < l.count[2]; ++iz)
-    for (int iy = 0; iy < l.count[1]; ++iy) {
-      const BodyRow row = rows.row(iy, iz);
-      for (int r = 0; r < row.count; ++r) {
-        const BodyRowRun& run = row.runs[r];
+  for (int k = 0; k < l.count[w]; ++k)
+    for (int j = 0; j < l.count[u]; ++j) {
+      const BodyRow row = rows.row(j, k);
+      for (int m = 0; m < row.count; ++m) {
+        const BodyRowRun& run = row.runs[m];
         if (!run.test) n += run.end - run.begin;
-        for (int ix = run.begin; run.test && ix < run.end; ++ix)
-          n += inside_shape(b, lattice_offset(b, l, ix, iy, iz)) ? 1 : 0;
+        for (int i = run.begin; run.test && i < run.end; ++i)
+          n += inside_at(b, l, point_of(r, i, j, k)) ? 1 : 0;
       }
     }
   return n;
 }
 
 BodyExtent body_extent(const BodySpec& b) {
-  const BodyRows rows(b);
-  const BodyLattice& l = rows.lattice();
+  const BodyLattice l = body_lattice(b);
   if (b.shape == BodyShape::kCube || b.shape == BodyShape::kBox) {
     const Vec3d h{l.first[0] * b.spacing, l.first[1] * b.spacing, l.first[2] * b.spacing};
     return {b.center - h, b.center + h};
   }
+  const int r = longest_axis(l), u = (r + 1) % 3, w = (r + 2) % 3;
+  const BodyRows rows(b, r);
   // Lattice indices of the lowest and highest particle per axis; the offsets are monotonic in them.
-  std::array<int, 3> lo{l.count[0], l.count[1], l.count[2]}, hi{-1, -1, -1};
-  for (int iz = 0; iz < l.count[2]; ++iz)
-    for (int iy = 0; iy < l.count[1]; ++iy) {
-      const BodyRow row = rows.row(iy, iz);
-      const int first = end_point(b, l, row, iy, iz, false);
+  std::array<int, 3> lo = l.count, hi{-1, -1, -1};
+  for (int k = 0; k < l.count[w]; ++k)
+    for (int j = 0; j < l.count[u]; ++j) {
+      const BodyRow row = rows.row(j, k);
+      const int first = end_point(b, l, row, r, j, k, false);
       if (first < 0) continue;
-      const int last = end_point(b, l, row, iy, iz, true);
-      lo = {std::min(lo[0], first), std::min(lo[1], iy), std::min(lo[2], iz)};
-      hi = {std::max(hi[0], last), std::max(hi[1], iy), std::max(hi[2], iz)};
+      const int last = end_point(b, l, row, r, j, k, true);
+      lo[r] = std::min(lo[r], first);
+      hi[r] = std::max(hi[r], last);
+      lo[u] = std::min(lo[u], j);
+      hi[u] = std::max(hi[u], j);
+      lo[w] = std::min(lo[w], k);
+      hi[w] = std::max(hi[w], k);
     }
   if (hi[0] < 0) {
     const double inf = std::numeric_limits<double>::infinity();

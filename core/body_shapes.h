@@ -39,12 +39,13 @@ Vec3d unit_axis(const BodySpec& body);
 // [-] relative slack of the inside tests, so that a point exactly on the surface counts as inside.
 inline constexpr double kBodySlack = 1e-9;
 
-// One row of a body's lattice (indices iy, iz fixed) as runs of ix, in increasing order: every
-// point of a run with test false is inside the shape; a point of a run with test true is inside
-// where inside_shape says so (the few points within ~1e-11 of the surface, where rounding decides);
-// the points of no run are outside. A tube's row may have a hole, so up to 7 runs.
+// One row of a body's lattice (the indices along the other two axes fixed) as runs of the index
+// along it, in increasing order: every point of a run with test false is inside the shape; a point
+// of a run with test true is inside where inside_shape says so (the few points within ~1e-11 of
+// the surface, where rounding decides); the points of no run are outside. A tube's row may have a
+// hole, so up to 7 runs.
 struct BodyRowRun {
-  int begin = 0, end = 0;  // ix in [begin, end)
+  int begin = 0, end = 0;  // index along the row in [begin, end)
   bool test = false;
 };
 struct BodyRow {
@@ -52,18 +53,20 @@ struct BodyRow {
   int count = 0;  // runs in use
 };
 
-// The rows of a body, each from where the shape's quadratic along the row (sphere, ellipsoid, the
-// distance from a rod's axis) and the axial bound cross the surface: O(1) a row, with no test of
-// any point away from the surface (core/body_rows.cpp).
+// The rows along lattice axis `along` of a body, each from where the shape's quadratic along the
+// row (sphere, ellipsoid, the distance from a rod's axis) and the axial bound cross the surface:
+// O(1) a row, with no test of any point away from the surface (core/body_rows.cpp).
 class BodyRows {
  public:
-  explicit BodyRows(const BodySpec& body);
+  explicit BodyRows(const BodySpec& body, int along = 0);
   const BodyLattice& lattice() const { return lattice_; }
-  BodyRow row(int iy, int iz) const;
+  // The row at indices j, k along the axes after `along`, cyclically (iy, iz for rows along x).
+  BodyRow row(int j, int k) const;
 
  private:
   const BodySpec& body_;
   BodyLattice lattice_;
+  int along_;
   Vec3d axis_;           // rod, tube: unit_axis
   double outer_ = 0;     // sphere, rod, tube: radius^2 (1 + slack); ellipsoid: 1 + slack
   double inner_ = 0;     // tube: the inner radius^2 (1 + slack)

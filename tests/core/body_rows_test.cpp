@@ -147,15 +147,28 @@ TEST(BodyRows, TheSameParticlesCountAndExtentAsPointByPoint) {
       for (int a = 0; a < 3; ++a)
         ASSERT_TRUE(i[a] >= near.lo[a] && i[a] <= near.hi[a]) << what << " axis " << a;
     }
-    // Where the rows leave the decision to inside_shape.
-    const BodyRows rows(b);
-    for (int iz = 0; iz < l.count[2]; ++iz)
-      for (int iy = 0; iy < l.count[1]; ++iy) {
-        const BodyRow row = rows.row(iy, iz);
-        for (int r = 0; r < row.count; ++r)
-          for (int ix = row.runs[r].begin; row.runs[r].test && ix < row.runs[r].end; ++ix)
-            ++(inside_shape(b, lattice_offset(b, l, ix, iy, iz)) ? tested_inside : tested_outside);
-      }
+    // Rows along each axis, and where they leave the decision to inside_shape.
+    for (int along = 0; along < 3; ++along) {
+      const BodyRows rows(b, along);
+      const int next = (along + 1) % 3, last = (along + 2) % 3;
+      long long n = 0;
+      for (int k = 0; k < l.count[last]; ++k)
+        for (int j = 0; j < l.count[next]; ++j) {
+          const BodyRow row = rows.row(j, k);
+          for (int r = 0; r < row.count; ++r)
+            for (int i = row.runs[r].begin; i < row.runs[r].end; ++i) {
+              std::array<int, 3> p{};
+              p[along] = i;
+              p[next] = j;
+              p[last] = k;
+              const bool in = inside_shape(b, lattice_offset(b, l, p[0], p[1], p[2]));
+              ASSERT_TRUE(in || row.runs[r].test) << what << " along " << along;
+              n += in ? 1 : 0;
+              if (row.runs[r].test) ++(in ? tested_inside : tested_outside);
+            }
+        }
+      ASSERT_EQ(n, static_cast<long long>(expected.size())) << what << " along " << along;
+    }
   }
   // The sample reaches the surface's rounding band on both sides, so the exact comparisons above
   // cover the points that only inside_shape can decide.
