@@ -1,12 +1,12 @@
 // The rows of a body's lattice (core/body_shapes.h BodyRows) and what is counted row by row: the
-// particle count, the extent, the lowest layer. Along a row (x = (ix - first) s, iy and iz fixed)
-// each limit of inside_shape is a convex quadratic q(x) <= limit: |offset|^2 of a sphere,
-// |offset / radii|^2 of an ellipsoid, the squared distance from a rod's or tube's axis and the
-// squared axial coordinate. The points where q is more than band / 2 below every limit are inside
-// and those more than band / 2 above one are outside, whatever the rounding (inside_shape's and
-// ours are some 1e-15 of the scale, band is 1e-11 of it); the few between are tested with
-// inside_shape itself, so that a count is exactly the count of the points for_each_body_point
-// visited one by one before rows.
+// particle count, the extent, the lowest layer. Along a row (offsets x = (i - first) s along one
+// lattice axis, the other two indices fixed) each limit of inside_shape is a convex quadratic
+// q(x) <= limit: |offset|^2 of a sphere, |offset / radii|^2 of an ellipsoid, the squared distance
+// from a rod's or tube's axis and the squared axial coordinate. The points where q is more than
+// band / 2 below every limit are inside and those more than band / 2 above one are outside,
+// whatever the rounding (inside_shape's and ours are some 1e-15 of the scale, band is 1e-11 of
+// it); the few between are tested with inside_shape itself, so that a count is exactly the count
+// of the points for_each_body_point visited one by one before rows.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,7 +16,7 @@
 namespace gs {
 namespace {
 
-// Indices ix in [lo, hi]; empty where lo > hi.
+// Indices along a row in [lo, hi]; empty where lo > hi.
 struct Span {
   int lo = 0, hi = -1;
   bool has(int i) const { return lo <= i && i <= hi; }
@@ -31,13 +31,13 @@ struct Quadratic {
   double q0, b, a;
 };
 
-// A row of n points at x = (ix - first) s.
+// A row of n points at x = (i - first) s.
 struct RowPoints {
   int n;
   double first, s;
 };
 
-// The ix of the row where q(x) <= limit, from the roots by the stable formula: q at a computed
+// The indices of the row where q(x) <= limit, from the roots by the stable formula: q at a computed
 // root is the limit to a few rounding units of q's size. A row along which q changes by less than
 // band / 8 is q(0) everywhere (a rod's distance along a row parallel to its axis).
 Span where_below(const Quadratic& q, double limit, double band, const RowPoints& row) {
@@ -66,6 +66,14 @@ Span where_below(const Quadratic& q, double limit, double band, const RowPoints&
 BodyRow runs_of(Span maybe, Span sure, Span hole_sure, Span hole_maybe) {
   BodyRow row;
   if (maybe.lo > maybe.hi) return row;
+  sure = meet(sure, maybe);
+  const bool no_hole = hole_maybe.lo > hole_maybe.hi && hole_sure.lo > hole_sure.hi;
+  if (no_hole && sure.lo <= sure.hi) {  // tested, sure, tested
+    if (maybe.lo < sure.lo) row.runs[row.count++] = {maybe.lo, sure.lo, true};
+    row.runs[row.count++] = {sure.lo, sure.hi + 1, false};
+    if (sure.hi < maybe.hi) row.runs[row.count++] = {sure.hi + 1, maybe.hi + 1, true};
+    return row;
+  }
   std::array<int, 8> cut{maybe.lo,     maybe.hi + 1,     sure.lo,       sure.hi + 1,
                          hole_sure.lo, hole_sure.hi + 1, hole_maybe.lo, hole_maybe.hi + 1};
   std::sort(cut.begin(), cut.end());
@@ -162,6 +170,7 @@ BodyRow BodyRows::row(int j, int k) const {
       // x.
       const double t0 = dot(d0, a);
       below({t0 * t0, t0 * ar, ar * ar}, half_);
+      if (maybe.lo > maybe.hi) return {};  // the row passes beyond an end
       Vec3d e{0, 0, 0};
       at(e, r) = 1;
       const Vec3d p0 = d0 - a * t0, v = e - a * ar;
