@@ -445,18 +445,19 @@ struct WeilerApply {
     const WeilerRows ro = rows;
     const std::uint8_t* const f = fixed;
     // Where the executor spreads a particle over several lanes (a small body on a GPU): the product
-    // by lane groups, then the dot in a pass of its own.
+    // by lane groups, its dot in the same pass (exec.reduce_into_groups, which such an executor
+    // offers with lanes_for).
     if constexpr (kHasGroups<Exec> && std::is_same_v<Pairs, ListPairs<Real>> &&
                   requires { exec.lanes_for(0); }) {
       if (exec.lanes_for(pv.n) > 1) {
-        parallel_for_groups(exec, "viscosity cg", pv.n, [=] GS_HD(int i, GroupOf<Exec> g) {
-          if (gate && gate->done) return;
-          const Vec3<double> ai = weiler_apply_group(pr, pv, s, c, f, in, i, g);
-          if (g.rank == 0) out.set(i, ai);
-        });
-        reduce_into(
-            exec, "viscosity cg", pv.n, 0.0,
-            [=] GS_HD(int i) { return gate && gate->done ? 0.0 : dot(in.get(i), out.get(i)); },
+        exec.reduce_into_groups(
+            "viscosity cg", pv.n, 0.0,
+            [=] GS_HD(int i, GroupOf<Exec> g) {
+              if (gate && gate->done) return 0.0;
+              const Vec3<double> ai = weiler_apply_group(pr, pv, s, c, f, in, i, g);
+              if (g.rank == 0) out.set(i, ai);
+              return dot(in.get(i), ai);
+            },
             [] GS_HD(double u, double w) { return u + w; }, finish);
         return;
       }

@@ -128,6 +128,20 @@ __device__ inline WarpLaneGroup lane_group_of(int t, int lanes) {
   return g;
 }
 
+// reduce_into_groups's map over threads: thread t is lane t % lanes of particle t / lanes, and
+// only rank 0 of each group contributes map's value (every lane of a group computes the same).
+template <typename T, typename Map>
+struct GroupMap {
+  Map map;
+  int lanes;
+  T identity;
+  __device__ T operator()(int t) const {
+    const WarpLaneGroup g = lane_group_of(t, lanes);
+    const T v = map(t / lanes, g);
+    return g.rank == 0 ? v : identity;
+  }
+};
+
 enum class LaunchMode {
   kDirect,   // launch each kernel now (and time it by label when a PassTimer is attached)
   kCapture,  // the stream is capturing: launch and remember each kernel node
@@ -241,6 +255,19 @@ class CudaExecutor {
                     into_arrived_.data()};
     issue(&reduce_into_kernel<Args>, n, dim3(blocks), dim3(kReduceBlock), args);
     if (timed) end_timing();
+  }
+
+  // reduce_into over map(i, group) (GS_HD; every lane of a group returns the same value) with
+  // lanes_for(n) lanes per particle, as parallel_for_groups hands them out: a pass over lane
+  // groups whose sum goes to the device in the same kernel (the product with A and its dot, core/
+  // viscosity_weiler2018.h). Groups are whole in every round of the grid-stride loop: n lanes is
+  // a multiple of the group size and groups start at multiples of it.
+  template <typename T, typename Map, typename Combine, typename Finish>
+  void reduce_into_groups(const char* label, int n, T identity, Map map, Combine combine,
+                          Finish finish) {
+    const int lanes = lanes_for(n);
+    reduce_into(label, n * lanes, identity, GroupMap<T, Map>{map, lanes, identity}, combine,
+                finish);
   }
 
   // body() until flag->done is non-zero (device memory; the body's passes must be no-ops once it
