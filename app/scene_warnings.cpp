@@ -21,11 +21,7 @@ struct Box {
 
 Box bodies_box(const SimulationSetup& s) {
   BodyExtent box = body_extent(s.body);
-  for (const MoreBody& b : s.more_bodies) {
-    const BodyExtent e = body_extent(b.body);
-    box.lo = {std::min(box.lo.x, e.lo.x), std::min(box.lo.y, e.lo.y), std::min(box.lo.z, e.lo.z)};
-    box.hi = {std::max(box.hi.x, e.hi.x), std::max(box.hi.y, e.hi.y), std::max(box.hi.z, e.hi.z)};
-  }
+  for (const MoreBody& b : s.more_bodies) box.add(body_extent(b.body));
   return {box.lo, box.hi};
 }
 

@@ -9,7 +9,6 @@
 // of the points for_each_body_point visited one by one before rows.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "core/body_shapes.h"
 
@@ -297,8 +296,7 @@ BodyExtent body_extent(const BodySpec& b) {
       hi[w] = std::max(hi[w], k);
     }
   if (hi[0] < 0) {
-    const double inf = std::numeric_limits<double>::infinity();
-    return {b.center + Vec3d{inf, inf, inf}, b.center - Vec3d{inf, inf, inf}};
+    return {};  // no particle: the empty box
   }
   return {b.center + lattice_offset(b, l, lo[0], lo[1], lo[2]),
           b.center + lattice_offset(b, l, hi[0], hi[1], hi[2])};

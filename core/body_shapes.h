@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <string>
 
 #include "core/sim_spec.h"
@@ -122,7 +123,15 @@ double body_volume(const BodySpec& body);
 
 // [m] lowest and highest particle position of the body, per axis (row by row).
 struct BodyExtent {
-  Vec3d lo, hi;
+  // The empty box (lo +inf, hi -inf): what adding boxes or points starts from.
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec3d lo{kInf, kInf, kInf}, hi{-kInf, -kInf, -kInf};
+  // Grows to hold the box [a, b].
+  void add(const Vec3d& a, const Vec3d& b) {
+    lo = {std::min(lo.x, a.x), std::min(lo.y, a.y), std::min(lo.z, a.z)};
+    hi = {std::max(hi.x, b.x), std::max(hi.y, b.y), std::max(hi.z, b.z)};
+  }
+  void add(const BodyExtent& e) { add(e.lo, e.hi); }
 };
 BodyExtent body_extent(const BodySpec& body);
 

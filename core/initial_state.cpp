@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -92,8 +91,7 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
                 static_cast<long long>(std::floor(r.z / s))};
   };
   const double limit2 = s * s * (1 - 1e-6);
-  const double inf = std::numeric_limits<double>::infinity();
-  Vec3d seen_lo{inf, inf, inf}, seen_hi{-inf, -inf, -inf};  // [m] the hashed particles' box
+  BodyExtent seen_box;  // [m] the hashed particles' box
   for (int k = 0; k < body_count(setup); ++k) {
     const BodySpec& b = body_at(setup, k);
     const BodyLattice lattice = body_lattice(b);
@@ -123,19 +121,16 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
     };
     // Only a particle within a spacing of the hashed ones can be near one: the rest of a big body
     // is not visited.
-    if (k > 0) for_each_body_point(b, body_indices_near(b, lattice, seen_lo, seen_hi), check);
+    if (k > 0)
+      for_each_body_point(b, body_indices_near(b, lattice, seen_box.lo, seen_box.hi), check);
     if (found.first >= 0) return found;
     // Only a particle within a spacing of a later body's box can be near one of its particles:
     // one big body hashes nothing.
     std::vector<BodyExtent> later;
-    Vec3d near_lo{inf, inf, inf}, near_hi{-inf, -inf, -inf};
+    BodyExtent later_box;
     for (int j = k + 1; j < body_count(setup); ++j) {
-      const BodyExtent e = body_extent(body_at(setup, j));
-      later.push_back(e);
-      near_lo = {std::min(near_lo.x, e.lo.x), std::min(near_lo.y, e.lo.y),
-                 std::min(near_lo.z, e.lo.z)};
-      near_hi = {std::max(near_hi.x, e.hi.x), std::max(near_hi.y, e.hi.y),
-                 std::max(near_hi.z, e.hi.z)};
+      later.push_back(body_extent(body_at(setup, j)));
+      later_box.add(later.back());
     }
     const auto near_later = [&](const Vec3d& r) {
       for (const BodyExtent& e : later)
@@ -149,10 +144,9 @@ BodyOverlap first_body_overlap(const SimulationSetup& setup) {
       const Vec3d r = b.center + d;
       if (!near_later(r)) return;
       seen[cell_of(r)].push_back({r, k});
-      seen_lo = {std::min(seen_lo.x, r.x), std::min(seen_lo.y, r.y), std::min(seen_lo.z, r.z)};
-      seen_hi = {std::max(seen_hi.x, r.x), std::max(seen_hi.y, r.y), std::max(seen_hi.z, r.z)};
+      seen_box.add(r, r);
     };
-    for_each_body_point(b, body_indices_near(b, lattice, near_lo, near_hi), hash);
+    for_each_body_point(b, body_indices_near(b, lattice, later_box.lo, later_box.hi), hash);
   }
   return {};
 }

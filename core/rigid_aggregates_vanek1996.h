@@ -386,8 +386,8 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
   // pass each, as m kernels on a GPU and as one serial loop on other executors (m barriers of a
   // parallel loop cost more than the arithmetic on a busy CPU), whose rows other than k are the
   // same arithmetic as sweep_entry's in a loop the compiler vectorises.
-  double* const pivot = jacobi;
-  double* const scaled = b.y;  // free until the solve
+  double* const pivot = b.pivot;  // the kept flags' buffer, no longer read
+  double* const scaled = b.y;     // free until the solve
   double* const diagonal = b.diagonal;
   // Keep the unknowns block Jacobi underdamps (kCoarseKeep); a dropped one's row and column are
   // zero, which the sweep's pivot test drops.

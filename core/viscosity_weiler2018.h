@@ -220,6 +220,19 @@ GS_HD GS_INLINE Vec3<double> weiler_laplacian(const Pairs& pairs, const Particle
   return a;
 }
 
+// Pair (i, j), visit `visit` of i, of (L u)_i over the unknowns: s_ij ((u_i - u_j) . x_ij) x_ij
+// with u_j = 0 for a prescribed j (fixed[j] != 0: its value sits in b).
+template <typename Real>
+GS_HD GS_INLINE Vec3<double> weiler_row_term(const ParticleView<Real>& p,
+                                             const StepParams<Real>& sp, const WeilerPairCoeffs& c,
+                                             const std::uint8_t* fixed, Vec3Field<double> u,
+                                             const Vec3<double>& ui, int i, int visit, int j,
+                                             Real dx, Real dy, Real dz, Real r2) {
+  const Vec3<double> xij{double(dx), double(dy), double(dz)};
+  const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
+  return (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
+}
+
 // Row i of A u over the unknowns: prescribed entries of u (fixed[j] != 0) do not couple (their
 // values sit in b).
 template <typename Real, typename Pairs>
@@ -232,10 +245,7 @@ GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView
   int k = 0;
   pairs(i, [&](int j, Real dx, Real dy, Real dz, Real r2) {
     const int visit = k++;
-    if (j == i) return;
-    const Vec3<double> xij{double(dx), double(dy), double(dz)};
-    const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
-    lap += (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
+    if (j != i) lap += weiler_row_term(p, sp, c, fixed, u, ui, i, visit, j, dx, dy, dz, r2);
   });
   return ui - double(sp.dt) * lap;
 }
@@ -244,20 +254,15 @@ GS_HD GS_INLINE Vec3<double> weiler_apply(const Pairs& pairs, const ParticleView
 // then the group adds the shares. A small body on a GPU has too few particles to fill it with one
 // thread per row, and a row's ~30 pairs in one thread made the product latency-bound.
 template <typename Real, LaneGroup G>
-GS_HD GS_INLINE Vec3<double> weiler_apply_group(const ListPairs<Real>& pairs,
-                                                const ParticleView<Real>& p,
-                                                const StepParams<Real>& sp,
-                                                const WeilerPairCoeffs& c,
-                                                const std::uint8_t* fixed, Vec3Field<double> u,
-                                                int i, const G& g) {
+GS_HD GS_INLINE Vec3<double> weiler_apply_group(
+    const ListPairs<Real>& pairs, const ParticleView<Real>& p, const StepParams<Real>& sp,
+    const WeilerPairCoeffs& c, const std::uint8_t* fixed, Vec3Field<double> u, int i, const G& g) {
   const Vec3<double> ui = u.get(i);
   if (fixed[i]) return ui;
   double lap[3] = {0, 0, 0};
   pairs.group(i, g, [&](int visit, int j, Real dx, Real dy, Real dz, Real r2) {
     if (j == i) return;
-    const Vec3<double> xij{double(dx), double(dy), double(dz)};
-    const Vec3<double> uj = fixed[j] ? Vec3<double>{} : u.get(j);
-    const Vec3<double> t = (weiler_coeff(c, p, sp, i, visit, j, r2) * dot(ui - uj, xij)) * xij;
+    const Vec3<double> t = weiler_row_term(p, sp, c, fixed, u, ui, i, visit, j, dx, dy, dz, r2);
     lap[0] += t.x;
     lap[1] += t.y;
     lap[2] += t.z;
