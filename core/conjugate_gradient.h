@@ -6,7 +6,8 @@
 // products are its reductions, so the CPU's iterates are the same bits for any thread count. The
 // scalars (alpha, beta, the stopping test) live where the passes run (CgScalars, core/executor.h's
 // reduce_into and iterate): on a GPU no value goes to the host inside the loop, which runs as
-// chunks of iterations in CUDA graphs.
+// chunks of iterations in CUDA graphs, or inside one kernel (GS_HD: the loop runs on a device
+// executor there, core/cuda/persistent_executor.h).
 #pragma once
 
 #include <cmath>
@@ -64,9 +65,9 @@ struct NoFusedCoarse {
   GS_HD void clear(int) const {}
 };
 struct NoCoarse {
-  bool active() const { return false; }
-  void operator()(Vec3Field<double>, const LoopFlag*) const {}
-  NoFusedCoarse fused() const { return {}; }
+  GS_HD bool active() const { return false; }
+  GS_HD void operator()(Vec3Field<double>, const LoopFlag*) const {}
+  GS_HD NoFusedCoarse fused() const { return {}; }
 };
 
 // (r . r, r . z) in one reduction.
@@ -124,10 +125,11 @@ struct CgIgnore {
 };
 
 // z = M^-1 r after the coarse step, then finish(r . r, r . z) (two-level preconditioners).
+GS_HD_TEMPLATE
 template <typename Exec, typename Precondition, typename Coarse, typename Finish>
-void cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const CgScalars* s,
-                          const Precondition& precondition, const Coarse& coarse,
-                          const Finish& finish) {
+GS_HD void cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const CgScalars* s,
+                                const Precondition& precondition, const Coarse& coarse,
+                                const Finish& finish) {
   coarse(v.r, &s->loop);
   const Vec3Field<double> r = v.r, z = v.z;
   const auto fused = coarse.fused();
@@ -154,7 +156,8 @@ struct CgIteration {
   const Precondition& precondition;
   const Coarse& coarse;
   int cap;
-  void operator()() const {
+  GS_HD_TEMPLATE
+  GS_HD void operator()() const {
     const Vec3Field<double> x = v.x, r = v.r, z = v.z, d = v.d, q = v.q;
     CgScalars* const sc = s;
     const Precondition pre = precondition;
@@ -206,10 +209,12 @@ struct CgIteration {
 // and the new direction; with an active coarse level the update of x and r and that of z (with
 // r . r and r . z) are two passes with coarse(r) between them. Read the result with
 // cg_result(read_value(exec, s)).
+GS_HD_TEMPLATE
 template <typename Exec, typename Apply, typename Precondition, typename Coarse = NoCoarse>
-void conjugate_gradient(Exec& exec, int n, const CgVectors& v, CgScalars* s, const Apply& apply,
-                        const Precondition& precondition, const CgSettings& settings,
-                        bool residual_given = false, const Coarse& coarse = {}) {
+GS_HD void conjugate_gradient(Exec& exec, int n, const CgVectors& v, CgScalars* s,
+                              const Apply& apply, const Precondition& precondition,
+                              const CgSettings& settings, bool residual_given = false,
+                              const Coarse& coarse = {}) {
   const Vec3Field<double> x = v.x, b = v.b, r = v.r, z = v.z, d = v.d, q = v.q;
   const double tolerance2 = settings.tolerance * settings.tolerance;
   const int cap = settings.max_iterations;
@@ -254,8 +259,8 @@ void conjugate_gradient(Exec& exec, int n, const CgVectors& v, CgScalars* s, con
     });
   }
   iterate(exec, "cg iteration",
-          CgIteration<Exec, Apply, Precondition, Coarse>{exec, n, v, s, apply, precondition,
-                                                          coarse, cap},
+          CgIteration<Exec, Apply, Precondition, Coarse>{exec, n, v, s, apply, precondition, coarse,
+                                                         cap},
           &s->loop);
 }
 

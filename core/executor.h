@@ -23,6 +23,11 @@
 //       captures it in a graph. Fallback: finish(parallel_reduce(...)) on the host.
 //   exec.iterate(label, body, flag)   body() until flag->done (the executor's memory)
 //   T exec.read(const T* value)       *value on the host
+//   exec.run_fused(label, n, body)    body(e) with e an executor of its own choosing (for a loop
+//       of passes over n items: a GPU may run the whole loop as one kernel, core/cuda/
+//       persistent_executor.h). Fallback: body(exec).
+// The loop functions below (parallel_for_groups, reduce_into, iterate, read_value) also take a
+// PassExecutor (parallel_for alone): a device executor whose passes are phases of one kernel.
 // The executor times each call by its label. Lambdas capture views and params by value
 // (`[=] GS_HD`), never host objects, so the CUDA backend runs the same bodies as device lambdas.
 #pragma once
@@ -64,13 +69,19 @@ struct Finish {
   GS_HD void operator()(double) const {}
 };
 struct Body {
-  void operator()() const {}
+  GS_HD void operator()() const {}
 };
 }  // namespace probe
 
+// What the solver loops need (core/conjugate_gradient.h): passes, nothing else.
 template <typename E>
-concept Executor = requires(E& e, const std::int32_t* id, int* cell, int* cell_start, int* order) {
+concept PassExecutor = requires(E& e) {
   e.parallel_for("label", 1, probe::Index{});
+};
+
+template <typename E>
+concept Executor = PassExecutor<E> &&
+    requires(E& e, const std::int32_t* id, int* cell, int* cell_start, int* order) {
   e.sort_by_cell("label", 1, 1, probe::CellOf{}, id, cell, cell_start, order, probe::Move{});
   { e.parallel_reduce("label", 1, 0.0, probe::Map{}, probe::Combine{}) } -> std::same_as<double>;
 };
@@ -97,7 +108,7 @@ concept LaneExecutor = Executor<E> &&
 // (core/neighbor_groups.h), and
 //   exec.parallel_for_groups(label, n, fn)  fn(int i, Group g) for i in [0, n), GS_HD
 template <typename E>
-concept GroupExecutor = Executor<E> && LaneGroup<typename E::Group> && requires(E& e) {
+concept GroupExecutor = PassExecutor<E> && LaneGroup<typename E::Group> && requires(E& e) {
   e.parallel_for_groups("label", 1, probe::Group{});
 };
 
@@ -145,8 +156,9 @@ using GroupOf = typename GroupTypeOf<Exec>::type;
 
 // fn(i, group) for i in [0, n), group a GroupOf<Exec>: the executor's groups, or one lane per
 // particle.
-template <Executor Exec, typename Fn>
-void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
+GS_HD_TEMPLATE
+template <PassExecutor Exec, typename Fn>
+GS_HD void parallel_for_groups(Exec& exec, const char* label, int n, const Fn& fn) {
   if constexpr (kHasGroups<Exec>) {
     static_assert(GroupExecutor<Exec>, "an executor with a Group must offer parallel_for_groups");
     exec.parallel_for_groups(label, n, fn);
@@ -200,9 +212,10 @@ inline constexpr bool kKeepsValues = requires(Exec& e, const LoopFlag* flag) {
 
 // finish(total) with total = exec.parallel_reduce(label, n, identity, map, combine), on the
 // executor where it keeps values there (the same bits either way on the host).
-template <Executor Exec, typename T, typename Map, typename Combine, typename Finish>
-void reduce_into(Exec& exec, const char* label, int n, T identity, const Map& map,
-                 const Combine& combine, const Finish& finish) {
+GS_HD_TEMPLATE
+template <PassExecutor Exec, typename T, typename Map, typename Combine, typename Finish>
+GS_HD void reduce_into(Exec& exec, const char* label, int n, T identity, const Map& map,
+                       const Combine& combine, const Finish& finish) {
   if constexpr (kKeepsValues<Exec>)
     exec.reduce_into(label, n, identity, map, combine, finish);
   else
@@ -211,8 +224,9 @@ void reduce_into(Exec& exec, const char* label, int n, T identity, const Map& ma
 
 // body() until flag->done is non-zero. Every pass of body must do nothing once done is set: an
 // executor may run a few bodies past it (a GPU runs chunks of them between reads of the flag).
-template <Executor Exec, typename Body>
-void iterate(Exec& exec, const char* label, const Body& body, const LoopFlag* flag) {
+GS_HD_TEMPLATE
+template <PassExecutor Exec, typename Body>
+GS_HD void iterate(Exec& exec, const char* label, const Body& body, const LoopFlag* flag) {
   if constexpr (kKeepsValues<Exec>) {
     exec.iterate(label, body, flag);
   } else {
@@ -221,12 +235,23 @@ void iterate(Exec& exec, const char* label, const Body& body, const LoopFlag* fl
 }
 
 // *value on the host, from the executor's memory.
-template <Executor Exec, typename T>
-T read_value(Exec& exec, const T* value) {
+GS_HD_TEMPLATE
+template <PassExecutor Exec, typename T>
+GS_HD T read_value(Exec& exec, const T* value) {
   if constexpr (kKeepsValues<Exec>)
     return exec.read(value);
   else
     return *value;
+}
+
+// body(e) (body a functor with a template operator()(E&)) for a loop of passes over n items: on
+// the executor of exec's choosing where it offers run_fused, else on exec itself.
+template <Executor Exec, typename Body>
+void run_fused(Exec& exec, const char* label, int n, const Body& body) {
+  if constexpr (requires { exec.run_fused(label, n, body); })
+    exec.run_fused(label, n, body);
+  else
+    body(exec);
 }
 
 }  // namespace gs

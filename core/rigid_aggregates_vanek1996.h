@@ -270,6 +270,33 @@ GS_HD GS_INLINE void sweep_entry(double* mat, const double* pivot, const double*
     mat[rc] -= pivot[r] * scaled[c];
 }
 
+// Goodnight's sweep on an executor with groups (a GPU): m steps of two passes each (the pivot row,
+// then every entry), which run_fused runs as one kernel (2m barriers, not 2m launches).
+struct CoarseSweep {
+  double* mat;
+  double* pivot;
+  double* scaled;
+  const double* diagonal;
+  int m;
+  GS_HD_TEMPLATE
+  template <typename E>
+  GS_HD void operator()(E& exec) const {
+    double* const a = mat;
+    double* const pv = pivot;
+    double* const sc = scaled;
+    const double* const dg = diagonal;
+    const int n = m;
+    for (int k = 0; k < n; ++k) {
+      exec.parallel_for("viscosity coarse", n, [=] GS_HD(int c) {
+        pv[c] = a[k * n + c];
+        sc[c] = a[k * n + c] / a[k * n + k];
+      });
+      exec.parallel_for("viscosity coarse", n * n,
+                        [=] GS_HD(int rc) { sweep_entry(a, pv, sc, dg, n, k, rc); });
+    }
+  }
+};
+
 // Marks the coarse cells of the free particles of `grid` in cell_aggregate (1, else 0) and
 // returns how many are marked.
 template <typename Real, Executor Exec>
@@ -382,8 +409,8 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
       scatter_add_outer(mat, m, 6 * I, 6 * J, a, bj, -w);
     });
   });
-  // Goodnight's sweep over every row turns the matrix into minus its inverse: m steps of one
-  // pass each, as m kernels on a GPU and as one serial loop on other executors (m barriers of a
+  // Goodnight's sweep over every row turns the matrix into minus its inverse: m steps, as one
+  // kernel on a GPU (CoarseSweep) and as one serial loop on other executors (m barriers of a
   // parallel loop cost more than the arithmetic on a busy CPU), whose rows other than k are the
   // same arithmetic as sweep_entry's in a loop the compiler vectorises.
   double* const pivot = b.pivot;  // the kept flags' buffer, no longer read
@@ -402,14 +429,7 @@ void rebuild_rigid_aggregates(Exec& exec, RigidAggregates& agg, const Pairs& pai
     mat[k * m + k] *= 1 + kCoarseRegularization;
   });
   if constexpr (kHasGroups<Exec>) {
-    for (int k = 0; k < m; ++k) {
-      exec.parallel_for("viscosity coarse", m, [=] GS_HD(int c) {
-        pivot[c] = mat[k * m + c];
-        scaled[c] = mat[k * m + c] / mat[k * m + k];
-      });
-      exec.parallel_for("viscosity coarse", m * m,
-                        [=] GS_HD(int rc) { sweep_entry(mat, pivot, scaled, diagonal, m, k, rc); });
-    }
+    run_fused(exec, "viscosity coarse sweep", m, CoarseSweep{mat, pivot, scaled, diagonal, m});
   } else {
     exec.parallel_for("viscosity coarse", 1, [=](int) {
       for (int k = 0; k < m; ++k) {
@@ -507,10 +527,10 @@ struct CoarseFusedRestriction {
 };
 
 // The fused restriction of this coarse level on executor Exec (a no-op one on host executors).
-template <typename Real, Executor Exec>
-CoarseFusedRestriction<Real> fused_restriction(const RigidAggregates& agg,
-                                               const ParticleView<Real>& p,
-                                               const std::uint8_t* fixed) {
+template <typename Real, PassExecutor Exec>
+GS_HD CoarseFusedRestriction<Real> fused_restriction(const RigidAggregates& agg,
+                                                     const ParticleView<Real>& p,
+                                                     const std::uint8_t* fixed) {
   CoarseFusedRestriction<Real> f;
   f.p = p;
   if constexpr (kHasGroups<Exec>) {
@@ -527,10 +547,11 @@ CoarseFusedRestriction<Real> fused_restriction(const RigidAggregates& agg,
 // what the z pass reads. On a host executor, after this solve's group_rigid_aggregates, the
 // restriction sums each aggregate's particles here; on a GPU y already holds Z^T r (the fused
 // restriction) and the dense product takes a lane group per row.
-template <typename Real, Executor Exec>
-CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
-                                  const ParticleView<Real>& p, Vec3Field<double> r,
-                                  const LoopFlag* gate = nullptr) {
+GS_HD_TEMPLATE
+template <typename Real, PassExecutor Exec>
+GS_HD CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
+                                        const ParticleView<Real>& p, Vec3Field<double> r,
+                                        const LoopFlag* gate = nullptr) {
   const RigidAggregatesBuffers b = agg.buf;
   const int m = 6 * agg.aggregates;
   double* const y = b.y;

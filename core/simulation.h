@@ -89,7 +89,8 @@ class Simulation {
   // The force [N] of the gripped glass on each tweezers of the last step's commands, without the
   // rest of stats() (for force feedback every step; empty before the first step).
   virtual std::vector<Vec3d> grip_reactions() const = 0;
-  // Accumulated wall seconds per named pass since construction, in step order.
+  // Accumulated wall seconds per named pass since construction, in step order. A backend may add
+  // the parts of a pass after them as "PASS > PART" (counted in PASS too).
   virtual std::vector<std::pair<std::string, double>> pass_times() const = 0;
   virtual std::string backend_name() const = 0;  // "cpu (2 threads)", "cuda (NVIDIA H100 ...)"
   // The state in device memory, for rendering without a copy to the host; empty on the CPU.

@@ -412,20 +412,21 @@ struct WeilerCoeffAt {
   }
 };
 
-// The coarse level's host step between CG's residual and preconditioner passes.
+// The coarse level's step between CG's residual and preconditioner passes.
 template <typename Real, typename Exec>
 struct WeilerCoarseStep {
   Exec& exec;
-  const RigidAggregates* coarse;  // null: none
+  RigidAggregates coarse;  // coarse.on false: none
   ParticleView<Real> p;
   const std::uint8_t* fixed;
-  bool active() const { return coarse != nullptr; }
-  void operator()(Vec3Field<double> r, const LoopFlag* gate) const {
-    if (coarse) solve_rigid_aggregates(exec, *coarse, p, r, gate);
+  GS_HD bool active() const { return coarse.on; }
+  GS_HD_TEMPLATE
+  GS_HD void operator()(Vec3Field<double> r, const LoopFlag* gate) const {
+    if (coarse.on) solve_rigid_aggregates(exec, coarse, p, r, gate);
   }
-  CoarseFusedRestriction<Real> fused() const {
-    if (!coarse) return {};
-    return fused_restriction<Real, Exec>(*coarse, p, fixed);
+  GS_HD CoarseFusedRestriction<Real> fused() const {
+    if (!coarse.on) return {};
+    return fused_restriction<Real, Exec>(coarse, p, fixed);
   }
 };
 
@@ -440,9 +441,10 @@ struct WeilerApply {
   WeilerPairCoeffs coeffs;
   WeilerRows rows;
   const std::uint8_t* fixed;
+  GS_HD_TEMPLATE
   template <typename Finish>
-  void operator()(Vec3Field<double> in, Vec3Field<double> out, const Finish& finish,
-                  const LoopFlag* gate) const {
+  GS_HD void operator()(Vec3Field<double> in, Vec3Field<double> out, const Finish& finish,
+                        const LoopFlag* gate) const {
     const Pairs pr = pairs;
     const ParticleView<Real> pv = p;
     const StepParams<Real> s = sp;
@@ -477,6 +479,30 @@ struct WeilerApply {
           return dot(in.get(i), ai);
         },
         [] GS_HD(double u, double w) { return u + w; }, finish);
+  }
+};
+
+// The CG solve of the implicit step on executor E: the step's own, or the one run_fused picks (on a
+// GPU, for a small body, the device executor that runs the whole loop as one kernel).
+template <typename Real, typename Pairs, typename Precondition>
+struct WeilerCg {
+  Pairs pairs;
+  ParticleView<Real> p;
+  StepParams<Real> sp;
+  WeilerPairCoeffs coeffs;
+  WeilerRows rows;
+  const std::uint8_t* fixed;
+  RigidAggregates coarse;  // coarse.on false: block Jacobi alone
+  CgVectors v;
+  CgScalars* s;
+  Precondition precondition;
+  CgSettings settings;
+  GS_HD_TEMPLATE
+  template <typename E>
+  GS_HD void operator()(E& e) const {
+    const WeilerApply<Real, E, Pairs> apply{e, pairs, p, sp, coeffs, rows, fixed};
+    conjugate_gradient(e, p.n, v, s, apply, precondition, settings, true,
+                       WeilerCoarseStep<Real, E>{e, coarse, p, fixed});
   }
 };
 
@@ -586,8 +612,10 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     const Vec3<double> zi = block[i] * ri;
     return two_level && !fixed[i] ? zi + cv.prolong(p, i) : zi;
   };
-  conjugate_gradient(exec, p.n, w.cg, &sc->cg, apply, precondition, settings, true,
-                     WeilerCoarseStep<Real, Exec>{exec, coarse, p, fixed});
+  run_fused(exec, "viscosity cg", p.n,
+            WeilerCg<Real, Pairs, decltype(precondition)>{pairs, p, sp, coeffs, rows, fixed,
+                                                          coarse ? *coarse : RigidAggregates{},
+                                                          w.cg, &sc->cg, precondition, settings});
   const CgScalars* const cg = &sc->cg;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     // Held, frozen, gripped: the integrator sets their velocity (and their change is none).

@@ -22,6 +22,10 @@ struct Options {
   // Lanes (threads) sharing one particle in the neighbour passes: 1, 4, 8 or 16; 0 picks by the
   // particle count (a small scene gets several lanes per particle to fill the GPU).
   int lanes_per_particle = 0;
+  // [particles] up to this many, a solver's loop (the implicit viscosity's CG) runs as one
+  // persistent kernel (core/cuda/persistent_executor.h) instead of a kernel per pass; 0: never.
+  // Small bodies are launch- and latency-bound; a large one fills the GPU with a kernel per pass.
+  int fused_loops_up_to = 16384;
 };
 
 // Throws RunError with the CUDA error text when no device is usable or memory does not suffice.

@@ -35,6 +35,28 @@ void* CudaExecutor::reduce_scratch(std::size_t bytes) {
   return reduce_scratch_.data();
 }
 
+FusedPassTime* CudaExecutor::fused_times(const char* label) {
+  DeviceBuffer<FusedPassTime>& times = fused_times_[label];
+  if (times.size() == 0) {
+    times = DeviceBuffer<FusedPassTime>(kFusedPassTimes);
+    GS_CUDA_CHECK(cudaMemsetAsync(times.data(), 0, times.bytes(), stream_));
+  }
+  return times.data();
+}
+
+std::vector<std::pair<std::string, double>> CudaExecutor::fused_pass_times() {
+  std::vector<std::pair<std::string, double>> result;
+  std::vector<FusedPassTime> times(kFusedPassTimes);
+  for (const auto& [loop, buffer] : fused_times_) {
+    buffer.download(times.data(), times.size(), stream_);
+    GS_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    for (const FusedPassTime& t : times)
+      if (t.label != nullptr)
+        result.emplace_back(loop + " > " + std::string(t.name), 1e-9 * t.nanoseconds);
+  }
+  return result;
+}
+
 void CudaExecutor::start_capture(std::vector<CapturedKernel>* kernels) {
   kernels_ = kernels;
   kernels_->clear();

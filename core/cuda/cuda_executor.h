@@ -142,6 +142,16 @@ struct GroupMap {
   }
 };
 
+// Timed mode: the time a one-kernel loop (run_fused, persistent_executor.h) spent in each of its
+// passes, gathered on the device by label.
+inline constexpr int kFusedPassTimes = 16;
+inline constexpr int kFusedPassName = 40;
+struct FusedPassTime {
+  const char* label;  // the device's address of the pass's label (the same at every call)
+  char name[kFusedPassName];
+  unsigned long long nanoseconds;
+};
+
 enum class LaunchMode {
   kDirect,   // launch each kernel now (and time it by label when a PassTimer is attached)
   kCapture,  // the stream is capturing: launch and remember each kernel node
@@ -279,6 +289,17 @@ class CudaExecutor {
   template <typename Body>
   void iterate(const char* label, const Body& body, const LoopFlag* flag);
 
+  // body(e) for a loop of passes over n items (core/executor.h's run_fused): up to
+  // set_fused_up_to's n, when launching directly, the whole loop as one persistent kernel, e a
+  // PersistentExecutor (persistent_executor.h, which defines this); otherwise body(*this), pass by
+  // pass. Timed as one pass under label.
+  template <typename Body>
+  void run_fused(const char* label, int n, const Body& body);
+  void set_fused_up_to(int n) { fused_up_to_ = n; }
+  // Timed mode: the passes of the one-kernel loops so far, "LOOP > PASS" by the loop's label, in
+  // seconds (waits for the stream).
+  std::vector<std::pair<std::string, double>> fused_pass_times();
+
   // *value copied to the host (waits for the stream).
   template <typename T>
   T read(const T* value) {
@@ -339,6 +360,9 @@ class CudaExecutor {
   void set_pair_sort(PairSort* sort) { pair_sort_ = sort; }
 
  private:
+  // run_fused's pass times in timed mode, a table per loop label (allocated and zeroed at the
+  // loop's first timed run).
+  FusedPassTime* fused_times(const char* label);
   // Per-pass events only when launching directly: a graph replays passes without host involvement.
   bool begin_timing(const char* label) {
     if (timer_ == nullptr || mode_ != LaunchMode::kDirect) return false;
@@ -365,6 +389,7 @@ class CudaExecutor {
   cudaStream_t stream_;
   int multiprocessors_;
   int lanes_;
+  int fused_up_to_ = 0;  // run_fused: the most items a loop runs as one kernel for
   LaunchMode mode_ = LaunchMode::kDirect;
   PassTimer* timer_ = nullptr;
   CellSort* cell_sort_ = nullptr;
@@ -380,6 +405,7 @@ class CudaExecutor {
   std::map<std::pair<std::string, int>, std::unique_ptr<GraphStep>> chunks_;
   std::map<std::string, int> chunk_total_;  // iterate: the last call's flag->count, by label
   PairSort* pair_sort_ = nullptr;
+  std::map<std::string, DeviceBuffer<FusedPassTime>> fused_times_;
 };
 
 template <typename Select, typename Fn>

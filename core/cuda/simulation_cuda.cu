@@ -118,6 +118,7 @@ CudaSimulation<Real>::CudaSimulation(const SimulationSetup& setup, const Options
   set_slots(exec_, rigid.slot, n_);
   exec_.set_cell_sort(&sort_);
   exec_.set_pair_sort(&rigid_pair_sort_);
+  exec_.set_fused_up_to(options_.fused_loops_up_to);
   if (options_.time_passes) exec_.set_timer(&timer_);
   fill_initial_state(setup, host_.view());
   copy_fields(buffers_.particles, host_.view(), cudaMemcpyHostToDevice, stream_.get());
@@ -285,7 +286,9 @@ std::vector<Vec3d> CudaSimulation<Real>::grip_reactions() const {
 
 template <typename Real>
 std::vector<std::pair<std::string, double>> CudaSimulation<Real>::pass_times() const {
-  return timer_.totals();
+  std::vector<std::pair<std::string, double>> times = timer_.totals();
+  for (auto& part : exec_.fused_pass_times()) times.push_back(std::move(part));
+  return times;
 }
 
 template <typename Real>

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/cuda/cell_sort.h"
+#include "core/cuda/persistent_executor.h"
 #include "core/cuda/cuda_backend.h"
 #include "core/cuda/cuda_executor.h"
 #include "core/cuda/cuda_graph.h"

@@ -57,11 +57,18 @@ void print_passes(const Scene& scene, const char* name, int warmup, int steps) {
   const auto before = sim->pass_times();
   gs::test::advance(*sim, scene, steps);
   const auto after = sim->pass_times();
+  // "PASS > PART" entries (the passes of a one-kernel loop) are inside PASS already.
+  const auto is_part = [](const std::string& name) {
+    return name.find(" > ") != std::string::npos;
+  };
   double total = 0;
   for (std::size_t k = 0; k < after.size(); ++k)
-    total += after[k].second - (k < before.size() ? before[k].second : 0.0);
-  std::printf("\n%d particles, %s, per pass (timed mode, CUDA events, %d steps):\n\n",
-              sim->count(), name, steps);
+    if (!is_part(after[k].first))
+      total += after[k].second - (k < before.size() ? before[k].second : 0.0);
+  std::printf(
+      "\n%d particles, %s, per pass (timed mode, CUDA events, %d steps; %.1f CG "
+      "iterations per step):\n\n",
+      sim->count(), name, steps, sim->stats().viscosity_solve.mean_iterations());
   std::printf("| pass | us/step | share |\n| --- | --- | --- |\n");
   for (std::size_t k = 0; k < after.size(); ++k) {
     const double s = after[k].second - (k < before.size() ? before[k].second : 0.0);
