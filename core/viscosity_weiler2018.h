@@ -430,27 +430,34 @@ struct WeilerCoarseStep {
   }
 };
 
-// out = A in on the executor, then finish(in . out) there; nothing once gate->done (gate null:
-// always). A named functor: nvcc allows device lambdas in member functions.
-template <typename Real, typename Exec, typename Pairs>
-struct WeilerApply {
-  Exec& exec;
+// What a product with A reads: the pairs and particles, the step's parameters, the stored pair
+// coefficients, the host's row records and the prescribed marks.
+template <typename Real, typename Pairs>
+struct WeilerSystem {
   Pairs pairs;
   ParticleView<Real> p;
   StepParams<Real> sp;
   WeilerPairCoeffs coeffs;
   WeilerRows rows;
   const std::uint8_t* fixed;
+};
+
+// out = A in on the executor, then finish(in . out) there; nothing once gate->done (gate null:
+// always). A named functor: nvcc allows device lambdas in member functions.
+template <typename Real, typename Exec, typename Pairs>
+struct WeilerApply {
+  Exec& exec;
+  WeilerSystem<Real, Pairs> a;
   GS_HD_TEMPLATE
   template <typename Finish>
   GS_HD void operator()(Vec3Field<double> in, Vec3Field<double> out, const Finish& finish,
                         const LoopFlag* gate) const {
-    const Pairs pr = pairs;
-    const ParticleView<Real> pv = p;
-    const StepParams<Real> s = sp;
-    const WeilerPairCoeffs c = coeffs;
-    const WeilerRows ro = rows;
-    const std::uint8_t* const f = fixed;
+    const Pairs pr = a.pairs;
+    const ParticleView<Real> pv = a.p;
+    const StepParams<Real> s = a.sp;
+    const WeilerPairCoeffs c = a.coeffs;
+    const WeilerRows ro = a.rows;
+    const std::uint8_t* const f = a.fixed;
     // Where the executor spreads a particle over several lanes (a small body on a GPU): the product
     // by lane groups, its dot in the same pass (exec.reduce_into_groups, which such an executor
     // offers with lanes_for).
@@ -486,12 +493,7 @@ struct WeilerApply {
 // GPU, for a small body, the device executor that runs the whole loop as one kernel).
 template <typename Real, typename Pairs, typename Precondition>
 struct WeilerCg {
-  Pairs pairs;
-  ParticleView<Real> p;
-  StepParams<Real> sp;
-  WeilerPairCoeffs coeffs;
-  WeilerRows rows;
-  const std::uint8_t* fixed;
+  WeilerSystem<Real, Pairs> a;
   RigidAggregates coarse;  // coarse.on false: block Jacobi alone
   CgVectors v;
   CgScalars* s;
@@ -500,9 +502,9 @@ struct WeilerCg {
   GS_HD_TEMPLATE
   template <typename E>
   GS_HD void operator()(E& e) const {
-    const WeilerApply<Real, E, Pairs> apply{e, pairs, p, sp, coeffs, rows, fixed};
-    conjugate_gradient(e, p.n, v, s, apply, precondition, settings, true,
-                       WeilerCoarseStep<Real, E>{e, coarse, p, fixed});
+    const WeilerApply<Real, E, Pairs> apply{e, a};
+    conjugate_gradient(e, a.p.n, v, s, apply, precondition, settings, true,
+                       WeilerCoarseStep<Real, E>{e, coarse, a.p, a.fixed});
   }
 };
 
@@ -579,7 +581,8 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
                  ? vs - vi + Vec3<double>{double(warm.x[k]), double(warm.y[k]), double(warm.z[k])}
                  : vs - vi);
   });
-  const WeilerApply<Real, Exec, Pairs> apply{exec, pairs, p, sp, coeffs, rows, fixed};
+  const WeilerSystem<Real, Pairs> system{pairs, p, sp, coeffs, rows, fixed};
+  const WeilerApply<Real, Exec, Pairs> apply{exec, system};
   apply(x, r, CgIgnore{}, nullptr);  // A v, then b - A v
   apply(g, ag, WeilerLineProduct{sc}, nullptr);
   reduce_into(
@@ -612,10 +615,10 @@ CgResult viscosity_weiler2018(Exec& exec, const Pairs& pairs, const ParticleView
     const Vec3<double> zi = block[i] * ri;
     return two_level && !fixed[i] ? zi + cv.prolong(p, i) : zi;
   };
-  run_fused(exec, "viscosity cg", p.n,
-            WeilerCg<Real, Pairs, decltype(precondition)>{pairs, p, sp, coeffs, rows, fixed,
-                                                          coarse ? *coarse : RigidAggregates{},
-                                                          w.cg, &sc->cg, precondition, settings});
+  run_fused(
+      exec, "viscosity cg", p.n,
+      WeilerCg<Real, Pairs, decltype(precondition)>{system, coarse ? *coarse : RigidAggregates{},
+                                                    w.cg, &sc->cg, precondition, settings});
   const CgScalars* const cg = &sc->cg;
   exec.parallel_for("viscosity apply", p.n, [=] GS_HD(int i) {
     // Held, frozen, gripped: the integrator sets their velocity (and their change is none).
