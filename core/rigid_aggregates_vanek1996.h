@@ -563,8 +563,18 @@ GS_HD CoarseView solve_rigid_aggregates(Exec& exec, const RigidAggregates& agg,
     exec.parallel_for_groups("viscosity coarse solve", m, [=] GS_HD(int row, GroupOf<Exec> g) {
       if (gate && gate->done) return;  // the same for every lane of the group
       const double* const line = mat + static_cast<std::size_t>(row) * m;
+      // Eight columns' loads at a time: each round of dependent loads is a trip to memory.
+      constexpr int kBatch = 8;
       double sum = 0;
-      for (int c = g.rank; c < m; c += g.size) sum += line[c] * y[c];
+      for (int c0 = g.rank; c0 < m; c0 += kBatch * g.size) {
+        double l[kBatch], v[kBatch];
+        for (int k = 0; k < kBatch; ++k) {
+          const int c = c0 + k * g.size;
+          l[k] = c < m ? line[c] : 0;
+          v[k] = c < m ? y[c] : 0;
+        }
+        for (int k = 0; k < kBatch; ++k) sum += l[k] * v[k];
+      }
       sum = g.sum(sum);
       if (g.rank == 0) e[row] = -sum;
     });

@@ -63,9 +63,9 @@ class PersistentExecutor {
     sync(label);
   }
 
-  // The most lanes (up to 16) that keep every item within one round of the threads.
+  // The most lanes (up to a warp) that keep every item within one round of the threads.
   __device__ int lanes_for(int n) const {
-    for (const int g : {16, 8, 4, 2})
+    for (const int g : {32, 16, 8, 4, 2})
       if (static_cast<long long>(n) * g <= threads_) return g;
     return 1;
   }
