@@ -137,10 +137,8 @@ GS_HD void cg_precondition_pass(Exec& exec, int n, const CgVectors& v, const CgS
       exec, "cg precondition", n, CgDots{},
       [=] GS_HD(int i) {
         fused.clear(i);
-        // The loads before the loop's test (which only skips the writes), so that a GPU issues
-        // them together: each dependent load is a round trip to memory.
-        const Vec3<double> ri = r.get(i), zi = precondition(i, ri);
         if (s->loop.done) return CgDots{};
+        const Vec3<double> ri = r.get(i), zi = precondition(i, ri);
         z.set(i, zi);
         return CgDots{dot(ri, ri), dot(ri, zi)};
       },
@@ -168,11 +166,10 @@ struct CgIteration {
     if (coarse.active()) {
       const auto fused = coarse.fused();
       exec.parallel_for("cg update", n, [=] GS_HD(int i) {
-        const Vec3<double> xi = x.get(i), di = d.get(i), r0 = r.get(i), qi = q.get(i);
         if (sc->loop.done) return;
         const double alpha = sc->alpha;
-        x.set(i, xi + alpha * di);
-        const Vec3<double> ri = r0 - alpha * qi;
+        x.set(i, x.get(i) + alpha * d.get(i));
+        const Vec3<double> ri = r.get(i) - alpha * q.get(i);
         r.set(i, ri);
         fused.add_residual(i, ri);
       });
@@ -183,11 +180,10 @@ struct CgIteration {
       reduce_into(
           exec, "cg update", n, CgDots{},
           [=] GS_HD(int i) {
-            const Vec3<double> xi = x.get(i), di = d.get(i), r0 = r.get(i), qi = q.get(i);
             if (sc->loop.done) return CgDots{};
             const double alpha = sc->alpha;
-            x.set(i, xi + alpha * di);
-            const Vec3<double> ri = r0 - alpha * qi;
+            x.set(i, x.get(i) + alpha * d.get(i));
+            const Vec3<double> ri = r.get(i) - alpha * q.get(i);
             const Vec3<double> zi = pre(i, ri);
             r.set(i, ri);
             z.set(i, zi);
@@ -196,8 +192,7 @@ struct CgIteration {
           CgAddDots{}, advance);
     }
     exec.parallel_for("cg update", n, [=] GS_HD(int i) {
-      const Vec3<double> zi = z.get(i), di = d.get(i);
-      if (!sc->loop.done) d.set(i, zi + sc->beta * di);
+      if (!sc->loop.done) d.set(i, z.get(i) + sc->beta * d.get(i));
     });
   }
 };

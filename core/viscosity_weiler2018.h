@@ -467,9 +467,8 @@ struct WeilerApply {
         exec.reduce_into_groups(
             "viscosity cg", pv.n, 0.0,
             [=] GS_HD(int i, GroupOf<Exec> g) {
-              // The gate's test after the loads (conjugate_gradient.h's passes say why).
-              const Vec3<double> ai = weiler_apply_group(pr, pv, s, c, f, in, i, g);
               if (gate && gate->done) return 0.0;
+              const Vec3<double> ai = weiler_apply_group(pr, pv, s, c, f, in, i, g);
               if (g.rank == 0) out.set(i, ai);
               return dot(in.get(i), ai);
             },
