@@ -78,18 +78,14 @@ class PersistentExecutor {
     finish_reduction(label, acc, identity, combine, finish);
   }
 
-  // map(i, group) with every lane of a group returning the same value: rank 0's counts.
+  // map(i, group) with every lane of a group returning the same value: rank 0's counts (GroupMap,
+  // as CudaExecutor's).
   template <typename T, typename Map, typename Combine, typename Finish>
   __device__ void reduce_into_groups(const char* label, int n, T identity, Map map, Combine combine,
                                      Finish finish) {
     const int lanes = lanes_for(n);
-    T acc = identity;
-    for (int t = thread_; t < n * lanes; t += threads_) {
-      const WarpLaneGroup g = lane_group_of(t, lanes);
-      const T v = map(t / lanes, g);
-      if (g.rank == 0) acc = combine(acc, v);
-    }
-    finish_reduction(label, acc, identity, combine, finish);
+    reduce_into(label, n * lanes, identity, GroupMap<T, Map>{map, lanes, identity}, combine,
+                finish);
   }
 
   // Every thread reads the flag after the same barrier (the body's last pass ends with one, and
