@@ -1,8 +1,9 @@
 // Symplectic (semi-implicit) Euler time integration (SPEC.md 2.26, 2.27):
 // v(t + dt) = v(t) + dt a, x(t + dt) = x(t) + dt v(t + dt). Held particles stay put; frozen ones
 // take only v + dt a here, and their piece then moves rigidly (core/rigid_pieces_carlson2004.h);
-// gripped particles move with their tweezers' point M plus this step's drift from the attraction
-// toward S (the tweezers hold firmly: pressure and viscosity do not pull particles out of them).
+// gripped particles move with their tweezers' point M, plus dt times their tool acceleration (the
+// thesis's drift toward S with physics.tweezers.attract_gripped; zero without): the tweezers hold
+// firmly, pressure and viscosity do not pull particles out of them.
 #pragma once
 
 #include <cstdint>

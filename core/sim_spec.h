@@ -133,6 +133,9 @@ struct PhysicsSpec {
   bool tweezers = true;             // constriction-corrected tweezers (2.39)
   double attraction = 2.0;          // [m/s^2] attraction acceleration k_p of (2.39)
   double grip_temperature = 900.0;  // [degC] particles colder than this are not gripped
+  // The thesis's rule that gripped particles are attracted to S (2.6): with their velocity set to
+  // M's it acts as a drift dt k_p toward S, a per-step rule (the thesis preset keeps it).
+  bool attract_gripped = false;
 
   Vec3d domain_min = {-0.05, -0.05, 0.0};          // [m] bounded box
   Vec3d domain_max = {0.05, 0.05, 0.1};            // [m]

@@ -22,6 +22,7 @@ SimulationSetup thesis_preset() {
   s.physics.heat_model = HeatModel::kThesisPerStep;
   s.physics.surface_detection = SurfaceDetection::kDensity;
   s.physics.surface_tension_model = SurfaceTensionModel::kMorris2000;
+  s.physics.attract_gripped = true;
   s.solver.dt = 2.0e-5;
   return s;
 }

@@ -3,10 +3,13 @@
 // them along, and no neck or spike forms.
 // Rules per tweezers with point M, grip radius M_r and start point S (= M when the grip closed):
 // - grip closes: particles within M_r of M hotter than grip_temperature become gripped and follow M
-//   (core/integrate_symplectic_euler.h: velocity of M plus this step's attraction drift);
+//   (core/integrate_symplectic_euler.h: the velocity of M, plus with attract_gripped the drift
+//   dt k_p toward S that the attraction gives a particle whose velocity is set each step);
 // - a gripped particle farther than M_r from M becomes adjacent and stops following M;
 // - adjacent: not gripped and in M's band [M_r, 2 M_r) or within 2 M_r of S;
-// - attraction: adjacent particles near S toward S, in M's band toward S and M; gripped toward S;
+// - attraction: adjacent particles near S toward S, in M's band toward S and M; gripped ones toward
+//   S only with attract_gripped (the thesis's rule; it scales with dt and vanishes as dt -> 0:
+//   pull-spike at dt 1e-3 then split 0.15 s before its run at 1e-4; without it they agree);
 // - grip opens: every particle of that tweezers is let go.
 // TweezersGrip is a per-particle term (core/particle_terms.h), TweezersAttraction a force term
 // (core/force_terms.h); the tool commands of the step are StepParams::tool.
@@ -75,13 +78,15 @@ GS_HD GS_INLINE Vec3<Real> unit_toward(Real dx, Real dy, Real dz) {
 struct TweezersAttraction {
   template <typename Real>
   struct Params {
-    int attracting = 0;   // tweezers on
-    Real attraction = 0;  // [m/s^2] the attraction acceleration (k_p of 2.39)
+    int attracting = 0;       // tweezers on
+    Real attraction = 0;      // [m/s^2] the attraction acceleration (k_p of 2.39)
+    int attract_gripped = 0;  // gripped particles too, toward S (the thesis's per-step rule)
   };
 
   template <typename Real>
   static Params<Real> make(const SimulationSetup& s) {
-    return {s.physics.tweezers ? 1 : 0, static_cast<Real>(s.physics.attraction)};
+    return {s.physics.tweezers ? 1 : 0, static_cast<Real>(s.physics.attraction),
+            s.physics.attract_gripped ? 1 : 0};
   }
   // Toward S and M at once in the band: counted twice in the body-force dt limit.
   static double body_acceleration(const SimulationSetup& s) {
@@ -106,7 +111,7 @@ struct TweezersAttraction {
       const Real sx = tp.sx - p.x[i], sy = tp.sy - p.y[i], sz = tp.sz - p.z[i];
       const Real r2 = tp.radius * tp.radius;
       const Real dm2 = mx * mx + my * my + mz * mz, ds2 = sx * sx + sy * sy + sz * sz;
-      const bool gripped = (f & flag::kGripped) && tool_of(f) == t;
+      const bool gripped = q.attract_gripped && (f & flag::kGripped) && tool_of(f) == t;
       const bool band = !(f & flag::kGripped) && !(dm2 < r2) && dm2 < Real(4) * r2;
       const bool near_start = !(f & flag::kGripped) && ds2 < Real(4) * r2;
       if (gripped || band || near_start) a += unit_toward(sx, sy, sz) * q.attraction;

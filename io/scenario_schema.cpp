@@ -255,6 +255,11 @@ std::vector<Field<S>> make_scenario_fields() {
   t.push_back(number<S>("physics.tweezers.grip_temperature", "degC",
                         between(kAbsoluteZero, kHottest), "colder particles are not gripped",
                         [](S& s) { return &s.physics.grip_temperature; }));
+  t.push_back(flag<S>("physics.tweezers.attract_gripped",
+                      "the thesis's attraction of gripped particles toward S (2.6): they move at "
+                      "M's velocity plus dt k_p toward S, a drift that depends on dt (the thesis "
+                      "preset's; docs/physics.md)",
+                      [](S& s) { return &s.physics.attract_gripped; }));
   t.push_back(number<S>("physics.domain.min", "m", between(-100, 100),
                         "lower corner of the bounding box; below max on every axis",
                         [](S& s) { return &s.physics.domain_min; }));

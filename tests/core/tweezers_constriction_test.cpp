@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "core/cpu/simulation_cpu.h"
 #include "core/initial_state.h"
 #include "core/step_params.h"
+#include "tests/core/pulled_block.h"
 
 namespace gs {
 namespace {
@@ -66,6 +70,60 @@ TEST(TweezersConstriction, GrippedParticleOutsideRadiusBecomesAdjacentAndRelease
   EXPECT_FLOAT_EQ(r.sp.tool[0].vx, static_cast<float>(3e-3 / r.setup.solver.dt));
   r.step({3e-3, 0, 0}, false);
   for (std::uint32_t f : r.flags) EXPECT_EQ(f, 0u);
+}
+
+TEST(TweezersConstriction, GrippedParticlesAreDrawnTowardSOnlyUnderTheThesisRule) {
+  for (bool thesis : {false, true}) {
+    Row r;
+    r.setup.physics.attract_gripped = thesis;
+    r.sp = make_step_params<float>(r.setup, rest_density(r.setup));
+    r.step({0, 0, 0}, true);
+    r.step({1e-3, 0, 0}, true);  // M moved on, S stays at 0: particle 1 is at M, gripped
+    ASSERT_EQ(r.flags[1] & flag::kGripped, flag::kGripped);
+    const Vec3<float> a = TweezersAttraction::acceleration(r.sp.tool_forces, r.sp, r.view(), 1,
+                                                           static_cast<const float*>(nullptr));
+    EXPECT_FLOAT_EQ(a.x, thesis ? -r.sp.tool_forces.attraction : 0.0f);  // toward S, or none
+  }
+}
+
+// Gripped glass rides with M: after a pull every gripped particle has moved by M's displacement,
+// whatever the step. Under the thesis's rule each step adds dt^2 k_p toward S, so the lag grows
+// with dt (here 1e-6 m at dt 1e-5 s, k_p 200 m/s^2, 50 steps: N dt^2 k_p).
+TEST(TweezersConstriction, GrippedParticlesMoveExactlyWithTheTweezers) {
+  for (bool thesis : {false, true}) {
+    SimulationSetup s = test::pulled_block_setup();
+    s.physics.attraction = 200;
+    s.physics.attract_gripped = thesis;
+    s.solver.precision = Precision::kDouble;
+    auto sim = cpu::make_simulation(s);
+    const Vec3d up{0, 0, 1};
+    const double speed = 0.015;
+    sim->step(test::pulled_block_commands(s, up, speed, 1));
+    const Snapshot start = sim->snapshot();
+    const int steps = 50;
+    for (int k = 2; k <= steps + 1; ++k) sim->step(test::pulled_block_commands(s, up, speed, k));
+    const Snapshot end = sim->snapshot();
+    const double moved = speed * steps * s.solver.dt;
+    const std::vector<double>& x0 = start.find("position")->f64;
+    const std::vector<double>& x1 = end.find("position")->f64;
+    const std::vector<std::uint32_t>& f0 = start.find("flags")->u32;
+    const std::vector<std::uint32_t>& f1 = end.find("flags")->u32;
+    double worst = 0;
+    int gripped = 0;
+    for (std::size_t i = 0; i < f0.size(); ++i) {
+      if (!(f0[i] & f1[i] & flag::kGripped)) continue;
+      ++gripped;
+      const double dx = x1[3 * i] - x0[3 * i], dy = x1[3 * i + 1] - x0[3 * i + 1];
+      const double dz = x1[3 * i + 2] - x0[3 * i + 2] - moved;
+      worst = std::max(worst, std::sqrt(dx * dx + dy * dy + dz * dz));
+    }
+    EXPECT_GT(gripped, 20);
+    const double drift = steps * s.solver.dt * s.solver.dt * s.physics.attraction;  // 1e-6 m
+    if (thesis)
+      EXPECT_NEAR(worst, drift, 0.05 * drift);
+    else
+      EXPECT_LT(worst, 1e-12);
+  }
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ physics:
     surface_density_ratio: 0.98 # rho <= 0.98 rho0 is a surface particle
     thesis: {lambda: 0.0002, alpha: 0.0001, alpha_b: 0.001}  # per step (2.18-2.20)
   surface_tension: {enabled: true, model: morris2000}  # the thesis's colour-field CSF
-  tweezers: {enabled: true, attraction: 2.0, grip_temperature: 900}  # (2.39) k_p [m/s^2]
+  tweezers: {enabled: true, attraction: 2.0, grip_temperature: 900,  # (2.39) k_p [m/s^2]
+             attract_gripped: true}  # gripped glass drifts toward S by dt k_p (2.6): per step
   domain: {min: [-0.05, -0.05, 0.0], max: [0.05, 0.05, 0.1], restitution: 0.0}
 solver:
   dt: 2.0e-5                    # [s] the dt the thesis constants above are tuned for
