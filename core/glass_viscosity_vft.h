@@ -61,24 +61,30 @@ struct GlassViscosityVft {
     return q.vft_viscosity;
   }
 
-  // (2.17) Sets viscosity[i] and the kFrozen / kClamped flags of particle i.
+  template <typename Real>
+  struct Value {
+    Real mu = 0;  // [Pa s]
+    bool frozen = false, clamped = false;
+  };
+  // (2.17) The viscosity of glass of material m at temperature t [degC].
+  template <typename Real>
+  GS_HD static Value<Real> at(const Params<Real>& q, Real t, int m) {
+    if (q.mu_constant > 0) return {q.mu_constant, false, false};
+    if (!(t > q.freeze_temperature[m])) return {q.mu_max, true, true};
+    const Real ln10 = Real(2.302585092994046);
+    const Real mu = std::exp(ln10 * (q.vft_a[m] + q.vft_b[m] / (t - q.vft_t0[m])));
+    return {mu > q.mu_max ? q.mu_max : (mu < q.mu_min ? q.mu_min : mu), false,
+            mu > q.mu_max || mu < q.mu_min};
+  }
+
+  // Sets viscosity[i] and the kFrozen / kClamped flags of particle i.
   template <typename Real, typename SP>
   GS_HD static void apply(const Params<Real>& q, const SP&, const ParticleView<Real>& p, int i) {
-    const Real t = p.temperature[i];
-    const int m = material_of(p.flags[i]);
+    const Value<Real> v = at(q, p.temperature[i], material_of(p.flags[i]));
     std::uint32_t f = p.flags[i] & ~(flag::kFrozen | flag::kClamped);
-    Real mu = q.mu_max;
-    if (q.mu_constant > 0) {
-      mu = q.mu_constant;
-    } else if (!(t > q.freeze_temperature[m])) {
-      f |= flag::kFrozen | flag::kClamped;
-    } else {
-      const Real ln10 = Real(2.302585092994046);
-      mu = std::exp(ln10 * (q.vft_a[m] + q.vft_b[m] / (t - q.vft_t0[m])));
-      if (mu > q.mu_max || mu < q.mu_min) f |= flag::kClamped;
-      mu = mu > q.mu_max ? q.mu_max : (mu < q.mu_min ? q.mu_min : mu);
-    }
-    p.viscosity[i] = mu;
+    if (v.frozen) f |= flag::kFrozen;
+    if (v.clamped) f |= flag::kClamped;
+    p.viscosity[i] = v.mu;
     p.flags[i] = f;
   }
 };

@@ -5,6 +5,7 @@
 // one.
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "core/force_pair.h"
@@ -34,7 +35,9 @@ struct PressureWcsph {
     const double h = support_radius(s), c = s.physics.speed_of_sound;
     out.push_back({"sound (CFL)", 0.4 * h / (c + max_speed),
                    "0.4 h / (c + v_max) with h = " + limit_value(h) + " m, c = " + limit_value(c) +
-                       " m/s, v_max = " + limit_value(max_speed) + " m/s"});
+                       " m/s, v_max = " + limit_value(max_speed) + " m/s",
+                   true,
+                   max_speed > 0 ? 0.4 * h / max_speed : std::numeric_limits<double>::infinity()});
   }
 
   // (2.15) p = k_p (rho - rho0), from the density pass.

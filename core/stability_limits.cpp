@@ -19,11 +19,34 @@ std::string limit_value(double v) {
   return s.str();
 }
 
+double damped_wave_limit(double dt0, double gamma) {
+  const double q = 0.25 * gamma * dt0;
+  return std::min(dt0 * (q + std::sqrt(q * q + 1)), kMaxWaveDamping * dt0);
+}
+
+double wave_damping_rate(const SimulationSetup& setup, double rho0, double mu) {
+  const PhysicsSpec& ph = setup.physics;
+  if (!ph.viscosity || ph.viscosity_solver != ViscositySolver::kImplicit) return 0;
+  const double h = support_radius(setup);
+  return kWaveDamping * mu / (rho0 * h * h);
+}
+
 std::vector<StabilityLimit> stability_limits(const SimulationSetup& setup, double rho0,
-                                             double max_speed, double max_acceleration) {
+                                             double max_speed, double max_acceleration,
+                                             double min_viscosity) {
   std::vector<StabilityLimit> out;
   GlassForces::add_limits(setup, rho0, max_speed, out);
   ToolForces::add_limits(setup, rho0, max_speed, out);
+  const double gamma = wave_damping_rate(setup, rho0, min_viscosity);
+  for (StabilityLimit& l : out) {
+    if (!l.wave || !(gamma > 0)) continue;
+    const double damped = std::min(damped_wave_limit(l.dt_max, gamma), l.advection);
+    if (!(damped > l.dt_max)) continue;
+    l.detail += ", lifted " + limit_value(damped / l.dt_max) +
+                "x by the implicit viscosity's damping at mu >= " + limit_value(min_viscosity) +
+                " Pa s";
+    l.dt_max = damped;
+  }
   const double body = GlassForces::body_acceleration(setup) + ToolForces::body_acceleration(setup);
   const double h = support_radius(setup);
   if (max_acceleration > body)

@@ -53,7 +53,8 @@ struct SurfaceTensionMorris2000 {
     if (!make<double>(s).surface_tension || !(sigma > 0)) return;
     out.push_back({"surface tension",
                    0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
-                   "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m"});
+                   "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m",
+                   true});
   }
   template <typename Real>
   GS_HD static bool on(const Params<Real>& q) {

@@ -58,8 +58,9 @@ TimeStepper::TimeStepper(const SimulationSetup& setup, double rho0)
 TimeStepper::Choice TimeStepper::next(long long step, double now) const {
   const SolverSpec& sv = setup_->solver;
   if (!adaptive_) return {sv.dt, "fixed"};
-  std::vector<StabilityLimit> limits = stability_limits(
-      *setup_, rho0_, std::max(motion_.max_speed, tool_speed_), motion_.max_acceleration);
+  std::vector<StabilityLimit> limits =
+      stability_limits(*setup_, rho0_, std::max(motion_.max_speed, tool_speed_),
+                       motion_.max_acceleration, motion_.min_viscosity);
   limits.push_back({"heat", heat_limit_, "the heat terms' per-step factors at most 1"});
   const StabilityLimit* tightest = &limits.front();
   for (const StabilityLimit& l : limits)

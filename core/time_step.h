@@ -28,6 +28,9 @@ struct Motion {
   double max_acceleration = 0;  // [m/s^2] over the particles that integrate (not held or frozen)
   int fastest = -1;             // [-] id of a particle at max_speed; -1: unknown (a restored state)
   int most_accelerated = -1;    // [-] id of a particle at max_acceleration; -1: unknown
+  // [Pa s] the lowest viscosity the next step gives a particle that integrates (from its
+  // temperature, as the step will); 0: none measured (viscosity off, or every particle held)
+  double min_viscosity = 0;
 };
 
 // The dts a run took: min / mean / max and how often each limit set the step.

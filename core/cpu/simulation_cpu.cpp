@@ -94,7 +94,7 @@ void CpuSimulation<Real>::step(const ToolCommands& tools) {
   ++step_index_;
   time_ = dt.lands ? stepper_.landing() : time_ + dt.dt;
   check_finite();
-  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles));
+  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles, params_));
   if (params_.viscosity_implicit)
     record_viscosity_solve(solve_stats_, buffers_.viscosity_result, step_index_, setup_.physics);
 }
@@ -121,7 +121,7 @@ void CpuSimulation<Real>::restore(const Snapshot& s) {
   step_index_ = s.step;
   time_ = s.time;
   if (stepper_.adaptive()) {
-    Motion m = measure_motion(exec_, buffers_.particles);
+    Motion m = measure_motion(exec_, buffers_.particles, params_);
     m.max_acceleration = s.max_acceleration;  // the restored velocities give the speed
     m.most_accelerated = -1;                  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);

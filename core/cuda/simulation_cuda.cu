@@ -194,7 +194,7 @@ void CudaSimulation<Real>::step(const ToolCommands& tools) {
   time_ = dt.lands ? stepper_.landing() : time_ + dt.dt;
   // The next dt is needed on the host (the tools are placed at t + dt): one reduction and its
   // copy to the host per step, only with solver.dt: auto.
-  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles));
+  if (stepper_.adaptive()) stepper_.set_motion(measure_motion(exec_, buffers_.particles, params_));
   if (options_.finite_check_every > 0 && step_index_ % options_.finite_check_every == 0)
     check_finite_on_device();
 }
@@ -255,7 +255,7 @@ void CudaSimulation<Real>::restore(const Snapshot& snapshot) {
   step_index_ = snapshot.step;
   time_ = snapshot.time;
   if (stepper_.adaptive()) {
-    Motion m = measure_motion(exec_, buffers_.particles);
+    Motion m = measure_motion(exec_, buffers_.particles, params_);
     m.max_acceleration = snapshot.max_acceleration;  // the restored velocities give the speed
     m.most_accelerated = -1;  // the snapshot keeps the value, not whose it was
     stepper_.set_motion(m);

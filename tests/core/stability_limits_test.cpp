@@ -18,6 +18,48 @@ std::string input_error(const SimulationSetup& s) {
   return "";
 }
 
+// The damped wave limit: undamped dt0 without damping, dt0 (q + sqrt(q^2 + 1)) at q = gamma dt0 / 4
+// (q = 0.75: twice dt0), at most kMaxWaveDamping dt0.
+TEST(StabilityLimits, DampingLiftsAWaveLimitByTheFormulaUpToItsCap) {
+  const double dt0 = 2.5e-4;
+  EXPECT_EQ(damped_wave_limit(dt0, 0), dt0);
+  EXPECT_NEAR(damped_wave_limit(dt0, 4 * 0.75 / dt0), 2 * dt0, 1e-15);
+  EXPECT_EQ(damped_wave_limit(dt0, 1e12), kMaxWaveDamping * dt0);
+}
+
+// With the implicit solver the sound and capillary limits are lifted at a given lowest viscosity,
+// the sound limit to 0.4 h / v_max at most; the other limits and the explicit solver's are not.
+TEST(StabilityLimits, TheImplicitViscosityLiftsOnlyTheWaveLimits) {
+  SimulationSetup s;
+  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  const double rho0 = rest_density(s), h = support_radius(s), c = s.physics.speed_of_sound;
+  auto find = [](const std::vector<StabilityLimit>& limits, const std::string& name) {
+    for (const StabilityLimit& l : limits)
+      if (l.name == name) return l;
+    ADD_FAILURE() << name;
+    return StabilityLimit{};
+  };
+  const double v = 0.01, mu = 30;  // [m/s], [Pa s]
+  const std::vector<StabilityLimit> rest = stability_limits(s, rho0, v);
+  const std::vector<StabilityLimit> damped = stability_limits(s, rho0, v, 0, mu);
+  const double gamma = kWaveDamping * mu / (rho0 * h * h);
+  EXPECT_EQ(wave_damping_rate(s, rho0, mu), gamma);
+  const double sound = 0.4 * h / (c + v);
+  EXPECT_EQ(find(rest, "sound (CFL)").dt_max, sound);
+  EXPECT_EQ(find(damped, "sound (CFL)").dt_max, damped_wave_limit(sound, gamma));
+  EXPECT_GT(find(damped, "sound (CFL)").dt_max, 2.5 * sound);  // q = 1.1: 2.6
+  EXPECT_NE(find(damped, "sound (CFL)").detail.find("lifted 2.6"), std::string::npos)
+      << find(damped, "sound (CFL)").detail;
+  EXPECT_GT(find(damped, "surface tension").dt_max, find(rest, "surface tension").dt_max);
+  EXPECT_EQ(find(damped, "body force").dt_max, find(rest, "body force").dt_max);
+  // At a glass viscosity the cap or the advection share 0.4 h / v_max bounds the sound limit.
+  EXPECT_EQ(find(stability_limits(s, rho0, v, 0, 1e5), "sound (CFL)").dt_max,
+            kMaxWaveDamping * sound);
+  EXPECT_EQ(find(stability_limits(s, rho0, 1.0, 0, 1e5), "sound (CFL)").dt_max, 0.4 * h / 1.0);
+  s.physics.viscosity_solver = ViscositySolver::kExplicit;
+  EXPECT_EQ(find(stability_limits(s, rho0, v, 0, mu), "sound (CFL)").dt_max, sound);
+}
+
 TEST(StabilityLimits, DefaultsAreStable) {
   EXPECT_EQ(input_error(SimulationSetup{}), "");
 }

@@ -11,6 +11,8 @@
 #include <cstring>
 #include <string>
 
+#include "analysis/body_cloud.h"
+#include "analysis/shape_error.h"
 #include "core/cpu/simulation_cpu.h"
 #include "core/error.h"
 #include "core/initial_state.h"
@@ -82,14 +84,14 @@ TEST(AdaptiveDt, AResumedRunContinuesBitIdentically) {
 // A free body falls with nothing but pressure and gravity: the sound limit 0.4 h / (c + v_max)
 // sets the first step at rest exactly; later ones take the tighter of it at the largest speed and
 // the body force limit 0.25 sqrt(h / a_max) at the largest acceleration (the lattice's surface
-// pulls inward at first).
+// pulls inward at first). No viscosity: it would damp the sound limit (below).
 SimulationSetup falling_body() {
   SimulationSetup s;
   s.body.particles_per_side = 6;
   s.body.holder.kind = HolderKind::kNone;
   s.physics.heat = false;
   s.physics.surface_tension = false;
-  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  s.physics.viscosity = false;
   s.solver.dt_auto = true;
   s.solver.backend = BackendKind::kCpu;
   return s;
@@ -129,9 +131,13 @@ TEST(AdaptiveDt, DtMaxCapsTheStep) {
 }
 
 // A landing time 2.5 steps ahead: one full step, then half of the remaining 1.5 steps (no sliver
-// of 0.5 steps), then the step that ends on it, exactly.
+// of 0.5 steps), then the step that ends on it, exactly. Steps of dt_max: the implicit viscosity
+// keeps the body's motion smooth and lifts the sound limit above it.
 TEST(AdaptiveDt, StepsLandOnTheLandingTimeExactly) {
-  const SimulationSetup s = falling_body();
+  SimulationSetup s = falling_body();
+  s.physics.viscosity = true;
+  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  s.solver.dt_max = s.solver.dt_safety * 0.4 * support_radius(s) / s.physics.speed_of_sound;
   cpu::CpuSimulation<double> sim(s);
   const double first = sim.next_dt(), landing = 2.5 * first;
   sim.set_landing(landing);
@@ -162,6 +168,70 @@ TEST(AdaptiveDt, ALimitBelowDtMinStopsTheRunNamingItAndTheRemedy) {
   EXPECT_NE(message.find("below solver.dt_min"), std::string::npos) << message;
   EXPECT_NE(message.find("lower solver.dt_min"), std::string::npos) << message;
   EXPECT_EQ(message.rfind("step ", 0), 0u) << message;
+}
+
+// An 8^3 cube of glass on its rod at a constant viscosity, surface tension on, stepped for 0.1 s.
+struct ViscousCube {
+  double mu = 0;            // [Pa s]
+  double dt = 0;            // [s] fixed; 0: auto at dt_safety 1, the limits themselves
+  double mean_dt = 0;       // [s] what it took
+  double kinetic = 0;       // [J] at the end
+  Snapshot end;
+  SimulationSetup setup;
+};
+
+ViscousCube step_viscous_cube(double mu, double dt) {
+  ViscousCube r;
+  r.mu = mu;
+  r.dt = dt;
+  SimulationSetup& s = r.setup;
+  s.body.particles_per_side = 8;
+  s.body.holder = {HolderKind::kRod, 1, 2.0e-3, 2.0e-3};
+  s.physics.heat = false;
+  s.physics.tweezers = false;
+  s.physics.viscosity_solver = ViscositySolver::kImplicit;
+  s.physics.viscosity_constant = mu;
+  s.solver.backend = BackendKind::kCpu;
+  s.solver.dt_auto = dt == 0;
+  s.solver.dt_safety = 1;
+  s.solver.dt = dt > 0 ? dt : s.solver.dt;
+  cpu::CpuSimulation<double> sim(s);
+  while (sim.time() < 0.1 - 1e-12) {
+    if (s.solver.dt_auto) sim.set_landing(0.1);
+    sim.step({});
+  }
+  r.mean_dt = sim.time() / double(sim.step_index());
+  r.kinetic = sim.stats().kinetic_energy;
+  r.end = sim.snapshot();
+  return r;
+}
+
+// The implicit viscosity damps the waves that the sound and capillary limits guard against, so dt
+// auto steps past them where the glass is viscous, and stays stable there: at 30 Pa s the sound
+// limit is lifted 2.6 times (q = 1.1) and the cube's shape after 0.1 s at the limits themselves
+// (dt_safety 1) is that of steps 4 times smaller. At 0.1 Pa s the lift is below 1 %: there the
+// undamped limits are real (measured on a 10^3 cube, docs/physics.md: 2 sound limits per step
+// hold, 3 blow it apart).
+TEST(AdaptiveDt, TheViscositysDampingLiftsTheWaveLimitsAndTheStepsStayStable) {
+  const SimulationSetup defaults;
+  const double sound = 0.4 * support_radius(defaults) / defaults.physics.speed_of_sound;
+  const ViscousCube lifted = step_viscous_cube(30, 0), reference = step_viscous_cube(30, sound / 4);
+  std::printf("  30 Pa s: mean dt %.3g s (%.2f sound limits), kinetic energy %.3g J (reference "
+              "%.3g J)\n",
+              lifted.mean_dt, lifted.mean_dt / sound, lifted.kinetic, reference.kinetic);
+  EXPECT_GT(lifted.mean_dt, 2.2 * sound);
+  const analysis::ShapeError shape =
+      analysis::shape_error(analysis::body_cloud(lifted.end, lifted.setup),
+                            analysis::body_cloud(reference.end, reference.setup));
+  std::printf("  shape against dt / 4: Hausdorff %.3g m, mean outside %.3g m\n", shape.hausdorff,
+              shape.mean_distance);
+  EXPECT_LT(shape.hausdorff, 0.1 * defaults.body.spacing);
+  EXPECT_LT(lifted.kinetic, 2 * reference.kinetic + 1e-9);
+
+  const ViscousCube runny = step_viscous_cube(0.1, 0);
+  std::printf("  0.1 Pa s: dt auto %.3g s (%.3f sound limits)\n", runny.mean_dt,
+              runny.mean_dt / sound);
+  EXPECT_LT(runny.mean_dt, 1.01 * sound);
 }
 
 std::string input_error(const SimulationSetup& s) {
