@@ -99,8 +99,8 @@ TEST(FalconSampleSession, CommandsAreThoseOfTheScriptedPullSpikeButForTheDip) {
   const Scenario falcon_scene = load_scenario(kScenePath);
   const Scenario scripted = load_scenario(kScriptedScenePath);
   const FalconDriver d(read_falcon_log(kSessionPath), falcon_scene.falcon);
-  ASSERT_EQ(falcon_scene.solver.steps, scripted.solver.steps);
-  const double dt = scripted.solver.dt;
+  ASSERT_EQ(falcon_scene.solver.end_time, scripted.solver.steps * scripted.solver.dt);
+  const double dt = scripted.solver.dt;  // the commands at each of the scripted scene's steps
   int compared = 0, gripped = 0;
   for (long long k = 1; k <= scripted.solver.steps; ++k) {
     const double t = k * dt;
@@ -131,25 +131,28 @@ TEST(FalconSampleSession, CommandsAreThoseOfTheScriptedPullSpikeButForTheDip) {
   EXPECT_GT(gripped, 2900);   // the pull, 0.404 to 1 s
 }
 
-// The replay's first 0.05 s (250 steps, the heating) step as the scripted scene's: the Falcon
-// scenario (its base chain), the driver's commands and the bench torch reach the simulation as the
-// scripted tools do, particle for particle. Together with the commands above, the replay is the
-// scripted pull-spike but for the dip; a replay of the whole second (5000 implicit steps, 1.5 CPU
-// minutes) is left to `glasssim replay` (README, "Novint Falcon"; docs/physics.md, "Pull
-// spike": it separates as the scene does).
+// The replay's first 0.05 s (the heating) step as the scripted scene's with the Falcon scene's
+// time steps (dt auto): the Falcon scenario (its base chain), the driver's commands and the bench
+// torch reach the simulation as the scripted tools do, particle for particle. Together with the
+// commands above, the replay is the scripted pull-spike but for the dip; a replay of the whole
+// second is left to `glasssim replay` (README, "Novint Falcon"; docs/physics.md, "Pull spike": it
+// separates as the scene does).
 TEST(FalconSampleSession, ReplayStepsAsTheScriptedScene) {
   if (!slow_tests_enabled())
-    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (2 x 250 implicit steps)";
+    GTEST_SKIP() << "scene test: set GLASSSIM_SLOW_TESTS=1 (2 x 0.05 s of implicit steps)";
   const Scenario falcon_scene = load_scenario(kScenePath);
-  const Scenario scripted = load_scenario(kScriptedScenePath);
+  Scenario scripted = load_scenario(kScriptedScenePath);
+  scripted.solver = falcon_scene.solver;
   const FalconDriver d(read_falcon_log(kSessionPath), falcon_scene.falcon);
   auto replay = make_simulation(falcon_scene);
   auto script = make_simulation(scripted);
-  const double dt = scripted.solver.dt;
-  for (int k = 0; k < 250; ++k) {
-    const double t = replay->time() + dt;
+  replay->set_landing(0.05);
+  script->set_landing(0.05);
+  while (replay->time() < 0.05) {
+    const double t = replay->time() + replay->next_dt();
     replay->step(with_bench_torches(d.at(t), falcon_scene.heat_passes, t));
-    script->step(evaluate_tool_paths(scripted.tools, scripted.heat_passes, script->time() + dt));
+    const double u = script->time() + script->next_dt();
+    script->step(evaluate_tool_paths(scripted.tools, scripted.heat_passes, u));
   }
   const Snapshot a = replay->snapshot(), b = script->snapshot();
   ASSERT_EQ(a.count, b.count);
