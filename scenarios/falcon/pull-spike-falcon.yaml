@@ -28,7 +28,8 @@ solver:
   end_time: 1.0                # the session's end
   # Real time where the GPU can (docs/falcon.md): pull-spike's glass is 3e3-5e4 Pa s, whose
   # damping lifts the sound limit far above its 2.67e-4 s (docs/physics.md, "Stability limits"),
-  # so dt auto takes 1.5e-3 s steps (half the body force limit), 680 for the second; against
-  # fixed steps of 1e-4 s the split (0.95-1 s) and the spike (2.48 against 2.50 mm) hold.
+  # so dt auto steps at the body force limit itself (3.0e-3 s), 343 steps for the second; against
+  # fixed steps of 1e-4 s the split (0.95-1 s) holds and the spike is 0.1 mm lower (2.39 mm).
   dt: auto
-  dt_max: 1.5e-3
+  dt_safety: 1
+  dt_max: 3.0e-3
