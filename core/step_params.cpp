@@ -150,7 +150,7 @@ void set_tool_params(StepParams<Real>& params, ToolState& state, const ToolComma
     tp.started = c.grip && !s.gripping ? 1 : 0;
     tp.active = c.grip ? 1 : 0;
     if (tp.started) s.start = c.position;
-    const Vec3d v = s.seen ? (c.position - s.previous) * (1.0 / dt) : Vec3d{};
+    const Vec3d v = s.seen && !tp.started ? (c.position - s.previous) * (1.0 / dt) : Vec3d{};
     s.previous = c.position;
     s.seen = true;
     s.gripping = c.grip;

@@ -21,7 +21,9 @@ inline constexpr int kMaxBurners = 4;
 template <typename Real>
 struct TweezersParams {
   Real mx = 0, my = 0, mz = 0;  // [m] operating point M this step
-  Real vx = 0, vy = 0, vz = 0;  // [m/s] velocity of M over this step, (M - M_prev) / dt
+  // [m/s] velocity of M over this step, (M - M_prev) / dt; 0 on the step the grip closes (the
+  // jaws close on the glass at M: the motion that brought them there does not drag it)
+  Real vx = 0, vy = 0, vz = 0;
   Real sx = 0, sy = 0, sz = 0;  // [m] start point S, fixed while the pull lasts
   Real radius = 0;              // [m] grip radius M_r
   int active = 0;               // 1 while the grip is closed

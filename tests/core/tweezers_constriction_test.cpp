@@ -72,6 +72,19 @@ TEST(TweezersConstriction, GrippedParticleOutsideRadiusBecomesAdjacentAndRelease
   for (std::uint32_t f : r.flags) EXPECT_EQ(f, 0u);
 }
 
+// M's motion over the step the grip closes in brought the open jaws there: it does not drag the
+// glass they close on (a replayed hand dipping at 0.1 m/s onto the glass pushed a 3 ms step's
+// grip 0.3 mm into it and lost 8 of its 36 particles); from the next step the glass follows M.
+TEST(TweezersConstriction, TheGripTakesMsVelocityFromTheStepAfterItCloses) {
+  Row r;
+  r.step({0, 0, 1e-3}, false);
+  r.step({0, 0, 0}, true);  // M came down 1 mm while closing
+  EXPECT_EQ(r.sp.tool[0].started, 1);
+  EXPECT_EQ(r.sp.tool[0].vz, 0.0f);
+  r.step({0, 0, 1e-4}, true);
+  EXPECT_FLOAT_EQ(r.sp.tool[0].vz, static_cast<float>(1e-4 / r.setup.solver.dt));
+}
+
 TEST(TweezersConstriction, GrippedParticlesAreDrawnTowardSOnlyUnderTheThesisRule) {
   for (bool thesis : {false, true}) {
     Row r;
