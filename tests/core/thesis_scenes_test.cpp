@@ -217,14 +217,14 @@ TEST(GlassScenes, PullSpikeNecksSeparatesAndLeavesASpike) {
       "separated at %.3f s; main piece %d of %d particles; spike %.2f mm above the "
       "shoulder\n",
       split_time, shape.main_piece_size, end.count, shape.spike * 1e3);
-  // Measured (2026-12-24, docs/physics.md): separated between 0.900 and 0.925 s into the 36
-  // gripped particles and the body (4060), spike 0.84 mm (0.85 mm in `glasssim run`, whose dumps
-  // rebuild the implicit solve's coarse level), nothing rigid. The glass preset's akinci2013
-  // surface tension cannot neck it in a second (capillary time mu R / sigma ~7 s at the
-  // softest): the pull does; the floor is never reached (the body stands on the rod).
+  // Measured (2026-12-24, docs/physics.md): separated between 0.975 and 1.000 s, at the end of
+  // the pull, into the 36 gripped particles and the body (4060), spike 2.49 mm (fixed steps of
+  // 1e-4 to 1e-3 s: 2.47-2.50 mm), nothing rigid. The glass preset's akinci2013 surface tension
+  // cannot neck it in a second (capillary time mu R / sigma ~7 s at the softest): the pull does;
+  // the floor is never reached (the body stands on the rod).
   EXPECT_GE(shape.pieces, 2);
-  EXPECT_GT(split_time, 0.85);
-  EXPECT_GT(shape.spike, 0.5 * sc.setup.body.spacing);
+  EXPECT_GT(split_time, 0.9);
+  EXPECT_GT(shape.spike, 2 * sc.setup.body.spacing);
 }
 
 }  // namespace
