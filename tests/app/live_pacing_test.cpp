@@ -57,7 +57,8 @@ TEST(LivePacing, ASmallSceneRunsInRealTime) {
 }
 
 TEST(LivePacing, TheFullSceneOnTheCpuRunsInAStatedSlowMotion) {
-  // 4096 particles at dt 20 us: no CPU makes 50,000 steps per second.
+  // 4096 particles of implicit viscosity at ~3 ms steps: no CPU makes 340 such steps per second
+  // (the 2-core machine ~50, an H200 ~800).
   const auto out = scratch_dir("live-slow-motion");
   const Result r =
       run_glasssim("live --device simulated --scenario " + kScene + " --out " + out.string() +
