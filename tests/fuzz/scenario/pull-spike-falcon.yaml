@@ -25,4 +25,11 @@ heat_passes:                   # the bench torch, on the spot from the grip unti
   - {from: [0, 0, 0.0285], to: [0, 0, 0.0285], start: 0.4, duration: 0.2, radius: 5.0e-3,
      temperature: 2000}
 solver:
-  end_time: 1.0                # 5000 steps of 2e-4 s: the session's end
+  end_time: 1.0                # the session's end
+  # Real time where the GPU can (docs/falcon.md): pull-spike's glass is 3e3-5e4 Pa s, whose
+  # damping lifts the sound limit far above its 2.67e-4 s (docs/physics.md, "Stability limits"),
+  # so dt auto steps at the body force limit itself (3.0e-3 s), 343 steps for the second; against
+  # fixed steps of 1e-4 s the split (0.95-1 s) holds and the spike is 0.1 mm lower (2.39 mm).
+  dt: auto
+  dt_safety: 1
+  dt_max: 3.0e-3
