@@ -172,18 +172,15 @@ TEST(AdaptiveDt, ALimitBelowDtMinStopsTheRunNamingItAndTheRemedy) {
 
 // An 8^3 cube of glass on its rod at a constant viscosity, surface tension on, stepped for 0.1 s.
 struct ViscousCube {
-  double mu = 0;            // [Pa s]
-  double dt = 0;            // [s] fixed; 0: auto at dt_safety 1, the limits themselves
-  double mean_dt = 0;       // [s] what it took
-  double kinetic = 0;       // [J] at the end
+  double mean_dt = 0;  // [s] what it took
+  double kinetic = 0;  // [J] at the end
   Snapshot end;
   SimulationSetup setup;
 };
 
+// At viscosity mu [Pa s] and a fixed dt [s]; dt 0: dt auto at dt_safety 1, the limits themselves.
 ViscousCube step_viscous_cube(double mu, double dt) {
   ViscousCube r;
-  r.mu = mu;
-  r.dt = dt;
   SimulationSetup& s = r.setup;
   s.body.particles_per_side = 8;
   s.body.holder = {HolderKind::kRod, 1, 2.0e-3, 2.0e-3};
