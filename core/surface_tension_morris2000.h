@@ -51,10 +51,9 @@ struct SurfaceTensionMorris2000 {
     for (const MaterialSpec& m : setup_materials(s)) sigma = std::max(sigma, m.surface_tension);
     const double h = support_radius(s);
     if (!make<double>(s).surface_tension || !(sigma > 0)) return;
-    out.push_back({"surface tension",
-                   0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
-                   "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m",
-                   true});
+    out.push_back(
+        {"surface tension", 0.25 * std::sqrt(rho0 * h * h * h / (2 * std::numbers::pi * sigma)),
+         "0.25 sqrt(rho0 h^3 / (2 pi sigma)) at sigma = " + limit_value(sigma) + " N/m", true});
   }
   template <typename Real>
   GS_HD static bool on(const Params<Real>& q) {

@@ -51,7 +51,8 @@ Motion measure_motion(Exec& exec, const ParticleView<Real>& p, const StepParams<
         const bool av = holds_max(a.v2, a.fastest, b.v2, b.fastest);
         const bool aa = holds_max(a.a2, a.most_accelerated, b.a2, b.most_accelerated);
         return MotionSquares{av ? a.v2 : b.v2, aa ? a.a2 : b.a2, av ? a.fastest : b.fastest,
-                             aa ? a.most_accelerated : b.most_accelerated, a.mu < b.mu ? a.mu : b.mu};
+                             aa ? a.most_accelerated : b.most_accelerated,
+                             a.mu < b.mu ? a.mu : b.mu};
       });
   return {std::sqrt(m.v2), std::sqrt(m.a2), m.fastest, m.most_accelerated,
           m.mu < MotionSquares::kNoViscosity ? m.mu : 0.0};

@@ -213,9 +213,10 @@ TEST(AdaptiveDt, TheViscositysDampingLiftsTheWaveLimitsAndTheStepsStayStable) {
   const SimulationSetup defaults;
   const double sound = 0.4 * support_radius(defaults) / defaults.physics.speed_of_sound;
   const ViscousCube lifted = step_viscous_cube(30, 0), reference = step_viscous_cube(30, sound / 4);
-  std::printf("  30 Pa s: mean dt %.3g s (%.2f sound limits), kinetic energy %.3g J (reference "
-              "%.3g J)\n",
-              lifted.mean_dt, lifted.mean_dt / sound, lifted.kinetic, reference.kinetic);
+  std::printf(
+      "  30 Pa s: mean dt %.3g s (%.2f sound limits), kinetic energy %.3g J (reference "
+      "%.3g J)\n",
+      lifted.mean_dt, lifted.mean_dt / sound, lifted.kinetic, reference.kinetic);
   EXPECT_GT(lifted.mean_dt, 2.2 * sound);
   const analysis::ShapeError shape =
       analysis::shape_error(analysis::body_cloud(lifted.end, lifted.setup),
