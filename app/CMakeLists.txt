@@ -15,6 +15,7 @@ add_library(glasssim_app STATIC
   cmd_run.cpp
   cmd_sweep.cpp
   driven_command.cpp
+  dump_queue.cpp
   frame_writer.cpp
   interrupt.cpp
   openmp_wait.cpp

@@ -19,6 +19,10 @@
 
 namespace gs::app {
 
+// [s] The longest a step waits for the device's sample of its end (the I/O loop samples at
+// 1 kHz); past it the step takes the newest sample, as after a USB stall.
+constexpr double kSampleWait = 0.02;
+
 struct LiveArgs {
   std::string device = "usb";  // usb | simulated
   int index = 0;               // which Falcon on the bus
@@ -30,7 +34,8 @@ struct LiveArgs {
 // Brings the device up (firmware, homing) and returns the driver; the session ends with the
 // driver (its closures own it); the scenario's heat passes burn as bench torches. The glass at
 // time t takes the device's sample at the device time t stands for at time_scale
-// (falcon::GlassClock), from the session's start. The run stops early when the device goes away.
+// (falcon::GlassClock), counted from the first step. The run stops early when the device goes
+// away.
 ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args, double time_scale) {
   falcon::LiveOptions options;
   options.spec = scenario.falcon;
@@ -48,11 +53,18 @@ ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args, double ti
   ToolDriver driver;
   driver.time_scale = time_scale;
   auto clock = std::make_shared<falcon::GlassClock>(time_scale);
-  auto device_start = std::make_shared<double>(-1);  // [s] session time of the first step
+  auto device_start = std::make_shared<double>(0);  // [s] session time of the first step
+  driver.start = [session, clock, device_start](double t) {
+    clock->start(t);
+    *device_start = session->latest_sample().time;
+  };
   driver.commands = [session, clock, device_start, &scenario](double t) {
-    const double device = clock->pace(t);
-    if (*device_start < 0) *device_start = session->latest_sample().time;
-    return falcon::with_bench_torches(session->at(*device_start + device), scenario.heat_passes, t);
+    // The hand where it was at the step's end, interpolated between samples: holding the newest
+    // one instead would jolt the gripped glass whenever a short step (one landing on an output
+    // time) falls between two samples.
+    const double device = *device_start + clock->pace(t);
+    session->wait_for_sample(device, kSampleWait);
+    return falcon::with_bench_torches(session->at(device), scenario.heat_passes, t);
   };
   if (args.force_feedback)
     driver.after_step = [session](const Simulation& sim) {

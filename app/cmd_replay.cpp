@@ -19,6 +19,7 @@ ToolDriver replay_driver(const Scenario& scenario, const std::string& log_path, 
   auto clock = std::make_shared<falcon::GlassClock>(time_scale);
   ToolDriver driver;
   driver.time_scale = time_scale;
+  driver.start = [clock](double t) { clock->start(t); };
   driver.commands = [replay, clock, &scenario](double t) {
     clock->pace(t);
     return falcon::with_bench_torches(replay->at(t), scenario.heat_passes, t);

@@ -27,8 +27,20 @@ FrameWriter::~FrameWriter() {
 void FrameWriter::write(std::string path, int width, int height, std::vector<std::uint8_t> rgba) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < max_queued_; });
-  queue_.push_back({std::move(path), width, height, std::move(rgba)});
+  unfinished_.insert(queued_);
+  queue_.push_back({queued_++, std::move(path), width, height, std::move(rgba)});
   changed_.notify_all();
+}
+
+long long FrameWriter::queued() const {
+  std::lock_guard lock(mutex_);
+  return queued_;
+}
+
+void FrameWriter::wait_done(long long count) const {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return unfinished_.empty() || *unfinished_.begin() >= count; });
+  if (!error_.empty()) throw RunError(error_);
 }
 
 void FrameWriter::finish() {
@@ -60,6 +72,7 @@ void FrameWriter::work() {
     }
     lock.lock();
     --busy_;
+    unfinished_.erase(job.number);
     if (failure.empty()) {
       ++written_;
     } else if (error_.empty()) {

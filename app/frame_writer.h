@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <mutex>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -24,11 +25,17 @@ class FrameWriter {
   void write(std::string path, int width, int height, std::vector<std::uint8_t> rgba);
   // Waits until every queued frame is on disk; rethrows the first write error as RunError.
   void finish();
+  // Frames queued so far; wait_done(queued()) waits for those and not for later ones.
+  long long queued() const;
+  // Waits until the first `count` frames queued are on disk, as finish() does for all of them;
+  // any thread may wait.
+  void wait_done(long long count) const;
   int written() const;
   int workers() const { return static_cast<int>(workers_.size()); }
 
  private:
   struct Job {
+    long long number;  // in queueing order
     std::string path;
     int width, height;
     std::vector<std::uint8_t> rgba;
@@ -36,8 +43,10 @@ class FrameWriter {
   void work();
 
   mutable std::mutex mutex_;
-  std::condition_variable changed_;
+  mutable std::condition_variable changed_;
   std::deque<Job> queue_;
+  long long queued_ = 0;
+  std::set<long long> unfinished_;  // numbers of the frames queued or being encoded
   std::size_t max_queued_ = 2;
   int busy_ = 0;  // frames being encoded now
   bool stopping_ = false;

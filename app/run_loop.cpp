@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "app/dump_queue.h"
 #include "app/frame_writer.h"
 #include "app/interrupt.h"
 #include "app/output_schedule.h"
@@ -27,6 +28,10 @@ namespace gs::app {
 namespace fs = std::filesystem;
 
 namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 // Creates the output directory and proves it writable before any step runs.
 fs::path prepare_output_dir(const std::string& dir) {
@@ -75,16 +80,18 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
   sim->set_tool_speed(fastest_tweezers_motion(scenario.tools).speed);
 
-  std::optional<DumpWriter> dump;
-  std::string dump_path;
+  // PNGs are encoded and written on worker threads; declared before the dump, whose thread waits
+  // for them, so that it outlives that thread.
+  FrameWriter png_writer;
+  std::optional<DumpQueue> dump;
   if (!options.resume_dump.empty()) {
     restore_from_dump(scenario, options.resume_dump, *sim);
     dump.emplace(DumpWriter::append(options.resume_dump));
-    dump_path = options.resume_dump;
   } else {
-    dump_path = (out_dir / output_file_name(scenario.name, ".h5")).string();
-    dump.emplace(dump_path, scenario.resolved_yaml, kVersion);
+    dump.emplace(DumpWriter((out_dir / output_file_name(scenario.name, ".h5")).string(),
+                            scenario.resolved_yaml, kVersion));
   }
+  const std::string& dump_path = dump->path();
 
   const OutputSpec& outs = scenario.outputs;
   const bool frames_on =
@@ -97,7 +104,6 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     frames = std::make_unique<render::FrameMaker>(scenario, scenario.render, scenario.camera,
                                                   scenario.light);
   }
-  FrameWriter png_writer;
   // Frames are pipelined (render::FrameMaker::submit): a frame's PNG is queued when the next frame
   // is submitted, the last one after the loop. `pending_frame` is the path of the one in flight.
   std::string pending_frame;
@@ -123,8 +129,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   // A run that ends at solver.end_time (dt auto) counts its progress in time.
   const double end_time = scenario.solver.dt_auto ? scenario.solver.end_time : 0;
   Progress progress(first, scenario.solver.steps, sim->time(), end_time, options.quiet);
-  // Every PNG of a step before a dump frame is on disk when that frame is: a run killed after it
-  // and resumed from it (which redraws the frame of the resumed step) loses no frame.
+  // Every frame drawn so far, on disk.
   auto drain_frames = [&] {
     if (frames) write_frame(frames->finish());
     png_writer.finish();
@@ -136,15 +141,25 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     const bool resumed_frame = !options.resume_dump.empty() && step == first;
     if (!resumed_frame && step != dumped_step &&
         (final_state || schedule.dump_due(step, sim->time()))) {
-      drain_frames();
-      dump->write_frame(sim->snapshot());
-      sim->mark_restart_point();
+      const auto start = std::chrono::steady_clock::now();
+      // Every PNG of an earlier step is on disk before this dump frame is, waited for on the
+      // dump's thread: a run killed after the frame and resumed from it (which redraws the frame
+      // of the resumed step) loses no PNG.
+      if (frames) write_frame(frames->finish());
+      dump->write(sim->snapshot(),
+                  [&png_writer, pngs = png_writer.queued()] { png_writer.wait_done(pngs); });
+      // Only `run` resumes from a dump, and only its tools are scripted; a driven run keeps its
+      // coarse level (on the CPU a rebuild costs about as much as a step).
+      if (driver.scripted) sim->mark_restart_point();
       dumped_step = step;
+      record.dump_time.add(seconds_since(start));
     }
     if (frames && step != drawn_step && schedule.frame_due(step, sim->time())) {
+      const auto start = std::chrono::steady_clock::now();
       drawn_step = step;
       write_frame(frames->submit(*sim));
       pending_frame = (out_dir / "frames" / frame_filename(step)).string();
+      record.frame_time.add(seconds_since(start));
     }
   };
 
@@ -174,13 +189,24 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
         emit_outputs(true);
         break;
       }
-      if (sim->step_index() == first) steps_start = std::chrono::steady_clock::now();
+      if (sim->step_index() == first) {
+        steps_start = std::chrono::steady_clock::now();
+        if (driver.start) driver.start(sim->time());
+      }
       sim->set_landing(schedule.next_landing(sim->time()));
       // Tools are where the driver puts them at the end of the step: gripped glass follows M there.
       const ToolCommands commands = driver.commands(sim->time() + sim->next_dt());
       const bool closing = grip_watch.closes(commands);
       sim->step(commands);
       steps_end = std::chrono::steady_clock::now();
+      if (driver.time_scale > 0) {
+        const double lag = std::chrono::duration<double>(steps_end - steps_start).count() -
+                           (sim->time() - first_time) / driver.time_scale;
+        if (lag > record.pace_lag_max_s) {
+          record.pace_lag_max_s = lag;
+          record.pace_lag_max_at_s = sim->time();
+        }
+      }
       if (driver.after_step) driver.after_step(*sim);
       const bool progress_due = progress.due(sim->step_index(), sim->time());
       StepStats stats;
@@ -198,6 +224,7 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
       if (progress_due) progress.update(step, sim->time(), stats);
     }
     drain_frames();
+    dump->finish();
   } catch (const std::exception& e) {
     record.failure = e.what();
     exit_code = 1;

@@ -20,6 +20,9 @@ struct RunOptions {
 // Where a step's tool commands come from: scripted keyframes, a Falcon log, the live device.
 struct ToolDriver {
   std::function<ToolCommands(double t)> commands;
+  // Called once, just before the first step, with its start time (the pace's origin); may be
+  // empty.
+  std::function<void(double t)> start;
   // Called after each step with the simulation (force feedback reads grip_reactions()); may be
   // empty.
   std::function<void(const Simulation&)> after_step;

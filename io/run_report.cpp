@@ -24,6 +24,8 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.particle_steps_per_s = r.steps_per_s * sim.count();
   r.time_scale = record.time_scale;
   r.realtime_ratio = record.realtime_ratio;
+  r.pace_lag_max_s = record.pace_lag_max_s;
+  r.pace_lag_max_at_s = record.pace_lag_max_at_s;
   r.warnings = record.warnings;
   if (record.interrupted) r.status = "interrupted";
   if (!record.failure.empty()) {
@@ -62,6 +64,8 @@ RunReport report_run(const Simulation& sim, const RunRecord& record) {
   r.dump_path = record.dump_path;
   r.dump_frames = record.dump_frames;
   r.frames_written = record.frames_written;
+  r.dump_time = record.dump_time;
+  r.frame_time = record.frame_time;
   return r;
 }
 
@@ -83,6 +87,10 @@ std::string run_report_json(const RunReport& report) {
   json.value("particle_steps_per_s", report.particle_steps_per_s);
   json.value("time_scale", report.time_scale);
   json.value("realtime_ratio", report.realtime_ratio);
+  if (report.time_scale > 0) {
+    json.value("pace_lag_max_s", report.pace_lag_max_s);
+    json.value("pace_lag_max_at_s", report.pace_lag_max_at_s);
+  }
   json.begin_array("warnings");
   for (const auto& warning : report.warnings) json.value(nullptr, warning);
   json.end_array();
@@ -126,6 +134,10 @@ std::string run_report_json(const RunReport& report) {
   json.value("dump_path", report.dump_path);
   json.value("dump_frames", report.dump_frames);
   json.value("png_frames", report.frames_written);
+  json.value("dump_wait_s", report.dump_time.total_s);
+  json.value("dump_wait_longest_s", report.dump_time.longest_s);
+  json.value("frame_wait_s", report.frame_time.total_s);
+  json.value("frame_wait_longest_s", report.frame_time.longest_s);
   json.end_object();
   json.end_object();
   return json.take();

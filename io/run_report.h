@@ -10,21 +10,38 @@
 
 namespace gs {
 
+// Wall time the run loop spent on one kind of output, waits included.
+struct OutputTime {
+  int count = 0;         // [-] outputs
+  double total_s = 0;    // [s]
+  double longest_s = 0;  // [s] the longest one
+  void add(double seconds) {
+    ++count;
+    total_s += seconds;
+    if (seconds > longest_s) longest_s = seconds;
+  }
+};
+
 struct RunReport {
-  std::string scenario;               // scenario name
-  std::string glasssim_version;       // version of the glasssim that ran
-  std::string build;                  // build type, compiler, CUDA built in or not
-  std::string backend;                // Simulation::backend_name()
-  std::string command_line;           // how glasssim was invoked
-  int particles = 0;                  // [-]
-  long long steps = 0;                // [-] steps taken by this invocation
-  long long total_steps = 0;          // [-] step index reached (a resumed run counts from 0)
-  double simulated_time_s = 0;        // [s] simulated time reached
-  double wall_time_s = 0;             // [s] this invocation
-  double steps_per_s = 0;             // [1/s] steps / wall_time_s
-  double particle_steps_per_s = 0;    // [1/s] steps_per_s * particles
-  double time_scale = 0;              // [-] simulated s per wall s replay/live paced to; 0: unpaced
-  double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
+  std::string scenario;             // scenario name
+  std::string glasssim_version;     // version of the glasssim that ran
+  std::string build;                // build type, compiler, CUDA built in or not
+  std::string backend;              // Simulation::backend_name()
+  std::string command_line;         // how glasssim was invoked
+  int particles = 0;                // [-]
+  long long steps = 0;              // [-] steps taken by this invocation
+  long long total_steps = 0;        // [-] step index reached (a resumed run counts from 0)
+  double simulated_time_s = 0;      // [s] simulated time reached
+  double wall_time_s = 0;           // [s] this invocation
+  double steps_per_s = 0;           // [1/s] steps / wall_time_s
+  double particle_steps_per_s = 0;  // [1/s] steps_per_s * particles
+  double time_scale = 0;            // [-] simulated s per wall s replay/live paced to; 0: unpaced
+  double realtime_ratio = 0;        // [-] simulated s per wall s achieved over the steps
+  // Paced runs (time_scale > 0) only: the most the glass trailed the wall clock at a step's end
+  // (wall seconds since the first step began less simulated seconds since then / time_scale;
+  // paced, about one step and its computation), and the simulated time it did so at.
+  double pace_lag_max_s = 0;          // [s] 0: it never trailed
+  double pace_lag_max_at_s = 0;       // [s]
   std::vector<std::string> warnings;  // in the order they were raised
   double min_temperature = 0;         // [degC] at the end of the run
   double max_temperature = 0;         // [degC]
@@ -50,6 +67,8 @@ struct RunReport {
   std::string dump_path;                                     // "" when no dump was written
   int dump_frames = 0;                                       // [-] complete frames in the dump
   int frames_written = 0;                                    // [-] PNG frames
+  OutputTime dump_time;   // wall time the steps waited for dumps (the snapshot; HDF5 is a thread's)
+  OutputTime frame_time;  // wall time the steps waited for frames (rendering; PNGs are threads')
   std::string status = "completed";  // "interrupted" (SIGINT, SIGTERM), or "failed: <error>"
 };
 
@@ -64,6 +83,10 @@ struct RunRecord {
   int frames_written = 0;             // [-] PNG frames
   double time_scale = 0;              // [-] simulated s per wall s the driver paced to; 0: unpaced
   double realtime_ratio = 0;          // [-] simulated s per wall s achieved over the steps
+  double pace_lag_max_s = 0;          // [s] see RunReport
+  double pace_lag_max_at_s = 0;       // [s]
+  OutputTime dump_time;               // snapshots queued for the dump (the loop's part)
+  OutputTime frame_time;              // frames submitted and PNGs queued
   std::vector<std::string> warnings;  // raised by the loop, in order
   std::string failure;                // the error that ended the run; "" when it completed
   bool interrupted = false;           // stopped by SIGINT / SIGTERM (status "interrupted")

@@ -11,12 +11,12 @@ double choose_time_scale(double capacity) {
   return 1 / std::ceil(1 / usable);
 }
 
-double GlassClock::pace(double glass_seconds) {
-  if (!started_) {
-    started_ = true;
-    glass0_ = glass_seconds;
-    wall0_ = Clock::now();
-  }
+void GlassClock::start(double glass_seconds) {
+  glass0_ = glass_seconds;
+  wall0_ = Clock::now();
+}
+
+double GlassClock::pace(double glass_seconds) const {
   const double device = (glass_seconds - glass0_) / scale_;
   const Clock::time_point due =
       wall0_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(device));

@@ -22,18 +22,21 @@ class GlassClock {
  public:
   explicit GlassClock(double time_scale) : scale_(time_scale) {}
 
-  // For the glass about to reach `glass_seconds`: waits while it is ahead of the wall clock (at
-  // time_scale from the first call), then returns the device seconds since the first call that
-  // this glass time stands for, (glass_seconds - first) / time_scale.
-  double pace(double glass_seconds);
+  // The first step's start: `glass_seconds` stands for device time 0 and for the wall clock now.
+  void start(double glass_seconds);
+  // For the glass about to step to `glass_seconds` (the step's end): waits until the wall clock,
+  // at time_scale from start(), reaches that time, so a live device has sampled the step's end
+  // and the glass never runs ahead of the hand; returns the device seconds since start() that
+  // this glass time stands for, (glass_seconds - start) / time_scale. The glass so trails the
+  // wall clock by one step and that step's computation.
+  double pace(double glass_seconds) const;
   double time_scale() const { return scale_; }
 
  private:
   using Clock = std::chrono::steady_clock;
   double scale_;
-  bool started_ = false;
   double glass0_ = 0;
-  Clock::time_point wall0_;
+  Clock::time_point wall0_ = Clock::now();
 };
 
 }  // namespace gs::falcon

@@ -109,11 +109,14 @@ void LiveSession::start() {
 }
 
 void LiveSession::publish(const FalconSample& sample) {
-  std::lock_guard lock(mutex_);
-  latest_ = sample;
-  history_.push_back(sample);
-  while (history_.front().time < sample.time - kHistorySeconds) history_.pop_front();
-  ++status_.frames;
+  {
+    std::lock_guard lock(mutex_);
+    latest_ = sample;
+    history_.push_back(sample);
+    while (history_.front().time < sample.time - kHistorySeconds) history_.pop_front();
+    ++status_.frames;
+  }
+  sampled_.notify_all();
 }
 
 HostFrame LiveSession::motor_frame(const Vec3d& kinematic, Vec3d* force) const {
@@ -194,8 +197,11 @@ void LiveSession::loop() {
     std::lock_guard lock(mutex_);
     status_.error = e.what();
   }
-  std::lock_guard lock(mutex_);
-  status_.running = false;
+  {
+    std::lock_guard lock(mutex_);
+    status_.running = false;
+  }
+  sampled_.notify_all();
 }
 
 ToolCommands LiveSession::latest(FalconSample* sample) const {
@@ -214,6 +220,14 @@ ToolCommands LiveSession::at(double t) const {
 FalconSample LiveSession::latest_sample() const {
   std::lock_guard lock(mutex_);
   return latest_;
+}
+
+bool LiveSession::wait_for_sample(double t, double timeout) const {
+  std::unique_lock lock(mutex_);
+  auto sampled = [&] { return !history_.empty() && history_.back().time >= t; };
+  sampled_.wait_for(lock, std::chrono::duration<double>(timeout),
+                    [&] { return sampled() || !status_.running; });
+  return sampled();
 }
 
 void LiveSession::set_grip_reaction(const Vec3d& grip_reaction) {

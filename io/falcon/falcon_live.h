@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -65,6 +66,10 @@ class LiveSession {
   ToolCommands at(double t) const;
   static constexpr double kHistorySeconds = 10;
   FalconSample latest_sample() const;
+  // Waits until the device has a sample at or after session time t, so that at(t) interpolates
+  // instead of holding the newest sample; returns false when none came within `timeout` seconds
+  // (a stalled or unplugged device) or the loop has ended.
+  bool wait_for_sample(double t, double timeout) const;
   // The simulation's grip reaction [N, scene frame] (StepStats::grip_reaction), for feedback.
   void set_grip_reaction(const Vec3d& grip_reaction);
   LiveStatus status() const;
@@ -94,7 +99,8 @@ class LiveSession {
   std::thread thread_;
   std::atomic<bool> stop_requested_{false};
 
-  mutable std::mutex mutex_;  // guards the fields below
+  mutable std::mutex mutex_;                 // guards the fields below
+  mutable std::condition_variable sampled_;  // a sample was published or the loop ended
   FalconSample latest_;
   std::deque<FalconSample> history_;  // the samples of the last kHistorySeconds, oldest first
   Vec3d grip_reaction_;

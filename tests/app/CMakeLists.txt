@@ -4,6 +4,7 @@ add_executable(glasssim_app_tests
   cli_test.cpp
   compare_test.cpp
   damaged_dump_test.cpp
+  dump_queue_test.cpp
   extremes_test.cpp
   extremes_state_test.cpp
   frame_writer_test.cpp

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/error.h"
@@ -61,6 +62,34 @@ TEST(FrameWriter, FinishReportsAFailedWrite) {
     EXPECT_NE(std::string(e.what()).find(taken.string()), std::string::npos) << e.what();
   }
   EXPECT_EQ(writer.written(), 1);
+}
+
+TEST(FrameWriter, WaitDoneWaitsForTheFramesQueuedBeforeAndReportsTheirFailure) {
+  const fs::path dir = scratch("wait-done");
+  FrameWriter writer(3);
+  for (int f = 0; f < 12; ++f)
+    writer.write((dir / frame_filename(f)).string(), 7, 5, frame_pixels(f));
+  const long long before = writer.queued();
+  EXPECT_EQ(before, 12);
+  // Frames queued from another thread meanwhile are not waited for (a dump frame's thread waits
+  // while the simulation goes on drawing).
+  std::thread more([&] {
+    for (int f = 12; f < 40; ++f)
+      writer.write((dir / frame_filename(f)).string(), 7, 5, frame_pixels(f));
+  });
+  writer.wait_done(before);
+  for (int f = 0; f < 12; ++f) {
+    ASSERT_TRUE(fs::exists(dir / frame_filename(f))) << "frame " << f;
+    EXPECT_EQ(read_png((dir / frame_filename(f)).string()).rgba, frame_pixels(f)) << "frame " << f;
+  }
+  more.join();
+  writer.finish();
+  EXPECT_EQ(writer.written(), 40);
+
+  const fs::path taken = dir / "taken.png";
+  fs::create_directories(taken / "inside");
+  writer.write(taken.string(), 7, 5, frame_pixels(0));
+  EXPECT_THROW(writer.wait_done(writer.queued()), RunError);
 }
 
 }  // namespace

@@ -48,6 +48,11 @@ TEST(LivePacing, ASmallSceneRunsInRealTime) {
   EXPECT_GT(ratio, 0.8) << r.output;
   EXPECT_LT(ratio, 1.02) << r.output;
   EXPECT_GE(report_number(out, "wall_time_s"), 0.2);
+  // The glass trails the hand by about a step (0.5 ms) and its computation; what a busy machine
+  // adds stays within the ratio's bound above.
+  const double lag = report_number(out, "pace_lag_max_s");
+  EXPECT_GT(lag, 0) << r.output;
+  EXPECT_LT(lag, 0.1) << r.output;
 
   const auto replay_out = scratch_dir("replay-real-time");
   const Result replay = run_glasssim("replay " + kSession + tiny(replay_out));

@@ -150,6 +150,30 @@ TEST(FalconLive, RecordThenReplayGivesTheSameToolPath) {
   EXPECT_LE(closed_at, after + 1e-5);
 }
 
+TEST(FalconLive, WaitForSampleReturnsOnceTheDeviceHasSampledThatTime) {
+  // A paced live step asks for the hand at its end, which the I/O loop samples within a
+  // millisecond of the wall clock reaching it (cmd_live.cpp): it waits for a sample at or after
+  // that time, so that at() interpolates (commands_between) instead of holding the newest one.
+  SimulatedFalconOptions dev;
+  dev.hand = slow_hand();
+  dev.firmware_loaded = true;
+  Rig r = rig(dev, LiveOptions{});
+  r.session->start();
+  for (int k = 0; k < 20; ++k) {
+    const double t = r.session->latest_sample().time + 0.0031;
+    ASSERT_TRUE(r.session->wait_for_sample(t, 1.0)) << "step " << k;
+    EXPECT_GE(r.session->latest_sample().time, t) << "step " << k;
+  }
+  // No sample 100 s ahead comes within the timeout, and none at all once the loop has ended.
+  const auto before = std::chrono::steady_clock::now();
+  EXPECT_FALSE(r.session->wait_for_sample(100, 0.05));
+  EXPECT_GE(std::chrono::steady_clock::now() - before, std::chrono::milliseconds(50));
+  r.session->stop();
+  const auto stopped = std::chrono::steady_clock::now();
+  EXPECT_FALSE(r.session->wait_for_sample(100, 60));
+  EXPECT_LT(std::chrono::steady_clock::now() - stopped, std::chrono::seconds(10));
+}
+
 TEST(FalconLive, UnplugEndsCleanlyAndKeepsTheLog) {
   SimulatedFalconOptions dev;
   dev.hand = slow_hand();

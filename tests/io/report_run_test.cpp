@@ -35,6 +35,8 @@ RunReport sample_report() {
   r.particle_steps_per_s = 1638400;
   r.time_scale = 0.125;
   r.realtime_ratio = 0.12;
+  r.pace_lag_max_s = 0.0075;
+  r.pace_lag_max_at_s = 0.5;
   r.warnings = {"12 particles had their VFT viscosity clamped"};
   r.min_temperature = 40.5;
   r.max_temperature = 1500;
@@ -48,6 +50,9 @@ RunReport sample_report() {
   r.dump_path = "out/pull.h5";
   r.dump_frames = 16;
   r.frames_written = 30;
+  r.dump_time.add(0.25);
+  r.dump_time.add(0.5);
+  r.frame_time.add(0.125);
   return r;
 }
 
@@ -68,6 +73,8 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "particle_steps_per_s": 1638400,
   "time_scale": 0.125,
   "realtime_ratio": 0.12,
+  "pace_lag_max_s": 0.0075,
+  "pace_lag_max_at_s": 0.5,
   "warnings": [
     "12 particles had their VFT viscosity clamped"
   ],
@@ -92,7 +99,11 @@ TEST(ReportRun, JsonHoldsEveryFieldInOrder) {
   "outputs": {
     "dump_path": "out/pull.h5",
     "dump_frames": 16,
-    "png_frames": 30
+    "png_frames": 30,
+    "dump_wait_s": 0.75,
+    "dump_wait_longest_s": 0.5,
+    "frame_wait_s": 0.125,
+    "frame_wait_longest_s": 0.125
   }
 }
 )report");
@@ -117,6 +128,7 @@ TEST(ReportRun, StringsAreEscapedAndNonFiniteNumbersAreNull) {
   EXPECT_NE(json.find(R"("warnings": [],)"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("pass_seconds": [],)"), std::string::npos) << json;
   EXPECT_NE(json.find(R"("status": "failed: step 12: NaN",)"), std::string::npos) << json;
+  EXPECT_EQ(json.find("pace_lag"), std::string::npos) << "an unpaced run has no pace: " << json;
 }
 
 TEST(ReportRun, NumbersRoundTripExactly) {
@@ -172,6 +184,12 @@ RunRecord sample_record() {
   record.wall_time_s = 0.5;
   record.dump_frames = 3;
   record.frames_written = 4;
+  record.time_scale = 1;
+  record.pace_lag_max_s = 0.004;
+  record.pace_lag_max_at_s = 0.25;
+  record.dump_time.add(0.001);
+  record.frame_time.add(0.002);
+  record.frame_time.add(0.003);
   record.warnings = {"run ended early by its driver at step 5"};
   return record;
 }
@@ -204,6 +222,12 @@ TEST(ReportRun, AssemblesTheReportFromTheSimulationAndTheRecord) {
   EXPECT_EQ(r.dump_path, "out/tiny.h5");
   EXPECT_EQ(r.dump_frames, 3);
   EXPECT_EQ(r.frames_written, 4);
+  EXPECT_EQ(r.pace_lag_max_s, 0.004);
+  EXPECT_EQ(r.pace_lag_max_at_s, 0.25);
+  EXPECT_EQ(r.dump_time.count, 1);
+  EXPECT_EQ(r.frame_time.count, 2);
+  EXPECT_DOUBLE_EQ(r.frame_time.total_s, 0.005);
+  EXPECT_EQ(r.frame_time.longest_s, 0.003);
   ASSERT_EQ(r.warnings.size(), 2u);
   EXPECT_EQ(r.warnings[0], "run ended early by its driver at step 5");
   EXPECT_EQ(r.warnings[1], std::to_string(stats.clamped) +
