@@ -20,8 +20,8 @@
 namespace gs::app {
 
 // [s] The longest a step waits for the device's sample of its end (the I/O loop samples at
-// 1 kHz); past it the step takes the newest sample, as after a USB stall.
-constexpr double kSampleWait = 0.02;
+// 1 kHz); past it (a USB stall) the step takes the newest sample.
+constexpr double kSampleWait = 0.1;
 
 struct LiveArgs {
   std::string device = "usb";  // usb | simulated
@@ -34,8 +34,8 @@ struct LiveArgs {
 // Brings the device up (firmware, homing) and returns the driver; the session ends with the
 // driver (its closures own it); the scenario's heat passes burn as bench torches. The glass at
 // time t takes the device's sample at the device time t stands for at time_scale
-// (falcon::GlassClock), counted from the first step. The run stops early when the device goes
-// away.
+// (falcon::GlassClock), session time restarting at the first step. The run stops early when the
+// device goes away.
 ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args, double time_scale) {
   falcon::LiveOptions options;
   options.spec = scenario.falcon;
@@ -53,16 +53,17 @@ ToolDriver live_driver(const Scenario& scenario, const LiveArgs& args, double ti
   ToolDriver driver;
   driver.time_scale = time_scale;
   auto clock = std::make_shared<falcon::GlassClock>(time_scale);
-  auto device_start = std::make_shared<double>(0);  // [s] session time of the first step
-  driver.start = [session, clock, device_start](double t) {
+  // Session time 0 is the first step's start, and the log's: in real time a replay of the log
+  // gives the glass the commands this run gives it.
+  driver.start = [session, clock](double t) {
     clock->start(t);
-    *device_start = session->latest_sample().time;
+    session->restart_clock();
   };
-  driver.commands = [session, clock, device_start, &scenario](double t) {
-    // The hand where it was at the step's end, interpolated between samples: holding the newest
-    // one instead would jolt the gripped glass whenever a short step (one landing on an output
-    // time) falls between two samples.
-    const double device = *device_start + clock->pace(t);
+  driver.commands = [session, clock, &scenario](double t) {
+    // The hand where it was at the step's end, interpolated between samples as a replay does:
+    // the newest sample instead would move the gripped glass by however far the step ran ahead
+    // of the device.
+    const double device = clock->pace(t);
     session->wait_for_sample(device, kSampleWait);
     return falcon::with_bench_torches(session->at(device), scenario.heat_passes, t);
   };

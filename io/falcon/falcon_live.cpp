@@ -16,6 +16,12 @@ double now_seconds() {
   return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
+// Whole nanoseconds and nanometres, the log's resolution: a replay then sees exactly the times and
+// positions seen live.
+double whole_nanos(double x) {
+  return std::round(x * 1e9) / 1e9;
+}
+
 }  // namespace
 
 LiveSession::LiveSession(LinkOpener open, LiveOptions options)
@@ -100,9 +106,9 @@ void LiveSession::start() {
   if (!options_.record_path.empty())
     writer_ = std::make_unique<FalconLogWriter>(options_.record_path, options_.force_feedback);
   bring_up();
+  start_seconds_ = now_seconds();
   {
     std::lock_guard lock(mutex_);
-    start_seconds_ = now_seconds();
     status_.running = true;
   }
   thread_ = std::thread([this] { loop(); });
@@ -159,17 +165,22 @@ void LiveSession::loop() {
     while (!stop_requested_) {
       DeviceFrame in;
       const bool got = exchange(motor_frame(kinematic, &force), &in);
-      // Whole nanoseconds, the log's resolution: a replay then sees exactly the times seen live.
-      const double t = std::round((now_seconds() - start_seconds_) * 1e9) / 1e9;
-      if (got) {
-        FalconSample sample;
-        sample.time = t;
-        sample.position = track(in, &kinematic);
-        sample.buttons = in.buttons;
-        sample.mode = toggle.update(in.buttons);
-        sample.force = force;
-        if (writer_) writer_->write(sample);
-        publish(sample);
+      double t;
+      {
+        // A sample is timed, logged and published on one side of a restart_clock().
+        std::lock_guard clock(clock_mutex_);
+        t = whole_nanos(now_seconds() - start_seconds_);
+        if (got) {
+          FalconSample sample;
+          sample.time = t;
+          const Vec3d p = track(in, &kinematic);
+          sample.position = {whole_nanos(p.x), whole_nanos(p.y), whole_nanos(p.z)};
+          sample.buttons = in.buttons;
+          sample.mode = toggle.update(in.buttons);
+          sample.force = force;
+          if (writer_) writer_->write(sample);
+          publish(sample);
+        }
       }
       {
         std::lock_guard lock(mutex_);
@@ -220,6 +231,23 @@ ToolCommands LiveSession::at(double t) const {
 FalconSample LiveSession::latest_sample() const {
   std::lock_guard lock(mutex_);
   return latest_;
+}
+
+void LiveSession::restart_clock() {
+  std::lock_guard clock(clock_mutex_);
+  const double now = now_seconds();
+  if (writer_) {
+    const std::string path = writer_->path();
+    writer_.reset();
+    writer_ = std::make_unique<FalconLogWriter>(path, options_.force_feedback);
+  }
+  {
+    std::lock_guard lock(mutex_);
+    latest_.time = whole_nanos(latest_.time - (now - start_seconds_));
+    history_.clear();
+    status_.elapsed = 0;
+  }
+  start_seconds_ = now;
 }
 
 bool LiveSession::wait_for_sample(double t, double timeout) const {

@@ -1,6 +1,7 @@
 // Live driving: LiveSession brings a Falcon up (firmware, homing) and runs its 1 kHz I/O loop on
-// its own thread; the simulation, at its own pace, takes latest() each step and may hand back the
-// grip reaction for force feedback. Unplugging ends the loop cleanly and keeps the log.
+// its own thread; the simulation, paced to the wall clock, takes the hand at each step's end
+// (wait_for_sample, at) and may hand back the grip reaction for force feedback. Unplugging ends
+// the loop cleanly and keeps the log.
 #pragma once
 
 #include <atomic>
@@ -66,6 +67,10 @@ class LiveSession {
   ToolCommands at(double t) const;
   static constexpr double kHistorySeconds = 10;
   FalconSample latest_sample() const;
+  // Restarts session time at 0 now (`live`: at the glass's first step) and begins the log afresh:
+  // the samples since homing are dropped from it and from the history, so that `replay` of the
+  // log gives the glass at each time the sample live did.
+  void restart_clock();
   // Waits until the device has a sample at or after session time t, so that at(t) interpolates
   // instead of holding the newest sample; returns false when none came within `timeout` seconds
   // (a stalled or unplugged device) or the loop has ended.
@@ -95,9 +100,12 @@ class LiveSession {
   SceneMapping mapping_;
   Geometry geometry_;
   std::unique_ptr<FtdiPort> port_;
-  std::unique_ptr<FalconLogWriter> writer_;
   std::thread thread_;
   std::atomic<bool> stop_requested_{false};
+
+  std::mutex clock_mutex_;    // guards the two below once the loop runs
+  double start_seconds_ = 0;  // [s] now_seconds() at session time 0
+  std::unique_ptr<FalconLogWriter> writer_;
 
   mutable std::mutex mutex_;                 // guards the fields below
   mutable std::condition_variable sampled_;  // a sample was published or the loop ended
@@ -105,7 +113,6 @@ class LiveSession {
   std::deque<FalconSample> history_;  // the samples of the last kHistorySeconds, oldest first
   Vec3d grip_reaction_;
   LiveStatus status_;
-  double start_seconds_ = 0;
 };
 
 }  // namespace gs::falcon

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "io/dump_hdf5.h"
 #include "io/falcon/falcon_log.h"
 #include "tests/app/run_glasssim.h"
 
@@ -82,6 +83,48 @@ TEST(LivePacing, TheFullSceneOnTheCpuRunsInAStatedSlowMotion) {
   const double ratio = report_number(out, "realtime_ratio");
   EXPECT_LT(ratio, 1.05 * scale) << r.output;
   EXPECT_GT(ratio, 0.3 * scale) << r.output;
+}
+
+TEST(LivePacing, AReplayOfALiveRecordingGivesTheSameGlass) {
+  // The simulated hand grips 27 particles 4 mm apart at 0.4 s and pulls them (as in
+  // LiveForceFeedback below). Live, each step takes the hand at its end interpolated between the
+  // device's samples, session time starting at the first step; replay interpolates the log the
+  // same way: the glass is the same bit for bit.
+  const std::string scene =
+      " --scenario " + kScene +
+      " --set body.particles_per_side=3 --set body.spacing=4e-3 --set body.center=[0,0,0.0235]"
+      " --set body.holder.kind=bottom_layer --set solver.dt=2.5e-4 --set solver.steps=2000"
+      " --set physics.viscosity.solver=explicit --set physics.viscosity.max=25"
+      " --set physics.viscosity.freeze_above=1e6 --set falcon.tweezers_radius=3.5e-3"
+      " --set outputs.frame_every=0 --set outputs.dump_every=1000 --quiet";
+  const auto live_out = scratch_dir("live-recorded");
+  const std::string log = (live_out / "session.csv").string();
+  const Result live = run_glasssim("live --device simulated --record " + log + " --out " +
+                                   live_out.string() + scene);
+  ASSERT_EQ(live.exit_code, 0) << live.output;
+  ASSERT_NE(live.output.find("live: real time"), std::string::npos) << live.output;
+  const auto replay_out = scratch_dir("live-replayed");
+  const Result replay = run_glasssim("replay " + log + " --out " + replay_out.string() + scene);
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+
+  const std::string dump = "/pull-spike-falcon.h5";
+  const Snapshot a = read_dump_frame(live_out.string() + dump, -1);
+  const Snapshot b = read_dump_frame(replay_out.string() + dump, -1);
+  ASSERT_EQ(a.step, 2000);
+  ASSERT_EQ(b.step, 2000);
+  for (const char* field : {"position", "velocity", "temperature", "flags"}) {
+    ASSERT_NE(a.find(field), nullptr) << field;
+    EXPECT_EQ(a.find(field)->f32, b.find(field)->f32) << field;
+    EXPECT_EQ(a.find(field)->f64, b.find(field)->f64) << field;
+    EXPECT_EQ(a.find(field)->u32, b.find(field)->u32) << field;
+  }
+  const Snapshot start = read_dump_frame(live_out.string() + dump, 0);
+  ASSERT_EQ(start.step, 0);
+  EXPECT_FALSE(a.find("position")->f32 == start.find("position")->f32 &&
+               a.find("position")->f64 == start.find("position")->f64)
+      << "the glass did not move";
+  // The log starts with the glass's first step.
+  EXPECT_LT(falcon::read_falcon_log(log).samples.front().time, 0.002);
 }
 
 TEST(LiveForceFeedback, TheGlassPullingOnTheTweezersReachesTheDevice) {
