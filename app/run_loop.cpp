@@ -228,10 +228,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   } catch (const std::exception& e) {
     record.failure = e.what();
     exit_code = 1;
-    // The frames drawn before the failure are still written, as they were without pipelining;
-    // the first error is the one reported.
+    // The frames drawn and the dump frames queued before the failure are still written, as they
+    // were without pipelining and the dump's thread; the first error is the one reported.
     try {
       drain_frames();
+    } catch (const std::exception&) {
+    }
+    try {
+      dump->finish();
     } catch (const std::exception&) {
     }
   }
@@ -264,9 +268,9 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
     if (driver.time_scale > 0)
       std::fprintf(stderr,
                    "glasssim: paced to %.3g simulated s per wall s (%s); achieved %.3g over the "
-                   "steps\n",
+                   "steps, the glass at most %.3g ms of wall time behind its pace\n",
                    driver.time_scale, driver.time_scale == 1 ? "real time" : "slow motion",
-                   report.realtime_ratio);
+                   report.realtime_ratio, report.pace_lag_max_s * 1e3);
     const ViscositySolveStats solve = sim->stats().viscosity_solve;
     if (solve.solves > 0) std::fprintf(stderr, "glasssim: %s\n", describe(solve).c_str());
     if (report.dt_auto)
