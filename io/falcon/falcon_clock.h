@@ -25,10 +25,10 @@ class GlassClock {
   // The first step's start: `glass_seconds` stands for device time 0 and for the wall clock now.
   void start(double glass_seconds);
   // For the glass about to step to `glass_seconds` (the step's end): waits until the wall clock,
-  // at time_scale from start(), reaches that time, so a live device has sampled the step's end
-  // and the glass never runs ahead of the hand; returns the device seconds since start() that
-  // this glass time stands for, (glass_seconds - start) / time_scale. The glass so trails the
-  // wall clock by one step and that step's computation.
+  // at time_scale from start(), is within a millisecond of that time (live then waits for the
+  // device's sample of it), and returns the device seconds since start() that this glass time
+  // stands for, (glass_seconds - start) / time_scale. The glass so trails the wall clock by up to
+  // one step and that step's computation.
   double pace(double glass_seconds) const;
   double time_scale() const { return scale_; }
 

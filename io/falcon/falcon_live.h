@@ -43,7 +43,7 @@ struct LiveStatus {
   long long loops = 0;     // I/O iterations
   long long frames = 0;    // device frames received
   long long missed = 0;    // iterations without a device frame
-  double elapsed = 0;      // [s] since homing finished (log time)
+  double elapsed = 0;      // [s] session (log) time: since homing, or the last restart_clock()
   std::string error;       // why the loop failed; "" when it did not
 };
 
