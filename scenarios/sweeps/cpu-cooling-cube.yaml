@@ -4,7 +4,7 @@
 # the three quality presets' knobs spelled out (docs/tradeoff.md, "Quality presets").
 #   OMP_NUM_THREADS=1 glasssim tradeoff scenarios/sweeps/cpu-cooling-cube.yaml \
 #     --error temperature_l2_degC
-# Eight cases, about 40 min on one core.
+# Eight cases, about 7 min on one core (docs/tradeoff.md, 2026-12-24).
 base: ../cooling-cube.yaml
 out: cpu-cooling-cube
 set:

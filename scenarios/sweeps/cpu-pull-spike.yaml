@@ -4,7 +4,7 @@
 # kept; dt; the implicit solve's tolerance; precision) against 20^3, dt 1e-4 s, tolerance 1e-6,
 # double, then the three quality presets' knobs spelled out (docs/tradeoff.md).
 #   OMP_NUM_THREADS=1 glasssim tradeoff scenarios/sweeps/cpu-pull-spike.yaml
-# Nine cases, about an hour on one core.
+# Nine cases, about 18 min on one core (docs/tradeoff.md, 2026-12-24).
 base: ../pull-spike.yaml
 out: cpu-pull-spike
 set:
