@@ -80,12 +80,14 @@ int run_scenario(const Scenario& scenario, const ToolDriver& driver, const RunOp
   std::unique_ptr<Simulation> sim = make_simulation(scenario);
   sim->set_tool_speed(fastest_tweezers_motion(scenario.tools).speed);
 
+  // Before any thread of ours starts: the dump is checked in a forked child, and a fork copies
+  // only the calling thread (a lock another one held would never be released in the child).
+  if (!options.resume_dump.empty()) restore_from_dump(scenario, options.resume_dump, *sim);
   // PNGs are encoded and written on worker threads; declared before the dump, whose thread waits
   // for them, so that it outlives that thread.
   FrameWriter png_writer;
   std::optional<DumpQueue> dump;
   if (!options.resume_dump.empty()) {
-    restore_from_dump(scenario, options.resume_dump, *sim);
     dump.emplace(DumpWriter::append(options.resume_dump));
   } else {
     dump.emplace(DumpWriter((out_dir / output_file_name(scenario.name, ".h5")).string(),
