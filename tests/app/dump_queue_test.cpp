@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -14,18 +13,10 @@
 #include "backends/backends.h"
 #include "core/error.h"
 #include "io/scenario_yaml.h"
+#include "tests/app/run_glasssim.h"
 
 namespace gs::app {
 namespace {
-
-namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("glasssim_dump_queue_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // Snapshots of tests/app/tiny.yaml (216 particles) every 5 steps on the CPU.
 std::vector<Snapshot> tiny_snapshots(int count) {
@@ -56,7 +47,7 @@ void expect_frame_is(const std::string& dump, int frame, const Snapshot& written
 }
 
 TEST(DumpQueue, FramesReachTheFileInOrderBitForBit) {
-  const std::string dump = (scratch("order") / "tiny.h5").string();
+  const std::string dump = (test::scratch_dir("dump-queue-order") / "tiny.h5").string();
   const std::vector<Snapshot> snapshots = tiny_snapshots(6);
   std::vector<int> hooks;  // the frame count each hook saw: it runs before its own frame
   DumpQueue queue(DumpWriter(dump, "name: tiny\n", "test"));
@@ -80,7 +71,7 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 TEST(DumpQueue, AFailedFrameIsReportedAtTheNextWriteAndTheFramesBeforeItStay) {
-  const std::string dump = (scratch("failure") / "tiny.h5").string();
+  const std::string dump = (test::scratch_dir("dump-queue-failure") / "tiny.h5").string();
   const std::vector<Snapshot> snapshots = tiny_snapshots(3);
   Snapshot broken = snapshots[1];
   broken.count += 1;  // its fields no longer hold `count` particles
@@ -100,7 +91,7 @@ TEST(DumpQueue, AFailedFrameIsReportedAtTheNextWriteAndTheFramesBeforeItStay) {
 }
 
 TEST(DumpQueue, WhatTheHookThrowsFailsItsFrame) {
-  const std::string dump = (scratch("hook") / "tiny.h5").string();
+  const std::string dump = (test::scratch_dir("dump-queue-hook") / "tiny.h5").string();
   const std::vector<Snapshot> snapshots = tiny_snapshots(2);
   DumpQueue queue(DumpWriter(dump, "name: tiny\n", "test"));
   queue.write(snapshots[0], {});
@@ -111,7 +102,7 @@ TEST(DumpQueue, WhatTheHookThrowsFailsItsFrame) {
 }
 
 TEST(DumpQueue, ClosingWritesWhatIsQueued) {
-  const std::string dump = (scratch("close") / "tiny.h5").string();
+  const std::string dump = (test::scratch_dir("dump-queue-close") / "tiny.h5").string();
   const std::vector<Snapshot> snapshots = tiny_snapshots(3);
   {
     DumpQueue queue(DumpWriter(dump, "name: tiny\n", "test"));
